@@ -1,0 +1,18 @@
+add_library(meshprep
+  mesh.cpp
+  stats.cpp
+  io/mesh_io.cpp
+  io/gltf_read.cpp
+  io/gltf_write.cpp
+  io/obj.cpp
+  io/ply.cpp
+  io/off.cpp
+  io/stl.cpp
+  util/file.cpp
+  util/progress.cpp
+  util/log.cpp
+)
+target_include_directories(meshprep PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+target_include_directories(meshprep PRIVATE ${TINYGLTF_INCLUDE_DIR} ${STB_INCLUDE_DIR})
+target_compile_definitions(meshprep PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(meshprep PUBLIC nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)

@@ -1,0 +1,46 @@
+// Reading and writing meshes by file extension: .glb .gltf .obj .ply .off .stl.
+//
+// Contract: a reader either returns the whole mesh or throws InputError naming
+// the file and what is wrong; it never drops a face silently (polygons are
+// fan-triangulated and keep their input index in Mesh::face_source; faces that
+// are skipped, like glTF points and lines, are reported as warnings). glTF
+// scenes come with every node transform applied, instances counted each time.
+// Writers write to a temporary name and rename on success.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "meshprep/mesh.h"
+
+namespace meshprep {
+
+/// Non-fatal findings of a reader or writer, for the user to see.
+struct Diagnostics {
+  std::vector<std::string> warnings;
+  void warn(std::string message) { warnings.push_back(std::move(message)); }
+};
+
+enum class MeshFormat { Glb, Gltf, Obj, Ply, Off, Stl };
+
+/// The format chosen by a path's extension (case-insensitive), if known.
+std::optional<MeshFormat> mesh_format_from_path(const std::string& path);
+const char* to_string(MeshFormat f);
+
+/// Reads the mesh at `path`. Throws InputError (missing, unreadable,
+/// malformed, unknown extension, empty).
+Mesh read_mesh(const std::string& path, Diagnostics* diag = nullptr);
+
+/// Parses `bytes` as `format`; `path` names the file in messages and anchors
+/// relative references (glTF buffers, OBJ material libraries).
+Mesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, const std::string& path,
+                           Diagnostics* diag = nullptr);
+
+/// Writes `mesh` to `path` in the format of its extension (OBJ also writes a
+/// sibling .mtl when the mesh has materials). Throws InputError when the
+/// extension is unknown or the file cannot be written.
+void write_mesh(const Mesh& mesh, const std::string& path, Diagnostics* diag = nullptr);
+
+}  // namespace meshprep

@@ -1,0 +1,49 @@
+#include "meshprep/util/progress.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "meshprep/util/log.h"
+
+namespace meshprep {
+
+Progress::Progress(std::string label, std::uint64_t total) : label_(std::move(label)), total_(total ? total : 1) {
+  tty_ = ::isatty(STDERR_FILENO);
+  enabled_ = log::level() != log::Level::Quiet;
+}
+
+Progress::~Progress() { finish(); }
+
+void Progress::advance(std::uint64_t n) {
+  const std::uint64_t d = done_.fetch_add(n) + n;
+  const int p = static_cast<int>(std::min<std::uint64_t>(100, d * 100 / total_));
+  // Plain lines every 10 % keep logs short; the bar follows every percent.
+  const int step = tty_ ? 1 : 10;
+  int shown = shown_.load();
+  if (p / step > shown / step || (shown < 0 && p >= 0)) {
+    if (shown_.compare_exchange_strong(shown, p)) print(p);
+  }
+}
+
+void Progress::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (shown_.load() < 100) print(100);
+  if (enabled_ && tty_) std::fputc('\n', stderr);
+}
+
+void Progress::print(int percent) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (tty_) {
+    const int width = 30, fill = percent * width / 100;
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), fill, "==============================",
+                 width - fill, "", percent);
+  } else {
+    std::fprintf(stderr, "progress: %d%% (%s)\n", percent, label_.c_str());
+  }
+  std::fflush(stderr);
+}
+
+}  // namespace meshprep
