@@ -1,0 +1,7 @@
+add_executable(panoprep
+  main.cpp
+  commands/info.cpp
+  commands/generate_sample.cpp
+  commands/demo.cpp
+)
+target_link_libraries(panoprep PRIVATE meshprep projector panoprep_samples CLI11::CLI11)

@@ -36,8 +36,16 @@ panoprep_require(embree_FOUND "Embree 3" libembree-dev)
 find_package(TBB CONFIG QUIET)
 panoprep_require(TBB_FOUND "TBB" libtbb-dev)
 
-find_package(OpenImageIO CONFIG QUIET)
-panoprep_require(OpenImageIO_FOUND "OpenImageIO" libopenimageio-dev)
+# Debian's OpenImageIOConfig names /usr/include/opencv4 in its interface
+# (only there with libopencv-dev): find the library directly instead.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h)
+find_library(OIIO_LIBRARY OpenImageIO)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util)
+panoprep_require(OIIO_LIBRARY "OpenImageIO" libopenimageio-dev)
+panoprep_require(OIIO_INCLUDE_DIR "OpenImageIO headers" libopenimageio-dev)
+add_library(panoprep_oiio INTERFACE)
+target_include_directories(panoprep_oiio INTERFACE ${OIIO_INCLUDE_DIR})
+target_link_libraries(panoprep_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
 
 find_package(CGAL CONFIG QUIET)
 panoprep_require(CGAL_FOUND "CGAL" libcgal-dev)

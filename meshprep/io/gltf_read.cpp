@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <array>
 #include <functional>
+#include <map>
 
 #define TINYGLTF_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE
@@ -218,6 +220,10 @@ class GltfReader {
 
   void add_mesh(int mesh_index, const glm::dmat4& xf) {
     const auto& gm = m_.meshes[mesh_index];
+    // Primitives that share their vertex accessors (one per material, as
+    // exporters write them) share their vertices here too.
+    std::map<std::array<int, 4>, std::uint32_t> shared_base;
+    const bool flip = glm::determinant(glm::dmat3(xf)) < 0.0;
     for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
       const auto& prim = gm.primitives[pi];
       const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(pi);
@@ -232,10 +238,17 @@ class GltfReader {
       auto pos_it = prim.attributes.find("POSITION");
       if (pos_it == prim.attributes.end()) fail(where + ": no POSITION attribute");
 
+      auto accessor_of = [&](const char* name) {
+        auto it = prim.attributes.find(name);
+        return it == prim.attributes.end() ? -1 : it->second;
+      };
+      const std::array<int, 4> key = {pos_it->second, accessor_of("NORMAL"), accessor_of("TEXCOORD_0"),
+                                      accessor_of("COLOR_0")};
+      auto known = shared_base.find(key);
       Mesh part;
       const View pv = view(pos_it->second, where + " POSITION", {TINYGLTF_TYPE_VEC3});
-      part.positions.resize(pv.count);
-      for (std::size_t i = 0; i < pv.count; ++i) {
+      if (known == shared_base.end()) part.positions.resize(pv.count);
+      for (std::size_t i = 0; i < part.positions.size(); ++i) {
         glm::dvec3 p(pv.get(i, 0), pv.get(i, 1), pv.get(i, 2));
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
           fail(where + ": POSITION " + std::to_string(i) + " is not finite");
@@ -246,7 +259,7 @@ class GltfReader {
         if (it == prim.attributes.end()) return;
         const View v = view(it->second, where + " " + name, types);
         if (v.count != pv.count) fail(where + ": " + name + " has " + std::to_string(v.count) + " elements, POSITION " + std::to_string(pv.count));
-        store(v);
+        if (known == shared_base.end()) store(v);
       };
       attr("NORMAL", {TINYGLTF_TYPE_VEC3}, [&](const View& v) {
         part.normals.resize(v.count);
@@ -280,28 +293,42 @@ class GltfReader {
         idx.resize(pv.count);
         for (std::size_t i = 0; i < pv.count; ++i) idx[i] = static_cast<std::uint32_t>(i);
       }
+      std::vector<glm::uvec3> tris;
       if (mode == TINYGLTF_MODE_TRIANGLES) {
         if (idx.size() % 3) diag_.warn(path_ + ": " + where + ": " + std::to_string(idx.size() % 3) + " trailing index(es) ignored");
-        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) part.faces.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
       } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
-          if (i % 2 == 0) part.faces.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
-          else part.faces.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
+          if (i % 2 == 0) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+          else tris.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
         }
       } else {
-        for (std::size_t i = 1; i + 1 < idx.size(); ++i) part.faces.emplace_back(idx[0], idx[i], idx[i + 1]);
+        for (std::size_t i = 1; i + 1 < idx.size(); ++i) tris.emplace_back(idx[0], idx[i], idx[i + 1]);
       }
       if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= m_.materials.size())
         fail(where + ": material " + std::to_string(prim.material) + " does not exist");
-      if (prim.material >= 0) part.face_material.assign(part.faces.size(), static_cast<std::uint32_t>(prim.material));
-      part.face_source.resize(part.faces.size());
-      for (std::size_t i = 0; i < part.faces.size(); ++i) part.face_source[i] = static_cast<std::uint32_t>(i);
-
-      if (out_.faces.size() + part.faces.size() > kMaxFaces || out_.positions.size() + part.positions.size() > kMaxFaces)
+      if (out_.faces.size() + tris.size() > kMaxFaces || out_.positions.size() + part.positions.size() > kMaxFaces)
         fail("the scene instances more than " + std::to_string(kMaxFaces) + " faces or vertices");
-      // out_ holds no materials until the end, so append() keeps glTF's
-      // material indices as they are.
-      out_.append(part, xf, static_cast<std::uint32_t>(out_.faces.size()));
+
+      std::uint32_t base;
+      if (known != shared_base.end()) {
+        base = known->second;
+      } else {
+        base = static_cast<std::uint32_t>(out_.positions.size());
+        // out_ holds no materials until the end and part no faces: append()
+        // only adds (transformed) vertices and attributes.
+        out_.append(part, xf, 0);
+        shared_base.emplace(key, base);
+      }
+      const bool any_material = prim.material >= 0 || out_.has_face_materials();
+      if (any_material) out_.face_material.resize(out_.faces.size(), kNoMaterial);
+      for (glm::uvec3 t : tris) {
+        t += glm::uvec3(base);
+        if (flip) std::swap(t.y, t.z);  // a mirroring transform keeps faces front-facing
+        out_.face_source.push_back(static_cast<std::uint32_t>(out_.faces.size()));
+        out_.faces.push_back(t);
+        if (any_material) out_.face_material.push_back(prim.material >= 0 ? std::uint32_t(prim.material) : kNoMaterial);
+      }
     }
   }
 

@@ -1,0 +1,91 @@
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include "meshprep/error.h"
+#include "projector/image.h"
+
+namespace projector {
+
+std::ostream& operator<<(std::ostream& os, const Image& im) {
+  return os << "Image[" << im.width << "x" << im.height << "x" << im.channels << "]";
+}
+
+Image rgb_only(const Image& im) {
+  Image out(im.width, im.height, 3);
+  const int n = std::min(im.channels, 3);
+  for (std::size_t p = 0, q = 0; q < out.pixels.size(); p += im.channels, q += 3)
+    for (int c = 0; c < 3; ++c) out.pixels[q + c] = im.pixels[p + std::min(c, n - 1)];
+  return out;
+}
+
+float linear_to_srgb(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+
+namespace {
+bool is_float_format(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".exr" || ext == ".hdr";
+}
+}  // namespace
+
+Image read_image(const std::string& path, ImageKind kind) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw meshprep::InputError(path, "no such file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw meshprep::InputError(path, "cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 || spec.height > 65536)
+    throw meshprep::InputError(path, "bad image size");
+  Image im(spec.width, spec.height, spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, im.pixels.data()))
+    throw meshprep::InputError(path, "cannot read image data: " + in->geterror());
+  const bool eight_bit = spec.format.basesize() == 1;
+  if (kind == ImageKind::LinearColor && eight_bit) {
+    const int color_channels = std::min(spec.nchannels, 3);
+    for (std::size_t p = 0; p < im.pixels.size(); p += im.channels)
+      for (int c = 0; c < color_channels; ++c) im.pixels[p + c] = srgb_to_linear(im.pixels[p + c]);
+  }
+  return im;
+}
+
+void write_image(const std::string& path, const Image& im, ImageKind kind) {
+  const std::filesystem::path p(path);
+  // The temporary keeps the extension: it picks OpenImageIO's writer.
+  const std::string tmp =
+      (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw meshprep::InputError(path, "no image writer for this extension: " + OIIO::geterror());
+  const bool fl = is_float_format(path);
+  OIIO::ImageSpec spec(im.width, im.height, im.channels, fl ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  if (im.channels == 4) spec.alpha_channel = 3;
+  const float* data = im.pixels.data();
+  std::vector<float> converted;
+  if (!fl && kind == ImageKind::LinearColor) {
+    converted = im.pixels;
+    const int color_channels = std::min(im.channels, 3);
+    for (std::size_t i = 0; i < converted.size(); i += im.channels)
+      for (int c = 0; c < color_channels; ++c) converted[i + c] = linear_to_srgb(converted[i + c]);
+    data = converted.data();
+  }
+  if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, data) || !out->close()) {
+    std::string err = out->geterror();
+    std::remove(tmp.c_str());
+    throw meshprep::InputError(path, "cannot write image: " + err);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw meshprep::InputError(path, "cannot rename the image into place");
+  }
+}
+
+}  // namespace projector

@@ -1,0 +1,50 @@
+// An Embree scene of a mesh, built once and traced many times (thread-safe
+// queries). Embree is single precision: the mesh is rebased to a local origin
+// in double first, so georeferenced scenes (1e5..1e6 m) keep their detail.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include <glm/glm.hpp>
+
+#include "meshprep/mesh.h"
+
+namespace projector {
+
+struct Hit {
+  float t = std::numeric_limits<float>::infinity();  ///< distance along the unit direction
+  std::uint32_t face = 0xffffffffu;                   ///< face index in the mesh
+  float u = 0, v = 0;                                 ///< barycentrics of vertices 1 and 2
+  glm::vec3 normal{0.0f};                             ///< unit geometric normal (winding order)
+  bool hit() const { return face != 0xffffffffu; }
+};
+
+class RayScene {
+ public:
+  /// Builds the BVH of `mesh` (which must outlive this scene only for
+  /// `mesh()`; the geometry is copied into Embree's buffers).
+  explicit RayScene(const meshprep::Mesh& mesh);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  /// First hit along `dir` (unit) from `origin` (world, double) within
+  /// [tnear, tfar].
+  Hit intersect(const glm::dvec3& origin, const glm::dvec3& dir, float tnear = 0.0f,
+                float tfar = std::numeric_limits<float>::infinity()) const;
+  /// Whether anything lies along `dir` within (tnear, tfar).
+  bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, float tnear, float tfar) const;
+
+  const glm::dvec3& origin() const { return origin_; }
+  const meshprep::Mesh& mesh() const { return mesh_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  glm::dvec3 origin_;
+  const meshprep::Mesh& mesh_;
+};
+
+}  // namespace projector

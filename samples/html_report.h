@@ -1,0 +1,26 @@
+// A small self-contained HTML report builder (escaped text, tables, images).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace samples {
+
+std::string html_escape(const std::string& s);
+
+class HtmlReport {
+ public:
+  explicit HtmlReport(std::string title);
+  void heading(const std::string& text, int level = 2);
+  void paragraph(const std::string& text);
+  /// A table; cells are text (escaped).
+  void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+  /// Images with captions, side by side; paths relative to the report.
+  void figures(const std::vector<std::pair<std::string, std::string>>& src_caption, int width_px = 480);
+  std::string str() const;
+
+ private:
+  std::string title_, body_;
+};
+
+}  // namespace samples
