@@ -18,13 +18,22 @@ option(PANOPREP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(PANOPREP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 if(PANOPREP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PANOPREP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(cmake/Dependencies.cmake)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC 12's SLP vectorizer folds the double -> float -> double round trip in
+# loops at -O2 (seen with Debian's 12.2: tests/toolchain_test.cpp), which
+# breaks float-exactness checks in the writers. Newer GCCs are not affected.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
 
 add_subdirectory(meshprep)
 add_subdirectory(projector)
@@ -36,4 +45,7 @@ if(PANOPREP_TESTS)
 endif()
 if(PANOPREP_BENCH)
   add_subdirectory(bench)
+endif()
+if(PANOPREP_FUZZ)
+  add_subdirectory(fuzz)
 endif()

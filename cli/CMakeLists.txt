@@ -1,6 +1,7 @@
 add_executable(panoprep
   main.cpp
   commands/info.cpp
+  commands/convert.cpp
   commands/generate_sample.cpp
   commands/demo.cpp
 )

@@ -28,6 +28,7 @@ struct Command {
 
 /// Each command adds its subcommand to `app`.
 Command add_info_command(CLI::App& app);
+Command add_convert_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_generate_sample_command(CLI::App& app);
 

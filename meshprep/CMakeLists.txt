@@ -4,6 +4,7 @@ add_library(meshprep
   io/mesh_io.cpp
   io/gltf_read.cpp
   io/gltf_write.cpp
+  io/gltf_schema.cpp
   io/obj.cpp
   io/ply.cpp
   io/off.cpp

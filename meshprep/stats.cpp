@@ -104,15 +104,15 @@ std::ostream& operator<<(std::ostream& os, const MeshStats& s) {
      << "bounds              " << s.bounds << "\n"
      << "size                " << s.bounds.size().x << " x " << s.bounds.size().y << " x " << s.bounds.size().z << " m\n"
      << "materials           " << s.materials << " (" << s.textured_materials << " textured)\n"
-     << "attributes          " << (s.has_normals ? "normals " : "") << (s.has_uv0 ? "uv0 " : "")
-     << (s.has_colors ? "colors" : "") << "\n"
+     << "attributes         " << (s.has_normals ? " normals" : "") << (s.has_uv0 ? " uv0" : "")
+     << (s.has_colors ? " colors" : "") << (!s.has_normals && !s.has_uv0 && !s.has_colors ? " none" : "") << "\n"
      << "degenerate faces    " << s.degenerate_faces << "\n";
   auto topo = [&](const char* name, const TopologyCounts& t) {
     os << name << "\n"
        << "  vertices          " << t.vertices << " (" << t.unreferenced_vertices << " unreferenced)\n"
        << "  components        " << t.components << "\n"
        << "  border edges      " << t.border_edges << "\n"
-       << "  non-manifold edges " << t.non_manifold_edges << "\n";
+       << "  non-manifold edges" << " " << t.non_manifold_edges << "\n";
   };
   topo("as indexed:", s.as_indexed);
   topo("welded by position:", s.welded);

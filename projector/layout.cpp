@@ -92,7 +92,7 @@ Layout read_layout(const std::string& path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw meshprep::InputError(path, std::string("not valid JSON: ") + e.what());
   }
   Parser p(path);

@@ -23,6 +23,10 @@ std::string write_ply(const Mesh& mesh);
 std::string write_off(const Mesh& mesh);
 std::string write_stl(const Mesh& mesh);
 
+/// Throws InputError when a glTF field panoprep reads has the wrong JSON
+/// type (tinygltf skips those silently).
+void check_gltf_json(std::string_view json_text, const std::string& path);
+
 /// Shortest text that reads back to exactly `v` (std::to_chars).
 void append_number(std::string& out, double v);
 void append_number(std::string& out, float v);

@@ -342,7 +342,8 @@ class GltfReader {
 };
 
 /// GLB container checks tinygltf does not fully make (lengths vs file size).
-void check_glb_container(std::string_view b, const std::string& path) {
+/// Returns the JSON chunk.
+std::string_view check_glb_container(std::string_view b, const std::string& path) {
   if (b.size() < 20) throw InputError(path, "file is truncated (" + std::to_string(b.size()) + " bytes, a GLB needs 20)");
   if (std::memcmp(b.data(), "glTF", 4) != 0) throw InputError(path, "not a GLB file (no 'glTF' magic)");
   std::uint32_t version, length, chunk_len, chunk_type;
@@ -352,23 +353,26 @@ void check_glb_container(std::string_view b, const std::string& path) {
   if (length > b.size()) throw InputError(path, "file is truncated (header says " + std::to_string(length) + " bytes, file has " + std::to_string(b.size()) + ")");
   std::uint64_t off = 12;
   int chunk = 0;
+  std::string_view json_chunk;
   while (off + 8 <= length) {
     std::memcpy(&chunk_len, b.data() + off, 4);
     std::memcpy(&chunk_type, b.data() + off + 4, 4);
     if (off + 8 + std::uint64_t(chunk_len) > length)
       throw InputError(path, "GLB chunk " + std::to_string(chunk) + " runs past the end of the file");
     if (chunk == 0 && chunk_type != 0x4E4F534Au) throw InputError(path, "GLB first chunk is not JSON");
+    if (chunk == 0) json_chunk = b.substr(off + 8, chunk_len);
     off += 8 + std::uint64_t(chunk_len);
     ++chunk;
   }
   if (chunk == 0) throw InputError(path, "GLB has no JSON chunk");
+  return json_chunk;
 }
 
 }  // namespace
 
 Mesh read_gltf(std::string_view bytes, bool binary, const std::string& path, Diagnostics& diag) {
   if (bytes.size() > 0xffffffffu) throw InputError(path, "file larger than 4 GiB");
-  if (binary) check_glb_container(bytes, path);
+  check_gltf_json(binary ? check_glb_container(bytes, path) : bytes, path);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keep_encoded, nullptr);
   tinygltf::Model model;

@@ -55,7 +55,12 @@ Mesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, const std:
     case MeshFormat::Off: mesh = io::read_off(bytes, path, d); break;
     case MeshFormat::Stl: mesh = io::read_stl(bytes, path, d); break;
   }
-  if (mesh.face_count() == 0) throw InputError(path, "the mesh has no faces");
+  if (mesh.face_count() == 0) {
+    std::string why;
+    for (const auto& w : d.warnings)
+      if (w.find("skipped") != std::string::npos) why = " (" + w.substr(w.find("skipped")) + ")";
+    throw InputError(path, "the mesh has no faces" + why);
+  }
   io::require_finite_positions(mesh, path);
   mesh.validate();  // readers check everything; a failure here is a panoprep bug
   return mesh;

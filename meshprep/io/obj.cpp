@@ -75,6 +75,7 @@ Mesh read_obj(std::string_view bytes, const std::string& path, Diagnostics& diag
   std::vector<Corner> corners;
   std::vector<std::uint32_t> poly_sizes;
   std::vector<std::uint32_t> poly_material;
+  std::vector<std::uint32_t> poly_line;  // for messages about forward references
   bool any_color = false, any_tuple = false, any_material = false;
   std::size_t skipped_lines = 0, skipped_points = 0;
 
@@ -152,6 +153,7 @@ Mesh read_obj(std::string_view bytes, const std::string& path, Diagnostics& diag
       if (n < 3) bad("face with " + std::to_string(n) + " vertices (at least 3 needed)");
       poly_sizes.push_back(n);
       poly_material.push_back(cur_mat);
+      poly_line.push_back(static_cast<std::uint32_t>(s.line_number()));
     } else if (key == "usemtl") {
       std::string name(s.rest());
       auto it = mat_by_name.find(name);
@@ -175,14 +177,21 @@ Mesh read_obj(std::string_view bytes, const std::string& path, Diagnostics& diag
   if (skipped_lines) diag.warn(path + ": skipped " + std::to_string(skipped_lines) + " line element(s)");
   if (skipped_points) diag.warn(path + ": skipped " + std::to_string(skipped_points) + " point element(s)");
 
-  for (const Corner& c : corners) {
-    if (c.v >= static_cast<std::int64_t>(v.size()))
-      throw InputError(path, "face refers to vertex " + std::to_string(c.v + 1) + " of " + std::to_string(v.size()));
-    if (c.t >= static_cast<std::int64_t>(vt.size()))
-      throw InputError(path, "face refers to texture coordinate " + std::to_string(c.t + 1) + " of " +
-                                 std::to_string(vt.size()));
-    if (c.n >= static_cast<std::int64_t>(vn.size()))
-      throw InputError(path, "face refers to normal " + std::to_string(c.n + 1) + " of " + std::to_string(vn.size()));
+  {
+    std::size_t c0 = 0;
+    for (std::size_t p = 0; p < poly_sizes.size(); ++p) {
+      const std::string where = "line " + std::to_string(poly_line[p]) + ": face refers to ";
+      for (std::size_t k = c0; k < c0 + poly_sizes[p]; ++k) {
+        const Corner& c = corners[k];
+        if (c.v >= static_cast<std::int64_t>(v.size()))
+          throw InputError(path, where + "vertex " + std::to_string(c.v + 1) + " of " + std::to_string(v.size()));
+        if (c.t >= static_cast<std::int64_t>(vt.size()))
+          throw InputError(path, where + "texture coordinate " + std::to_string(c.t + 1) + " of " + std::to_string(vt.size()));
+        if (c.n >= static_cast<std::int64_t>(vn.size()))
+          throw InputError(path, where + "normal " + std::to_string(c.n + 1) + " of " + std::to_string(vn.size()));
+      }
+      c0 += poly_sizes[p];
+    }
   }
   if (v.size() > 0xfffffff0u) throw InputError(path, "too many vertices");
 
@@ -191,7 +200,14 @@ Mesh read_obj(std::string_view bytes, const std::string& path, Diagnostics& diag
   std::vector<std::uint32_t> corner_vertex(corners.size());
   const bool use_uv = any_tuple && !vt.empty();
   const bool use_n = any_tuple && !vn.empty();
-  if (!any_tuple) {
+  // Aligned files (every corner uses the same index for v, vt and vn, as
+  // panoprep and many exporters write them) keep their vertex list as is.
+  bool aligned = !any_tuple || ((vt.empty() || vt.size() == v.size()) && (vn.empty() || vn.size() == v.size()));
+  for (std::size_t i = 0; i < corners.size() && aligned && any_tuple; ++i)
+    aligned = (corners[i].t < 0 || corners[i].t == corners[i].v) && (corners[i].n < 0 || corners[i].n == corners[i].v);
+  if (aligned) {
+    if (use_uv) mesh.uv0 = std::move(vt);
+    if (use_n) mesh.normals = std::move(vn);
     mesh.positions = std::move(v);
     if (any_color) {
       vcol.resize(mesh.positions.size(), glm::vec4(1.0f));

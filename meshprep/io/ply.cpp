@@ -155,7 +155,8 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
       if (p.name.empty()) bad("property without a name");
       elements.back().props.push_back(std::move(p));
     } else {
-      bad("unknown header keyword '" + std::string(key) + "'");
+      // Some exporters (old Blender) write free text into the header.
+      diag.warn(path + ": header line " + std::to_string(h.line_number()) + " ignored: '" + std::string(h.line()) + "'");
     }
   }
   if (!have_format) throw InputError(path, "PLY header has no format line");

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# End-to-end tests of the panoprep program: exit codes, outputs, and error
+# messages against golden files (tests/cli/golden; $DIR stands for the
+# scratch folder). Usage: cli_test.sh PANOPREP SOURCE_DIR CASE
+set -u
+bin=$1
+src=$2
+case_name=$3
+golden="$src/tests/cli/golden"
+DIR=$(mktemp -d /tmp/panoprep-cli.XXXXXX)
+trap 'rm -rf "$DIR"' EXIT
+fail() { echo "FAIL [$case_name]: $*" >&2; exit 1; }
+
+# run EXPECTED_CODE ARGS...: runs panoprep, keeps stdout/stderr in $DIR.
+run() {
+  local want=$1
+  shift
+  "$bin" "$@" >"$DIR/stdout" 2>"$DIR/stderr"
+  local got=$?
+  [[ $got -eq $want ]] || fail "panoprep $* exited $got, expected $want; stderr: $(cat "$DIR/stderr")"
+}
+# same_as GOLDEN FILE: FILE (with $DIR written as \$DIR) equals the golden one.
+same_as() {
+  local normalised
+  normalised=$(sed "s#$DIR#\$DIR#g" "$2")
+  [[ "$normalised" == "$(cat "$golden/$1")" ]] || fail "$2 differs from golden/$1:
+--- got
+$normalised
+--- expected
+$(cat "$golden/$1")"
+}
+cube_obj() {
+  cat >"$1" <<'OBJ'
+v 0 0 0
+v 1 0 0
+v 0 1 0
+v 1 1 0
+v 0 0 1
+v 1 0 1
+v 0 1 1
+v 1 1 1
+f 1 3 4 2
+f 5 6 8 7
+f 1 2 6 5
+f 3 7 8 4
+f 1 5 7 3
+f 2 4 8 6
+OBJ
+}
+
+case "$case_name" in
+  info_json)
+    cube_obj "$DIR/cube.obj"
+    run 0 info --json "$DIR/cube.obj"
+    same_as info_cube.json "$DIR/stdout"
+    ;;
+  info_text)
+    cube_obj "$DIR/cube.obj"
+    run 0 info "$DIR/cube.obj"
+    same_as info_cube.txt "$DIR/stdout"
+    ;;
+  info_missing_file)
+    run 3 info "$DIR/missing.glb"
+    same_as info_missing_file.txt "$DIR/stderr"
+    ;;
+  info_malformed)
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 5\n' >"$DIR/bad.obj"
+    run 3 info "$DIR/bad.obj"
+    same_as info_malformed.txt "$DIR/stderr"
+    printf 'glTF\x02\x00\x00\x00\xff\xff\x00\x00' >"$DIR/bad.glb"
+    run 3 info --json "$DIR/bad.glb"
+    same_as info_truncated_glb.txt "$DIR/stderr"
+    [[ ! -s "$DIR/stdout" ]] || fail "an input error printed a result"
+    ;;
+  info_unknown_extension)
+    echo x >"$DIR/m.fbx"
+    run 3 info "$DIR/m.fbx"
+    same_as info_unknown_extension.txt "$DIR/stderr"
+    ;;
+  usage_errors)
+    run 2 frobnicate
+    run 2 info
+    run 2 info --no-such-flag x.obj
+    run 2
+    run 2 demo "$DIR/d" --detail 99
+    ;;
+  help)
+    run 0 --help
+    grep -q "info" "$DIR/stdout" || fail "--help does not list info"
+    for c in info convert demo sample; do run 0 "$c" --help; done
+    ;;
+  quiet)
+    cube_obj "$DIR/cube.obj"
+    echo "l 1 2" >>"$DIR/cube.obj"
+    run 0 info "$DIR/cube.obj"
+    grep -q "warning: .*skipped 1 line" "$DIR/stderr" || fail "no warning for the skipped line: $(cat "$DIR/stderr")"
+    run 0 info -q "$DIR/cube.obj"
+    [[ ! -s "$DIR/stderr" ]] || fail "-q still printed: $(cat "$DIR/stderr")"
+    ;;
+  convert)
+    cube_obj "$DIR/cube.obj"
+    for ext in glb gltf ply off stl obj; do
+      run 0 convert "$DIR/cube.obj" "$DIR/c.$ext"
+      run 0 info --json "$DIR/c.$ext"
+      grep -q '"faces": 12' "$DIR/stdout" || fail "$ext lost faces"
+    done
+    run 3 convert "$DIR/missing.obj" "$DIR/out.glb"
+    [[ ! -e "$DIR/out.glb" ]] || fail "a failed convert left an output"
+    run 3 convert "$DIR/cube.obj" "$DIR/no/such/dir/out.glb"
+    grep -q "out.glb: cannot write" "$DIR/stderr" || fail "unwritable output not named: $(cat "$DIR/stderr")"
+    ;;
+  sample_and_demo)
+    run 0 sample "$DIR/s" --detail 0.02
+    run 0 info --json "$DIR/s/plaza_dense.glb"
+    grep -q '"faces"' "$DIR/stdout" || fail "no faces in info"
+    run 0 demo "$DIR/demo" --detail 0.03 --preview-width 64
+    grep -q "report: $DIR/demo/report.html" "$DIR/stdout" || fail "demo did not say where the report is"
+    [[ -s "$DIR/demo/report.html" ]] || fail "no report.html"
+    grep -q "images/overview.png" "$DIR/demo/report.html" || fail "the report shows no overview"
+    [[ -s "$DIR/demo/images/overview.png" ]] || fail "no overview image"
+    ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
+    ;;
+  *)
+    fail "unknown case"
+    ;;
+esac
+echo "ok [$case_name]"
