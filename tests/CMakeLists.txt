@@ -8,13 +8,14 @@ add_executable(panoprep_tests
   io_fuzz_test.cpp
   gltf_validator_test.cpp
   real_files_test.cpp
+  cgal_reference_test.cpp
   latlong_test.cpp
   layout_test.cpp
   ray_scene_test.cpp
   sample_scene_test.cpp
   toolchain_test.cpp
 )
-target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples GTest::gtest GTest::gtest_main)
+target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(panoprep_tests PRIVATE PANOPREP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(panoprep_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

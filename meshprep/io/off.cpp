@@ -22,10 +22,13 @@ class OffTokens {
         continue;
       }
       std::string_view t = s_.token();
-      if (t[0] == '#') {
+      const std::size_t hash = t.find('#');
+      if (hash != std::string_view::npos) {
+        // A comment runs to the end of the line, even glued to a number.
         while (!s_.token().empty()) {
         }
-        continue;
+        if (hash == 0) continue;
+        t = t.substr(0, hash);
       }
       return t;
     }
@@ -93,10 +96,15 @@ Mesh read_off(std::string_view bytes, const std::string& path, Diagnostics& diag
     if (has_n)
       for (int k = 0; k < 3; ++k) mesh.normals[i][k] = float(tok.number("normal"));
     if (has_c) {
+      // RGB or RGBA: the alpha is there only when the line goes on.
       glm::vec4 c(1.0f);
-      for (int k = 0; k < 4; ++k) c[k] = float(tok.number("colour"));
+      for (int k = 0; k < 3; ++k) c[k] = float(tok.number("colour"));
+      const bool has_alpha = tok.line_has_more();
+      if (has_alpha) c[3] = float(tok.number("colour"));
       // Integer colours are 0..255.
-      if (c.r > 1 || c.g > 1 || c.b > 1 || c.a > 1) c /= 255.0f;
+      if (c.r > 1 || c.g > 1 || c.b > 1 || c.a > 1) {
+        c = glm::vec4(glm::vec3(c) / 255.0f, has_alpha ? c.a / 255.0f : 1.0f);
+      }
       mesh.colors[i] = c;
     }
     if (has_st)
