@@ -2,3 +2,5 @@ add_executable(panoprep_bench_io io_bench.cpp)
 target_include_directories(panoprep_bench_io PRIVATE ${OPENMESH_INCLUDE_DIR})
 target_compile_definitions(panoprep_bench_io PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(panoprep_bench_io PRIVATE meshprep panoprep_samples benchmark::benchmark ${OPENMESH_CORE_LIBRARY})
+# GCC 12 false positive inside OpenMesh headers.
+target_compile_options(panoprep_bench_io PRIVATE -Wno-maybe-uninitialized)

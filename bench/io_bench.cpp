@@ -21,7 +21,8 @@ const fs::path& files_dir() {
     fs::path d = fs::temp_directory_path() / "panoprep-bench-io";
     fs::create_directories(d);
     const meshprep::Mesh mesh = samples::build_sample_scene().mesh;
-    for (const char* ext : {"glb", "obj", "ply", "off", "stl"}) meshprep::write_mesh(mesh, (d / (std::string("plaza.") + ext)).string());
+    for (const char* ext : {"glb", "obj", "ply", "off", "stl"})
+      meshprep::write_mesh(mesh, (d / (std::string("plaza.") + ext)).string());
     return d;
   }();
   return dir;
@@ -38,7 +39,8 @@ void BM_panoprep_read(benchmark::State& st, const char* ext) {
     benchmark::DoNotOptimize(m.positions.data());
   }
   st.counters["faces"] = double(faces);
-  st.counters["MB/s"] = benchmark::Counter(double(fs::file_size(p)) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["MB/s"] =
+      benchmark::Counter(double(fs::file_size(p)) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_openmesh_read(benchmark::State& st, const char* ext) {
@@ -53,7 +55,8 @@ void BM_openmesh_read(benchmark::State& st, const char* ext) {
     benchmark::DoNotOptimize(m.n_vertices());
   }
   st.counters["faces"] = double(faces);
-  st.counters["MB/s"] = benchmark::Counter(double(fs::file_size(p)) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["MB/s"] =
+      benchmark::Counter(double(fs::file_size(p)) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_panoprep_write(benchmark::State& st, const char* ext) {

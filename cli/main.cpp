@@ -9,10 +9,10 @@
 namespace panoprep::cli {
 
 void add_verbosity_flags(CLI::App* sub) {
-  sub->add_flag_callback("-q,--quiet", [] { meshprep::log::set_level(meshprep::log::Level::Quiet); },
-                         "Only errors and results");
-  sub->add_flag_callback("-v,--verbose", [] { meshprep::log::set_level(meshprep::log::Level::Verbose); },
-                         "More detail");
+  sub->add_flag_callback(
+      "-q,--quiet", [] { meshprep::log::set_level(meshprep::log::Level::Quiet); }, "Only errors and results");
+  sub->add_flag_callback(
+      "-v,--verbose", [] { meshprep::log::set_level(meshprep::log::Level::Verbose); }, "More detail");
 }
 
 void print_warnings(const std::vector<std::string>& warnings) {
@@ -23,8 +23,9 @@ void print_warnings(const std::vector<std::string>& warnings) {
 
 int main(int argc, char** argv) {
   using namespace panoprep::cli;
-  CLI::App app{"panoprep: prepares film-density 3D environments for spherical multi-projection in VR,\n"
-               "and previews and scores the result."};
+  CLI::App app{
+      "panoprep: prepares film-density 3D environments for spherical multi-projection in VR,\n"
+      "and previews and scores the result."};
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", "panoprep 0.1.0");
   add_verbosity_flags(&app);

@@ -62,15 +62,19 @@ TopologyCounts count_topology(const std::vector<glm::uvec3>& faces, std::size_t 
     std::size_t j = i;
     while (j < edges.size() && edges[j] == edges[i]) ++j;
     const std::size_t n = j - i;
-    if (n == 1) ++t.border_edges;
-    else if (n > 2) ++t.non_manifold_edges;
+    if (n == 1)
+      ++t.border_edges;
+    else if (n > 2)
+      ++t.non_manifold_edges;
     i = j;
   }
   for (std::size_t v = 0; v < vertex_count; ++v) {
     if (rep(static_cast<std::uint32_t>(v)) != v) continue;  // not a representative
     ++t.vertices;
-    if (!used[v]) ++t.unreferenced_vertices;
-    else if (sets.find(static_cast<std::uint32_t>(v)) == v) ++t.components;
+    if (!used[v])
+      ++t.unreferenced_vertices;
+    else if (sets.find(static_cast<std::uint32_t>(v)) == v)
+      ++t.components;
   }
   return t;
 }
@@ -102,7 +106,8 @@ std::ostream& operator<<(std::ostream& os, const MeshStats& s) {
   os << "vertices            " << s.vertices << "\n"
      << "faces               " << s.faces << "\n"
      << "bounds              " << s.bounds << "\n"
-     << "size                " << s.bounds.size().x << " x " << s.bounds.size().y << " x " << s.bounds.size().z << " m\n"
+     << "size                " << s.bounds.size().x << " x " << s.bounds.size().y << " x " << s.bounds.size().z
+     << " m\n"
      << "materials           " << s.materials << " (" << s.textured_materials << " textured)\n"
      << "attributes         " << (s.has_normals ? " normals" : "") << (s.has_uv0 ? " uv0" : "")
      << (s.has_colors ? " colors" : "") << (!s.has_normals && !s.has_uv0 && !s.has_colors ? " none" : "") << "\n"
@@ -112,7 +117,8 @@ std::ostream& operator<<(std::ostream& os, const MeshStats& s) {
        << "  vertices          " << t.vertices << " (" << t.unreferenced_vertices << " unreferenced)\n"
        << "  components        " << t.components << "\n"
        << "  border edges      " << t.border_edges << "\n"
-       << "  non-manifold edges" << " " << t.non_manifold_edges << "\n";
+       << "  non-manifold edges"
+       << " " << t.non_manifold_edges << "\n";
   };
   topo("as indexed:", s.as_indexed);
   topo("welded by position:", s.welded);

@@ -9,10 +9,10 @@
 namespace meshprep {
 
 struct TopologyCounts {
-  std::size_t vertices = 0;          ///< distinct vertices (after the weld, if any)
-  std::size_t components = 0;        ///< connected by shared vertices; isolated vertices not counted
-  std::size_t border_edges = 0;      ///< edges with exactly one face
-  std::size_t non_manifold_edges = 0;///< edges with three or more faces
+  std::size_t vertices = 0;            ///< distinct vertices (after the weld, if any)
+  std::size_t components = 0;          ///< connected by shared vertices; isolated vertices not counted
+  std::size_t border_edges = 0;        ///< edges with exactly one face
+  std::size_t non_manifold_edges = 0;  ///< edges with three or more faces
   std::size_t unreferenced_vertices = 0;
 };
 

@@ -66,8 +66,10 @@ class Parser {
     return j.get<std::string>();
   }
   Volume volume(const json& j, const std::string& where, bool weighted) const {
-    if (weighted) only_keys(j, where, {"min", "max", "weight"});
-    else only_keys(j, where, {"min", "max"});
+    if (weighted)
+      only_keys(j, where, {"min", "max", "weight"});
+    else
+      only_keys(j, where, {"min", "max"});
     if (!j.contains("min") || !j.contains("max")) fail(where, "needs min and max");
     Volume v;
     v.min = vec3(j["min"], where + ".min");
@@ -98,8 +100,7 @@ Layout read_layout(const std::string& path) {
   Parser p(path);
   p.only_keys(j, "layout", {"version", "probes", "global_probe", "fallback_color", "views", "walk_volumes"});
   if (!j.contains("version")) p.fail("layout", "missing 'version'");
-  if (!j["version"].is_number_integer() || j["version"].get<long long>() != 1)
-    p.fail("version", "must be 1");
+  if (!j["version"].is_number_integer() || j["version"].get<long long>() != 1) p.fail("version", "must be 1");
   if (!j.contains("probes") || !j["probes"].is_array()) p.fail("probes", "missing or not an array");
   Layout l;
   std::set<std::string> names;
@@ -158,7 +159,8 @@ void write_layout(const std::string& path, const Layout& l) {
     if (!pr.depth.empty()) pj["depth"] = rel(pr.depth);
     if (!pr.volumes.empty()) {
       pj["volumes"] = json::array();
-      for (const Volume& v : pr.volumes) pj["volumes"].push_back({{"min", v3(v.min)}, {"max", v3(v.max)}, {"weight", v.weight}});
+      for (const Volume& v : pr.volumes)
+        pj["volumes"].push_back({{"min", v3(v.min)}, {"max", v3(v.max)}, {"weight", v.weight}});
     }
     j["probes"].push_back(pj);
   }

@@ -14,24 +14,26 @@ namespace projector {
 struct Volume {
   glm::dvec3 min{0.0}, max{0.0};
   double weight = 1.0;
-  bool contains(const glm::dvec3& p) const { return glm::all(glm::greaterThanEqual(p, min)) && glm::all(glm::lessThanEqual(p, max)); }
+  bool contains(const glm::dvec3& p) const {
+    return glm::all(glm::greaterThanEqual(p, min)) && glm::all(glm::lessThanEqual(p, max));
+  }
 };
 
 struct Probe {
   std::string name;
   glm::dvec3 position{0.0};
-  double weight = 1.0;   ///< default 1
-  std::string color;     ///< 360 colour image, absolute or relative to the cwd (resolved at load); empty = none
-  std::string depth;     ///< depth map, likewise; empty = none
+  double weight = 1.0;  ///< default 1
+  std::string color;    ///< 360 colour image, absolute or relative to the cwd (resolved at load); empty = none
+  std::string depth;    ///< depth map, likewise; empty = none
   std::vector<Volume> volumes;
 };
 
 struct Layout {
   std::vector<Probe> probes;
-  std::string global_probe;                       ///< empty = none
-  std::optional<glm::dvec3> fallback_color;       ///< linear RGB
-  std::vector<glm::dvec3> views;                  ///< extra evaluation viewpoints
-  std::vector<Volume> walk_volumes;               ///< where a viewer can be
+  std::string global_probe;                  ///< empty = none
+  std::optional<glm::dvec3> fallback_color;  ///< linear RGB
+  std::vector<glm::dvec3> views;             ///< extra evaluation viewpoints
+  std::vector<Volume> walk_volumes;          ///< where a viewer can be
 
   /// Index of the probe called `name`, or -1.
   int find(const std::string& name) const;

@@ -65,7 +65,8 @@ Image render(int w, int h, int spp, RayFn ray) {
 
 Image render_preview_latlong(const RayScene& scene, const glm::dvec3& at, int width, const PreviewOptions& opt) {
   const int w = width, h = width / 2;
-  return render(w, h, opt.spp, [&](double x, double y) { return shade(scene, at, latlong_direction(x, y, w, h), opt); });
+  return render(w, h, opt.spp,
+                [&](double x, double y) { return shade(scene, at, latlong_direction(x, y, w, h), opt); });
 }
 
 Image render_preview_pinhole(const RayScene& scene, const PinholeCamera& cam, const PreviewOptions& opt) {

@@ -45,7 +45,8 @@ RayScene::RayScene(const meshprep::Mesh& mesh) : impl_(std::make_unique<Impl>())
   rtcReleaseGeometry(geom);
   rtcCommitScene(impl_->scene);
   if (rtcGetDeviceError(impl_->device) != RTC_ERROR_NONE)
-    throw std::runtime_error("Embree: scene build failed (error " + std::to_string(rtcGetDeviceError(impl_->device)) + ")");
+    throw std::runtime_error("Embree: scene build failed (error " + std::to_string(rtcGetDeviceError(impl_->device)) +
+                             ")");
 }
 
 RayScene::~RayScene() = default;
@@ -78,7 +79,8 @@ Hit RayScene::intersect(const glm::dvec3& origin, const glm::dvec3& dir, float t
   // From the double-precision mesh, right-handed (counter-clockwise = front);
   // Embree's Ng has the opposite orientation and float rounding.
   const glm::uvec3 f = mesh_.faces[h.face];
-  const glm::dvec3 n = glm::cross(mesh_.positions[f.y] - mesh_.positions[f.x], mesh_.positions[f.z] - mesh_.positions[f.x]);
+  const glm::dvec3 n =
+      glm::cross(mesh_.positions[f.y] - mesh_.positions[f.x], mesh_.positions[f.z] - mesh_.positions[f.x]);
   const double len = glm::length(n);
   h.normal = len > 0 ? glm::vec3(n / len) : glm::vec3(0.0f);
   return h;

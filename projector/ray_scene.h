@@ -15,9 +15,9 @@ namespace projector {
 
 struct Hit {
   float t = std::numeric_limits<float>::infinity();  ///< distance along the unit direction
-  std::uint32_t face = 0xffffffffu;                   ///< face index in the mesh
-  float u = 0, v = 0;                                 ///< barycentrics of vertices 1 and 2
-  glm::vec3 normal{0.0f};                             ///< unit geometric normal (winding order)
+  std::uint32_t face = 0xffffffffu;                  ///< face index in the mesh
+  float u = 0, v = 0;                                ///< barycentrics of vertices 1 and 2
+  glm::vec3 normal{0.0f};                            ///< unit geometric normal (winding order)
   bool hit() const { return face != 0xffffffffu; }
 };
 

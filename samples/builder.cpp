@@ -65,16 +65,16 @@ void Builder::box(const glm::dvec3& lo, const glm::dvec3& hi, std::uint32_t mate
   const glm::dvec3 s = hi - lo;
   auto n = [&](double len) { return std::max(1, static_cast<int>(std::lround(len * per_metre))); };
   auto side = [&](glm::dvec3 o, glm::dvec3 a, glm::dvec3 b) {
-    surface(n(glm::length(a)), n(glm::length(b)), [=](double u, double v) { return o + u * a + v * b; }, material,
-            color);
+    surface(
+        n(glm::length(a)), n(glm::length(b)), [=](double u, double v) { return o + u * a + v * b; }, material, color);
   };
   const glm::dvec3 X(s.x, 0, 0), Y(0, s.y, 0), Z(0, 0, s.z);
-  side(lo, Y, X);            // -Z face: Y x X = -Z
-  side(lo + Z, X, Y);        // +Z
-  side(lo, Z, Y);            // -X: Z x Y = -X
-  side(lo + X, Y, Z);        // +X
-  side(lo, X, Z);            // -Y: X x Z = -Y
-  side(lo + Y, Z, X);        // +Y
+  side(lo, Y, X);      // -Z face: Y x X = -Z
+  side(lo + Z, X, Y);  // +Z
+  side(lo, Z, Y);      // -X: Z x Y = -X
+  side(lo + X, Y, Z);  // +X
+  side(lo, X, Z);      // -Y: X x Z = -Y
+  side(lo + Y, Z, X);  // +Y
 }
 
 void Builder::tube(const std::vector<glm::dvec3>& path, double radius, int segments, std::uint32_t material,
@@ -83,8 +83,7 @@ void Builder::tube(const std::vector<glm::dvec3>& path, double radius, int segme
   if (n < 2) return;
   // Parallel-transport frames avoid twists along curved paths.
   std::vector<glm::dvec3> T(n), N(n), B(n);
-  for (int i = 0; i < n; ++i)
-    T[i] = glm::normalize(path[std::min(i + 1, n - 1)] - path[std::max(i - 1, 0)]);
+  for (int i = 0; i < n; ++i) T[i] = glm::normalize(path[std::min(i + 1, n - 1)] - path[std::max(i - 1, 0)]);
   glm::dvec3 ref = std::abs(T[0].y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
   N[0] = glm::normalize(glm::cross(ref, T[0]));
   for (int i = 1; i < n; ++i) {

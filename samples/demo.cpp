@@ -72,7 +72,8 @@ DemoResult run_demo(const DemoOptions& opt) {
     cam.vfov_deg = 55;
     cam.width = 1200;
     cam.height = 675;
-    projector::write_image((out / "images/overview.png").string(), projector::rgb_only(projector::render_preview_pinhole(scene, cam)));
+    projector::write_image((out / "images/overview.png").string(),
+                           projector::rgb_only(projector::render_preview_pinhole(scene, cam)));
     projector::write_image((out / "images/overview_low.png").string(),
                            projector::rgb_only(projector::render_preview_pinhole(scene_low, cam)));
     overview = {{"images/overview.png", "dense (" + std::to_string(ds.faces) + " faces)"},
@@ -81,13 +82,14 @@ DemoResult run_demo(const DemoOptions& opt) {
   const auto t_pre = clock::now();
   for (const auto& p : layout.probes) {
     const std::string rel = "images/probe_" + p.name + ".png";
-    projector::write_image((out / rel).string(), projector::rgb_only(projector::render_preview_latlong(scene, p.position, opt.preview_width)));
+    projector::write_image((out / rel).string(), projector::rgb_only(projector::render_preview_latlong(
+                                                     scene, p.position, opt.preview_width)));
     probes.emplace_back(rel, "probe " + p.name);
   }
   for (std::size_t i = 0; i < layout.views.size(); ++i) {
     const std::string rel = "images/view_" + std::to_string(i) + ".png";
-    projector::write_image((out / rel).string(),
-                           projector::rgb_only(projector::render_preview_latlong(scene, layout.views[i], opt.preview_width)));
+    projector::write_image((out / rel).string(), projector::rgb_only(projector::render_preview_latlong(
+                                                     scene, layout.views[i], opt.preview_width)));
     views.emplace_back(rel, "walk view " + std::to_string(i));
   }
   const double preview_s = seconds_since(t_pre);

@@ -8,8 +8,8 @@ namespace samples {
 
 struct DemoOptions {
   std::string out_dir = "demo-out";
-  double detail = 1.0;        ///< sample detail (1: ~1.3M triangles)
-  int preview_width = 1024;   ///< width of the 360 previews
+  double detail = 1.0;       ///< sample detail (1: ~1.3M triangles)
+  int preview_width = 1024;  ///< width of the 360 previews
   bool force_regenerate = false;
 };
 

@@ -41,8 +41,9 @@ void add_ground(Builder& b, double d, std::uint32_t mat) {
   for (int tx = 0; tx < 2; ++tx)
     for (int tz = 0; tz < 2; ++tz) {
       const double x0 = -20 + 20 * tx, z1 = 20 - 20 * tz;
-      b.surface(n, n, [=](double u, double v) { return glm::dvec3(x0 + 20 * u, 0.0, z1 - 20 * v); }, mat, paving,
-                glm::dvec2(20.0));
+      b.surface(
+          n, n, [=](double u, double v) { return glm::dvec3(x0 + 20 * u, 0.0, z1 - 20 * v); }, mat, paving,
+          glm::dvec2(20.0));
     }
 }
 
@@ -60,14 +61,20 @@ void add_buildings(Builder& b, double d, std::uint32_t mat) {
   struct Block {
     glm::dvec3 lo, hi;
   };
-  const Block blocks[4] = {{{-26, 0, -26}, {26, 12, -20}}, {{-26, 0, 20}, {26, 12, 26}},
-                           {{20, 0, -20}, {26, 12, 20}}, {{-26, 0, -20}, {-20, 12, 20}}};
+  const Block blocks[4] = {{{-26, 0, -26}, {26, 12, -20}},
+                           {{-26, 0, 20}, {26, 12, 26}},
+                           {{20, 0, -20}, {26, 12, 20}},
+                           {{-26, 0, -20}, {-20, 12, 20}}};
   for (const Block& k : blocks) b.box(k.lo, k.hi, mat, 0.0);
   const double off = 0.02;  // facade skins sit just in front of the blocks
-  b.surface(nu, nv, [=](double u, double v) { return glm::dvec3(-20 + 40 * u, 12 * v, -20 + off); }, mat, facade_color);
-  b.surface(nu, nv, [=](double u, double v) { return glm::dvec3(20 - 40 * u, 12 * v, 20 - off); }, mat, facade_color);
-  b.surface(nu, nv, [=](double u, double v) { return glm::dvec3(20 - off, 12 * v, -20 + 40 * u); }, mat, facade_color);
-  b.surface(nu, nv, [=](double u, double v) { return glm::dvec3(-20 + off, 12 * v, 20 - 40 * u); }, mat, facade_color);
+  b.surface(
+      nu, nv, [=](double u, double v) { return glm::dvec3(-20 + 40 * u, 12 * v, -20 + off); }, mat, facade_color);
+  b.surface(
+      nu, nv, [=](double u, double v) { return glm::dvec3(20 - 40 * u, 12 * v, 20 - off); }, mat, facade_color);
+  b.surface(
+      nu, nv, [=](double u, double v) { return glm::dvec3(20 - off, 12 * v, -20 + 40 * u); }, mat, facade_color);
+  b.surface(
+      nu, nv, [=](double u, double v) { return glm::dvec3(-20 + off, 12 * v, 20 - 40 * u); }, mat, facade_color);
 }
 
 void add_arcade(Builder& b, double d, std::uint32_t stone) {
@@ -82,7 +89,8 @@ void add_arcade(Builder& b, double d, std::uint32_t stone) {
       if (y > 3.7) return 0.30 + (y - 3.7) * 0.4;
       return 0.30 + 0.02 * std::sin(kPi * (y - 0.4) / 3.3);
     };
-    b.surface(around, rings, [=](double u, double v) { return revolve(radius(v), 4 * v, 2 * kPi * u, c); }, stone);
+    b.surface(
+        around, rings, [=](double u, double v) { return revolve(radius(v), 4 * v, 2 * kPi * u, c); }, stone);
   }
   // Semicircular arches between columns: a ring of box section.
   const int arc = segs(64, d, 4), sect = 8;
@@ -94,10 +102,14 @@ void add_arcade(Builder& b, double d, std::uint32_t stone) {
       // v walks the rectangle outline of the section.
       const double t = v * 4;
       double r, z;
-      if (t < 1) r = r_in + (r_out - r_in) * t, z = -half_depth;
-      else if (t < 2) r = r_out, z = -half_depth + 2 * half_depth * (t - 1);
-      else if (t < 3) r = r_out - (r_out - r_in) * (t - 2), z = half_depth;
-      else r = r_in, z = half_depth - 2 * half_depth * (t - 3);
+      if (t < 1)
+        r = r_in + (r_out - r_in) * t, z = -half_depth;
+      else if (t < 2)
+        r = r_out, z = -half_depth + 2 * half_depth * (t - 1);
+      else if (t < 3)
+        r = r_out - (r_out - r_in) * (t - 2), z = half_depth;
+      else
+        r = r_in, z = half_depth - 2 * half_depth * (t - 3);
       return c + glm::dvec3(-r * std::cos(th), r * std::sin(th), z);
     };
     b.surface(arc, sect, P, stone);
@@ -151,8 +163,8 @@ void add_figure(Builder& b, const glm::dvec3& base, double height, int around, i
   const WaveNoise noise(seed, 24, 2.0, 40.0);
   auto profile = [](double v) {
     // radius over normalised height: feet, legs, hips, waist, chest, neck, head
-    const double k[][2] = {{0.0, 0.16}, {0.05, 0.14}, {0.45, 0.13}, {0.52, 0.17}, {0.6, 0.14},
-                           {0.75, 0.2}, {0.82, 0.16}, {0.86, 0.06}, {0.9, 0.09}, {0.96, 0.08}, {1.0, 0.015}};
+    const double k[][2] = {{0.0, 0.16},  {0.05, 0.14}, {0.45, 0.13}, {0.52, 0.17}, {0.6, 0.14}, {0.75, 0.2},
+                           {0.82, 0.16}, {0.86, 0.06}, {0.9, 0.09},  {0.96, 0.08}, {1.0, 0.015}};
     // The crown stays open (above eye height): a pole would make degenerate faces.
     for (int i = 0; i < 10; ++i)
       if (v <= k[i + 1][0]) {
@@ -187,10 +199,17 @@ void add_fountain(Builder& b, double d, std::uint32_t stone, std::uint32_t bronz
   auto basin = [=](double u, double v) {
     const double t = v * 4;
     double r, y;
-    if (t < 1) r = 2.0, y = 0.6 * t;                                       // inner wall up
-    else if (t < 2) { const double a = kPi * (t - 1); r = 2.125 - 0.125 * std::cos(a); y = 0.6 + 0.1 * std::sin(a); }  // rim
-    else if (t < 3) r = 2.25, y = 0.6 - 0.6 * (t - 2);                      // outer wall down
-    else r = 2.25 - 0.25 * (t - 3), y = 0.0;                               // foot
+    if (t < 1)
+      r = 2.0, y = 0.6 * t;  // inner wall up
+    else if (t < 2) {
+      const double a = kPi * (t - 1);
+      r = 2.125 - 0.125 * std::cos(a);
+      y = 0.6 + 0.1 * std::sin(a);
+    }  // rim
+    else if (t < 3)
+      r = 2.25, y = 0.6 - 0.6 * (t - 2);  // outer wall down
+    else
+      r = 2.25 - 0.25 * (t - 3), y = 0.0;  // foot
     return revolve(r, y, -2 * kPi * u, c);
   };
   b.surface(around, prof, basin, stone);
@@ -206,7 +225,7 @@ void add_freestanding_statue(Builder& b, double d, std::uint32_t stone, std::uin
 
 projector::Layout sample_layout() {
   projector::Layout l;
-  const glm::dvec3 probes[] = {{0, 1.7, 8},   {8, 1.7, 0},    {-8, 1.7, 0},  {0, 1.7, -9},
+  const glm::dvec3 probes[] = {{0, 1.7, 8},   {8, 1.7, 0},     {-8, 1.7, 0},  {0, 1.7, -9},
                                {11, 1.7, 11}, {-11, 1.7, -11}, {11, 1.7, -11}};
   for (std::size_t i = 0; i < std::size(probes); ++i) {
     projector::Probe p;
@@ -279,14 +298,19 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
   meshprep::write_mesh(dense.mesh, f.dense);
   meshprep::write_mesh(simple.mesh, f.simple);
   projector::write_layout(f.layout, dense.layout);
-  nlohmann::json manifest = {
-      {"version", 1},
-      {"budgets",
-       {{"max_faces", 20000}, {"max_wrong_surface", 0.02}, {"max_contour_chamfer_deg", 0.3},
-        {"min_ws_psnr_db", 25.0}, {"max_fallback_fraction", 0.02}}},
-      {"scenes",
-       {{{"name", "plaza"}, {"dense", "plaza_dense.glb"}, {"simple", "plaza_low.glb"}, {"layout", "plaza.json"},
-         {"budgets", {{"max_faces", 5000}}}}}}};
+  nlohmann::json manifest = {{"version", 1},
+                             {"budgets",
+                              {{"max_faces", 20000},
+                               {"max_wrong_surface", 0.02},
+                               {"max_contour_chamfer_deg", 0.3},
+                               {"min_ws_psnr_db", 25.0},
+                               {"max_fallback_fraction", 0.02}}},
+                             {"scenes",
+                              {{{"name", "plaza"},
+                                {"dense", "plaza_dense.glb"},
+                                {"simple", "plaza_low.glb"},
+                                {"layout", "plaza.json"},
+                                {"budgets", {{"max_faces", 5000}}}}}}};
   meshprep::write_file_atomic(f.manifest, manifest.dump(2) + "\n");
   meshprep::write_file_atomic(stamp_path, stamp.str());
   f.generated = true;

@@ -42,7 +42,7 @@ Mesh attributed_mesh() {
   for (std::size_t i = 0; i < m.vertex_count(); ++i) {
     m.uv0.emplace_back(float(i % 4) / 3, float(i / 4) / 3);
     m.normals.emplace_back(0.0f, i == 0 ? 0.0f : 2.0f, 0.0f);  // zero and non-unit: the writer fixes them
-    m.colors.emplace_back(1.5f, 0.5f, -0.1f, 1.0f);              // out of range: clamped
+    m.colors.emplace_back(1.5f, 0.5f, -0.1f, 1.0f);            // out of range: clamped
   }
   m.materials.resize(2);
   m.materials[0].name = "a";

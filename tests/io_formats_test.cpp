@@ -60,8 +60,10 @@ TEST(GltfRead, StripsAndFansAreTriangulated) {
   ScratchDir dir;
   const std::string bin = kQuad + u16s({0, 1, 3, 2});
   for (int mode : {5, 6}) {
-    const Mesh m = read_gltf_text(dir, gltf_with(bin, kQuadViews + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":)" +
-                                                          std::to_string(mode) + R"(}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0)"));
+    const Mesh m = read_gltf_text(
+        dir,
+        gltf_with(bin, kQuadViews + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":)" +
+                           std::to_string(mode) + R"(}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0)"));
     EXPECT_EQ(m.face_count(), 2u) << "mode " << mode;
     // Both triangles face +Z (the strip's odd triangle is re-ordered).
     if (mode == 5)
@@ -78,8 +80,11 @@ TEST(GltfRead, PointsAndLinesAreSkippedWithAWarning) {
   Diagnostics d;
   const Mesh m = read_gltf_text(
       dir,
-      gltf_with(bin, kQuadViews + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":1},)"
-                                  R"({"attributes":{"POSITION":0},"indices":1,"mode":6}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}])"),
+      gltf_with(
+          bin,
+          kQuadViews +
+              R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":1},)"
+              R"({"attributes":{"POSITION":0},"indices":1,"mode":6}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}])"),
       &d);
   EXPECT_EQ(m.face_count(), 2u);
   ASSERT_FALSE(d.warnings.empty());
@@ -96,9 +101,12 @@ TEST(GltfRead, NodeTransformsAndInstancesApply) {
   // Parent translates by (10,0,0); two children instance the mesh, one
   // scaled by 2, one mirrored in x (winding must flip back).
   const Mesh m = read_gltf_text(
-      dir, gltf_with(bin, views + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
-                                  R"("nodes":[{"translation":[10,0,0],"children":[1,2]},{"mesh":0,"scale":[2,2,2]},)"
-                                  R"({"mesh":0,"matrix":[-1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}],"scenes":[{"nodes":[0]}],"scene":0)"));
+      dir,
+      gltf_with(
+          bin, views +
+                   R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+                   R"("nodes":[{"translation":[10,0,0],"children":[1,2]},{"mesh":0,"scale":[2,2,2]},)"
+                   R"({"mesh":0,"matrix":[-1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}],"scenes":[{"nodes":[0]}],"scene":0)"));
   ASSERT_EQ(m.face_count(), 4u);
   const Box3 b = m.bounds();
   EXPECT_DOUBLE_EQ(b.min.x, 9.0);
@@ -118,10 +126,13 @@ TEST(GltfRead, KhrTextureTransformIsIgnoredWithAWarning) {
   Diagnostics d;
   const Mesh m = read_gltf_text(
       dir,
-      gltf_with(bin, kQuadViews + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":6,"material":0}]}],)"
-                                  R"("materials":[{"pbrMetallicRoughness":{"baseColorFactor":[0.5,0.25,1,1],"baseColorTexture":{"index":0,)"
-                                  R"("extensions":{"KHR_texture_transform":{"scale":[2,2]}}}}}],"textures":[{"source":0}],"images":[{"uri":"tex.png"}],)"
-                                  R"("extensionsUsed":["KHR_texture_transform"],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}])"),
+      gltf_with(
+          bin,
+          kQuadViews +
+              R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":6,"material":0}]}],)"
+              R"("materials":[{"pbrMetallicRoughness":{"baseColorFactor":[0.5,0.25,1,1],"baseColorTexture":{"index":0,)"
+              R"("extensions":{"KHR_texture_transform":{"scale":[2,2]}}}}}],"textures":[{"source":0}],"images":[{"uri":"tex.png"}],)"
+              R"("extensionsUsed":["KHR_texture_transform"],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}])"),
       &d);
   ASSERT_EQ(m.materials.size(), 1u);
   EXPECT_FLOAT_EQ(m.materials[0].base_color.g, 0.25f);
@@ -154,8 +165,9 @@ TEST(ObjRead, PolygonsNegativeIndicesAndTuples) {
 TEST(ObjRead, NonManifoldFacesAreKept) {
   // Three triangles on one edge, and a triangle repeated: all are faces.
   ScratchDir dir;
-  write_text(dir.path("nm.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
-                                 "f 1 2 3\nf 2 1 4\nf 1 2 5\nf 1 2 3\n");
+  write_text(dir.path("nm.obj"),
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
+             "f 1 2 3\nf 2 1 4\nf 1 2 5\nf 1 2 3\n");
   const Mesh m = read_mesh(dir.path("nm.obj"));
   EXPECT_EQ(m.face_count(), 4u);
   EXPECT_EQ(compute_stats(m).as_indexed.non_manifold_edges, 1u);
@@ -163,17 +175,20 @@ TEST(ObjRead, NonManifoldFacesAreKept) {
 
 TEST(PlyRead, AsciiBigEndianAndExtraElements) {
   ScratchDir dir;
-  write_text(dir.path("a.ply"),
-             "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-             "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-             "element face 1\nproperty list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
-             "end_header\n0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 255 255 255\n4 0 1 2 3\n0 1\n");
+  write_text(
+      dir.path("a.ply"),
+      "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "element face 1\nproperty list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\nproperty int "
+      "vertex2\n"
+      "end_header\n0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 255 255 255\n4 0 1 2 3\n0 1\n");
   const Mesh a = read_mesh(dir.path("a.ply"));
   EXPECT_EQ(a.face_count(), 2u);
   EXPECT_FLOAT_EQ(a.colors[1].g, 1.0f);
 
-  std::string be = "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
-                   "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+  std::string be =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+      "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
   auto put_be = [&](const void* p, int n) {
     for (int i = n - 1; i >= 0; --i) be.push_back(static_cast<const char*>(p)[i]);
   };
@@ -189,8 +204,9 @@ TEST(PlyRead, AsciiBigEndianAndExtraElements) {
 
 TEST(OffRead, VariantsAndComments) {
   ScratchDir dir;
-  write_text(dir.path("c.off"), "COFF\n# comment\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n"
-                                "0 1 0 1 1 1 1\n3 0 1 2 1 0 0\n3 0 2 3\n");
+  write_text(dir.path("c.off"),
+             "COFF\n# comment\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n"
+             "0 1 0 1 1 1 1\n3 0 1 2 1 0 0\n3 0 2 3\n");
   const Mesh m = read_mesh(dir.path("c.off"));
   EXPECT_EQ(m.face_count(), 2u);
   EXPECT_FLOAT_EQ(m.colors[0].r, 1.0f);
@@ -200,8 +216,9 @@ TEST(OffRead, VariantsAndComments) {
 
 TEST(StlRead, AsciiAndBinaryAgree) {
   ScratchDir dir;
-  write_text(dir.path("a.stl"), "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                                "endloop\nendfacet\nendsolid t\n");
+  write_text(dir.path("a.stl"),
+             "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+             "endloop\nendfacet\nendsolid t\n");
   const Mesh a = read_mesh(dir.path("a.stl"));
   write_mesh(a, dir.path("b.stl"));
   const Mesh b = read_mesh(dir.path("b.stl"));

@@ -31,18 +31,26 @@ class Mutator {
       if (s.empty()) s = "0";
       const std::size_t at = below(s.size());
       switch (below(8)) {
-        case 0: s[at] ^= static_cast<char>(1 << below(8)); break;
+        case 0:
+          s[at] ^= static_cast<char>(1 << below(8));
+          break;
         case 1: {
           static const char vals[] = {0, '\xff', '\x7f', '\x80', '9', '-', ' ', '\n', '/', '.', 'e'};
           s[at] = vals[below(sizeof vals)];
           break;
         }
-        case 2: s.resize(at); break;  // truncate
-        case 3: s.erase(at, below(64)); break;
-        case 4: s.insert(at, s.substr(below(s.size()), below(64))); break;
+        case 2:
+          s.resize(at);
+          break;  // truncate
+        case 3:
+          s.erase(at, below(64));
+          break;
+        case 4:
+          s.insert(at, s.substr(below(s.size()), below(64)));
+          break;
         case 5: {
-          static const char* toks[] = {"1e309", "-1", "4294967295", "nan", "-0", "99999999999", "0", "1e-320",
-                                       "2147483648", "inf", "\"x\"", "[]", "{}", "null"};
+          static const char* toks[] = {"1e309",  "-1",         "4294967295", "nan",   "-0", "99999999999", "0",
+                                       "1e-320", "2147483648", "inf",        "\"x\"", "[]", "{}",          "null"};
           s.insert(at, toks[below(sizeof toks / sizeof *toks)]);
           break;
         }
@@ -91,9 +99,10 @@ std::vector<Seed> seeds(const testutil::ScratchDir& dir) {
   out.push_back({"ply-ascii", MeshFormat::Ply,
                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                  "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"});
-  out.push_back({"stl-ascii", MeshFormat::Stl,
-                 "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
-                 "endsolid t\n"});
+  out.push_back(
+      {"stl-ascii", MeshFormat::Stl,
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+       "endsolid t\n"});
   out.push_back({"obj-tuples", MeshFormat::Obj,
                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvn 0 0 1\nf 1/1/1 2/2/1 3/1/1\nf -1//1 -2//1 -3//1\n"});
   return out;

@@ -64,17 +64,23 @@ TEST_F(Malformed, ObjFaceTooSmall) { expect_bad("a.obj", "v 0 0 0\nv 1 0 0\nf 1 
 TEST_F(Malformed, ObjEmpty) { expect_bad("a.obj", "", "no faces"); }
 TEST_F(Malformed, ObjOnlyVertices) { expect_bad("a.obj", "v 0 0 0\nv 1 0 0\n", "no faces"); }
 
-TEST_F(Malformed, PlyIndexOutOfRange) { expect_bad("a.ply", std::string(kPlyHead) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "refers to vertex 7 of 3"); }
-TEST_F(Malformed, PlyInfPosition) { expect_bad("a.ply", std::string(kPlyHead) + "0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n", "not finite"); }
+TEST_F(Malformed, PlyIndexOutOfRange) {
+  expect_bad("a.ply", std::string(kPlyHead) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "refers to vertex 7 of 3");
+}
+TEST_F(Malformed, PlyInfPosition) {
+  expect_bad("a.ply", std::string(kPlyHead) + "0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n", "not finite");
+}
 TEST_F(Malformed, PlyTruncatedAscii) { expect_bad("a.ply", std::string(kPlyHead) + "0 0 0\n1 0 0\n", "truncated"); }
 TEST_F(Malformed, PlyTruncatedBinary) {
-  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string s =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   s += std::string(20, '\0');  // 36 bytes of vertices needed
   expect_bad("a.ply", s, "truncated");
 }
 TEST_F(Malformed, PlyHugeCount) {
-  expect_bad("a.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\nproperty float x\nend_header\n",
+  expect_bad("a.ply",
+             "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\nproperty float x\nend_header\n",
              "more than the file holds");
 }
 TEST_F(Malformed, PlyNoMagic) { expect_bad("a.ply", "PLX\n", "not a PLY file"); }
@@ -84,7 +90,9 @@ TEST_F(Malformed, PlyEmpty) { expect_bad("a.ply", "", "not a PLY file"); }
 TEST_F(Malformed, OffIndexOutOfRange) { expect_bad("a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "index 3"); }
 TEST_F(Malformed, OffNaNPosition) { expect_bad("a.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "not finite"); }
 TEST_F(Malformed, OffTruncated) { expect_bad("a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "ends early"); }
-TEST_F(Malformed, OffHugeCount) { expect_bad("a.off", "OFF\n100000000 1 0\n", "more vertices or faces than the file holds"); }
+TEST_F(Malformed, OffHugeCount) {
+  expect_bad("a.off", "OFF\n100000000 1 0\n", "more vertices or faces than the file holds");
+}
 TEST_F(Malformed, OffEmpty) { expect_bad("a.off", "", "not an OFF file"); }
 
 TEST_F(Malformed, StlTruncatedBinary) {
@@ -103,7 +111,8 @@ TEST_F(Malformed, StlNaNVertex) {
   expect_bad("a.stl", s, "non-finite");
 }
 TEST_F(Malformed, StlAsciiBadFacet) {
-  expect_bad("a.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid\n",
+  expect_bad("a.stl",
+             "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid\n",
              "facet with 2 vertices");
 }
 TEST_F(Malformed, StlEmpty) { expect_bad("a.stl", "", "not an STL file"); }
@@ -127,9 +136,10 @@ TEST_F(Malformed, GltfNaNPosition) {
   expect_bad("a.glb", glb, "POSITION 0 is not finite");
 }
 TEST_F(Malformed, GltfMissingBuffer) {
-  expect_bad("a.gltf",
-             R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":96,"uri":"missing.bin"}],"meshes":[],"scenes":[{"nodes":[]}]})",
-             "missing.bin");
+  expect_bad(
+      "a.gltf",
+      R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":96,"uri":"missing.bin"}],"meshes":[],"scenes":[{"nodes":[]}]})",
+      "missing.bin");
 }
 TEST_F(Malformed, GltfNodeCycle) {
   std::string g = valid_gltf();
@@ -144,10 +154,12 @@ TEST_F(Malformed, GltfSceneNowhere) {
   expect_bad("a.gltf", replace(valid_gltf(), R"("scene":0)", R"("scene":5)"), "'scene' is 5");
 }
 TEST_F(Malformed, GltfWrongJsonType) {
-  expect_bad("a.gltf", replace(valid_gltf(), R"("scene":0)", R"("scene":"zero")"), "wrong JSON type: scene must be a non-negative integer");
+  expect_bad("a.gltf", replace(valid_gltf(), R"("scene":0)", R"("scene":"zero")"),
+             "wrong JSON type: scene must be a non-negative integer");
 }
 TEST_F(Malformed, GltfWrongTypeForNodes) {
-  expect_bad("a.gltf", replace(valid_gltf(), R"("nodes":[{"mesh":0}])", R"("nodes":{"mesh":0})"), "wrong JSON type: nodes must be an array");
+  expect_bad("a.gltf", replace(valid_gltf(), R"("nodes":[{"mesh":0}])", R"("nodes":{"mesh":0})"),
+             "wrong JSON type: nodes must be an array");
 }
 TEST_F(Malformed, GltfWrongTypeInsideAccessor) {
   expect_bad("a.gltf", replace(valid_gltf(), R"("count":8)", R"("count":"8")"), "accessors[0].count must be");

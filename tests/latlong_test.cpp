@@ -49,7 +49,8 @@ TEST(LatLong, SeamWrapsIntoRange) {
   EXPECT_LT(b.x, W);
   EXPECT_NEAR(std::min(std::abs(a.x - b.x), W - std::abs(a.x - b.x)), 0.0, 1e-6);
   // Exactly +Z, and the poles, never produce NaN.
-  for (const glm::dvec3 d : {glm::dvec3(0, 0, 1), glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 1e-300, 0)}) {
+  for (const glm::dvec3 d :
+       {glm::dvec3(0, 0, 1), glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 1e-300, 0)}) {
     const glm::dvec2 xy = latlong_coords(d, W, H);
     EXPECT_TRUE(std::isfinite(xy.x) && std::isfinite(xy.y));
     EXPECT_GE(xy.x, 0.0);

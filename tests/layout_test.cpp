@@ -80,21 +80,21 @@ TEST_P(LayoutError, IsAnInputError) {
 
 INSTANTIATE_TEST_SUITE_P(
     Contract, LayoutError,
-    ::testing::Values(
-        std::make_pair(layout_with(probe("a"), R"(,"colour":[1,1,1])"), "unknown field 'colour'"),
-        std::make_pair(layout_with(probe("a", R"(,"fov":90)")), "unknown field 'fov'"),
-        std::make_pair(layout_with(R"({"position":[0,0,0]})"), "has no name"),
-        std::make_pair(layout_with(R"({"name":"a"})"), "has no position"),
-        std::make_pair(layout_with(probe("a") + "," + probe("a")), "a second probe named 'a'"),
-        std::make_pair(layout_with(probe("a", R"(,"weight":1e999)")), "number overflow"),
-        std::make_pair(layout_with(R"({"name":"a","position":[0,"1",0]})"), "must be a number"),
-        std::make_pair(layout_with(R"({"name":"a","position":[0,1]})"), "array of 3 numbers"),
-        std::make_pair(layout_with(probe("a"), R"(,"global_probe":"zz")"), "no probe is named 'zz'"),
-        std::make_pair(layout_with(probe("a"), R"(,"walk_volumes":[{"min":[1,1,1],"max":[0,0,0]}])"), "min is above max"),
-        std::make_pair(std::string(R"({"probes":[]})"), "missing 'version'"),
-        std::make_pair(std::string(R"({"version":2,"probes":[]})"), "must be 1"),
-        std::make_pair(std::string("{not json"), "not valid JSON"),
-        std::make_pair(std::string("[]"), "must be an object")));
+    ::testing::Values(std::make_pair(layout_with(probe("a"), R"(,"colour":[1,1,1])"), "unknown field 'colour'"),
+                      std::make_pair(layout_with(probe("a", R"(,"fov":90)")), "unknown field 'fov'"),
+                      std::make_pair(layout_with(R"({"position":[0,0,0]})"), "has no name"),
+                      std::make_pair(layout_with(R"({"name":"a"})"), "has no position"),
+                      std::make_pair(layout_with(probe("a") + "," + probe("a")), "a second probe named 'a'"),
+                      std::make_pair(layout_with(probe("a", R"(,"weight":1e999)")), "number overflow"),
+                      std::make_pair(layout_with(R"({"name":"a","position":[0,"1",0]})"), "must be a number"),
+                      std::make_pair(layout_with(R"({"name":"a","position":[0,1]})"), "array of 3 numbers"),
+                      std::make_pair(layout_with(probe("a"), R"(,"global_probe":"zz")"), "no probe is named 'zz'"),
+                      std::make_pair(layout_with(probe("a"), R"(,"walk_volumes":[{"min":[1,1,1],"max":[0,0,0]}])"),
+                                     "min is above max"),
+                      std::make_pair(std::string(R"({"probes":[]})"), "missing 'version'"),
+                      std::make_pair(std::string(R"({"version":2,"probes":[]})"), "must be 1"),
+                      std::make_pair(std::string("{not json"), "not valid JSON"),
+                      std::make_pair(std::string("[]"), "must be an object")));
 
 TEST(Layout, MissingFile) {
   testutil::expect_input_error([] { read_layout("/nonexistent/l.json"); }, "/nonexistent/l.json", "no such file");

@@ -36,7 +36,7 @@ TEST(RayScene, SharedEdgesDoNotLeak) {
   int misses = 0;
   for (int i = 0; i <= 80; ++i) {
     const double t = i / 10.0;
-    if (!s.intersect({t, 2.0, t}, {0, -1, 0}).hit()) ++misses;  // on the diagonals
+    if (!s.intersect({t, 2.0, t}, {0, -1, 0}).hit()) ++misses;              // on the diagonals
     if (!s.intersect({std::floor(t), 2.0, t}, {0, -1, 0}).hit()) ++misses;  // on grid lines
   }
   // Only rays exactly on the outer border may miss.

@@ -31,9 +31,10 @@ std::size_t gltf_triangles_from_json(const nlohmann::json& j) {
     if (node.contains("mesh")) {
       for (const auto& prim : j["meshes"][node["mesh"].get<int>()]["primitives"]) {
         const int mode = prim.value("mode", 4);
-        const std::size_t count = prim.contains("indices")
-                                      ? j["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>()
-                                      : j["accessors"][prim["attributes"]["POSITION"].get<int>()]["count"].get<std::size_t>();
+        const std::size_t count =
+            prim.contains("indices")
+                ? j["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>()
+                : j["accessors"][prim["attributes"]["POSITION"].get<int>()]["count"].get<std::size_t>();
         if (mode == 4) total += count / 3;
         if ((mode == 5 || mode == 6) && count >= 3) total += count - 2;
       }
@@ -72,11 +73,13 @@ TEST(RealFiles, GltfAssetGeneratorPrimitiveModes) {
 }
 
 TEST(RealFiles, GltfSamplesMatchTheirIndexAccessors) {
-  for (const char* rel : {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
-                          "glTF2/BoxTextured-glTF/BoxTextured.gltf", "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
+  for (const char* rel :
+       {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+        "glTF2/BoxTextured-glTF/BoxTextured.gltf", "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
     if (!have(rel)) GTEST_SKIP() << "assimp-testmodels is not installed";
     const std::string p = kModels + rel;
-    const nlohmann::json j = p.substr(p.size() - 4) == ".glb" ? glb_json(p) : nlohmann::json::parse(testutil::read_text(p));
+    const nlohmann::json j =
+        p.substr(p.size() - 4) == ".glb" ? glb_json(p) : nlohmann::json::parse(testutil::read_text(p));
     EXPECT_EQ(read_mesh(p).face_count(), gltf_triangles_from_json(j)) << rel;
   }
   // BoxTextured is the 12-triangle textured cube of the Khronos samples.
@@ -130,5 +133,6 @@ TEST(RealFiles, KnownBrokenFilesAreInputErrors) {
       {"invalid/OutOfMemory.off", "more vertices or faces"},
       {"OFF/invalid.off", "face"},
   };
-  for (const auto& [rel, problem] : bad) testutil::expect_input_error([&] { read_mesh(kModels + rel); }, kModels + rel, problem);
+  for (const auto& [rel, problem] : bad)
+    testutil::expect_input_error([&] { read_mesh(kModels + rel); }, kModels + rel, problem);
 }

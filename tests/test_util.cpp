@@ -13,8 +13,8 @@ ScratchDir::ScratchDir() {
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";
   for (auto& c : name)
     if (c == '/') c = '_';
-  dir_ = std::filesystem::temp_directory_path() / ("panoprep-test-" + std::to_string(::getpid()) + "-" +
-                                                   std::to_string(counter++) + "-" + name);
+  dir_ = std::filesystem::temp_directory_path() /
+         ("panoprep-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
   std::filesystem::create_directories(dir_);
 }
 

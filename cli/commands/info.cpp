@@ -30,33 +30,34 @@ Command add_info_command(CLI::App& app) {
   sub->add_flag("--json", o->json, "Print one JSON object");
   add_verbosity_flags(sub);
   return {sub, [o]() {
-    meshprep::Diagnostics diag;
-    const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh, &diag);
-    const meshprep::MeshStats s = meshprep::compute_stats(mesh);
-    if (o->json) {
-      nlohmann::json j = {
-          {"file", o->mesh},
-          {"vertices", s.vertices},
-          {"faces", s.faces},
-          {"bounds", {{"min", {s.bounds.min.x, s.bounds.min.y, s.bounds.min.z}},
-                      {"max", {s.bounds.max.x, s.bounds.max.y, s.bounds.max.z}}}},
-          {"materials", s.materials},
-          {"textured_materials", s.textured_materials},
-          {"attributes", {{"normals", s.has_normals}, {"uv0", s.has_uv0}, {"colors", s.has_colors}}},
-          {"degenerate_faces", s.degenerate_faces},
-          {"components", s.as_indexed.components},
-          {"border_edges", s.as_indexed.border_edges},
-          {"non_manifold_edges", s.as_indexed.non_manifold_edges},
-          {"unreferenced_vertices", s.as_indexed.unreferenced_vertices},
-          {"welded", topology_json(s.welded)},
-          {"warnings", diag.warnings}};
-      std::cout << j.dump(2) << "\n";
-    } else {
-      print_warnings(diag.warnings);
-      std::cout << o->mesh << "\n" << s;
-    }
-    return kOk;
-  }};
+            meshprep::Diagnostics diag;
+            const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh, &diag);
+            const meshprep::MeshStats s = meshprep::compute_stats(mesh);
+            if (o->json) {
+              nlohmann::json j = {
+                  {"file", o->mesh},
+                  {"vertices", s.vertices},
+                  {"faces", s.faces},
+                  {"bounds",
+                   {{"min", {s.bounds.min.x, s.bounds.min.y, s.bounds.min.z}},
+                    {"max", {s.bounds.max.x, s.bounds.max.y, s.bounds.max.z}}}},
+                  {"materials", s.materials},
+                  {"textured_materials", s.textured_materials},
+                  {"attributes", {{"normals", s.has_normals}, {"uv0", s.has_uv0}, {"colors", s.has_colors}}},
+                  {"degenerate_faces", s.degenerate_faces},
+                  {"components", s.as_indexed.components},
+                  {"border_edges", s.as_indexed.border_edges},
+                  {"non_manifold_edges", s.as_indexed.non_manifold_edges},
+                  {"unreferenced_vertices", s.as_indexed.unreferenced_vertices},
+                  {"welded", topology_json(s.welded)},
+                  {"warnings", diag.warnings}};
+              std::cout << j.dump(2) << "\n";
+            } else {
+              print_warnings(diag.warnings);
+              std::cout << o->mesh << "\n" << s;
+            }
+            return kOk;
+          }};
 }
 
 }  // namespace panoprep::cli

@@ -1,10 +1,10 @@
 // glTF 2.0 (.gltf and .glb) through tinygltf. Everything tinygltf leaves
 // unchecked (index ranges, accessor bounds, node cycles) is checked here, so
 // that any file either loads whole or names its problem.
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <array>
 #include <functional>
 #include <map>
 
@@ -38,8 +38,7 @@ constexpr std::uint64_t kMaxFaces = 1ull << 31;
 
 class GltfReader {
  public:
-  GltfReader(const tinygltf::Model& m, const std::string& path, Diagnostics& diag)
-      : m_(m), path_(path), diag_(diag) {}
+  GltfReader(const tinygltf::Model& m, const std::string& path, Diagnostics& diag) : m_(m), path_(path), diag_(diag) {}
 
   Mesh run() {
     read_materials();
@@ -78,8 +77,7 @@ class GltfReader {
       Material mat;
       mat.name = gm.name;
       const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
-      if (f.size() == 4)
-        mat.base_color = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
+      if (f.size() == 4) mat.base_color = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
       const auto& ti = gm.pbrMetallicRoughness.baseColorTexture;
       if (ti.index >= 0) {
         if (static_cast<std::size_t>(ti.index) >= m_.textures.size())
@@ -168,12 +166,34 @@ class GltfReader {
     double get(std::size_t i, int c) const {
       const unsigned char* p = base + i * stride;
       switch (comp) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p + 4 * c, 4); return v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { double v = p[c]; return normalized ? v / 255.0 : v; }
-        case TINYGLTF_COMPONENT_TYPE_BYTE: { double v = static_cast<std::int8_t>(p[c]); return normalized ? std::max(v / 127.0, -1.0) : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p + 2 * c, 2); return normalized ? v / 65535.0 : v; }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t v; std::memcpy(&v, p + 2 * c, 2); return normalized ? std::max(v / 32767.0, -1.0) : double(v); }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p + 4 * c, 4); return v; }
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+          float v;
+          std::memcpy(&v, p + 4 * c, 4);
+          return v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+          double v = p[c];
+          return normalized ? v / 255.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+          double v = static_cast<std::int8_t>(p[c]);
+          return normalized ? std::max(v / 127.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t v;
+          std::memcpy(&v, p + 2 * c, 2);
+          return normalized ? v / 65535.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+          std::int16_t v;
+          std::memcpy(&v, p + 2 * c, 2);
+          return normalized ? std::max(v / 32767.0, -1.0) : double(v);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+          std::uint32_t v;
+          std::memcpy(&v, p + 4 * c, 4);
+          return v;
+        }
       }
       return 0.0;
     }
@@ -258,7 +278,9 @@ class GltfReader {
         auto it = prim.attributes.find(name);
         if (it == prim.attributes.end()) return;
         const View v = view(it->second, where + " " + name, types);
-        if (v.count != pv.count) fail(where + ": " + name + " has " + std::to_string(v.count) + " elements, POSITION " + std::to_string(pv.count));
+        if (v.count != pv.count)
+          fail(where + ": " + name + " has " + std::to_string(v.count) + " elements, POSITION " +
+               std::to_string(pv.count));
         if (known == shared_base.end()) store(v);
       };
       attr("NORMAL", {TINYGLTF_TYPE_VEC3}, [&](const View& v) {
@@ -295,12 +317,15 @@ class GltfReader {
       }
       std::vector<glm::uvec3> tris;
       if (mode == TINYGLTF_MODE_TRIANGLES) {
-        if (idx.size() % 3) diag_.warn(path_ + ": " + where + ": " + std::to_string(idx.size() % 3) + " trailing index(es) ignored");
+        if (idx.size() % 3)
+          diag_.warn(path_ + ": " + where + ": " + std::to_string(idx.size() % 3) + " trailing index(es) ignored");
         for (std::size_t i = 0; i + 2 < idx.size(); i += 3) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
       } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
-          if (i % 2 == 0) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
-          else tris.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
+          if (i % 2 == 0)
+            tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+          else
+            tris.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
         }
       } else {
         for (std::size_t i = 1; i + 1 < idx.size(); ++i) tris.emplace_back(idx[0], idx[i], idx[i + 1]);
@@ -344,13 +369,16 @@ class GltfReader {
 /// GLB container checks tinygltf does not fully make (lengths vs file size).
 /// Returns the JSON chunk.
 std::string_view check_glb_container(std::string_view b, const std::string& path) {
-  if (b.size() < 20) throw InputError(path, "file is truncated (" + std::to_string(b.size()) + " bytes, a GLB needs 20)");
+  if (b.size() < 20)
+    throw InputError(path, "file is truncated (" + std::to_string(b.size()) + " bytes, a GLB needs 20)");
   if (std::memcmp(b.data(), "glTF", 4) != 0) throw InputError(path, "not a GLB file (no 'glTF' magic)");
   std::uint32_t version, length, chunk_len, chunk_type;
   std::memcpy(&version, b.data() + 4, 4);
   std::memcpy(&length, b.data() + 8, 4);
   if (version != 2) throw InputError(path, "GLB version " + std::to_string(version) + " (only 2 is supported)");
-  if (length > b.size()) throw InputError(path, "file is truncated (header says " + std::to_string(length) + " bytes, file has " + std::to_string(b.size()) + ")");
+  if (length > b.size())
+    throw InputError(path, "file is truncated (header says " + std::to_string(length) + " bytes, file has " +
+                               std::to_string(b.size()) + ")");
   std::uint64_t off = 12;
   int chunk = 0;
   std::string_view json_chunk;
@@ -381,9 +409,9 @@ Mesh read_gltf(std::string_view bytes, bool binary, const std::string& path, Dia
   bool ok;
   try {
     ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                               static_cast<unsigned int>(bytes.size()), base_dir)
-                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
-                                             static_cast<unsigned int>(bytes.size()), base_dir);
+                                              static_cast<unsigned int>(bytes.size()), base_dir)
+                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                             base_dir);
   } catch (const std::exception& e) {
     // nlohmann::json throws on some wrong JSON types tinygltf does not test.
     throw InputError(path, std::string("malformed glTF: ") + e.what());

@@ -98,7 +98,8 @@ void check_gltf_json(std::string_view text, const std::string& path) {
       const json* a = t.field(p, "attributes");
       if (!a || !a->is_object()) t.fail(w + "." + pw + ".attributes", "an object");
       for (auto it = a->begin(); it != a->end(); ++it)
-        if (!it->is_number_integer() || it->get<long long>() < 0) t.fail(w + "." + pw + ".attributes." + it.key(), "an accessor index");
+        if (!it->is_number_integer() || it->get<long long>() < 0)
+          t.fail(w + "." + pw + ".attributes." + it.key(), "an accessor index");
       t.index(p, "indices", w + "." + pw);
       t.index(p, "material", w + "." + pw);
       t.index(p, "mode", w + "." + pw);

@@ -90,8 +90,12 @@ std::string write_gltf(const Mesh& mesh, bool binary, const std::string& path, D
       hi = glm::max(hi, p);
     }
     int v = buf.add_view(pos.data(), pos.size() * 4, 34962, views);
-    accessors.push_back({{"bufferView", v}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"},
-                         {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+    accessors.push_back({{"bufferView", v},
+                         {"componentType", 5126},
+                         {"count", nv},
+                         {"type", "VEC3"},
+                         {"min", {lo.x, lo.y, lo.z}},
+                         {"max", {hi.x, hi.y, hi.z}}});
     attributes["POSITION"] = accessors.size() - 1;
     if (mesh.has_normals()) {
       // The validator requires unit normals: zero ones become +Y.
@@ -137,8 +141,9 @@ std::string write_gltf(const Mesh& mesh, bool binary, const std::string& path, D
   json materials = json::array(), textures = json::array(), images = json::array();
   const std::filesystem::path out_dir = std::filesystem::absolute(path).parent_path();
   for (const Material& mat : mesh.materials) {
-    json pbr = {{"baseColorFactor", {glm::clamp(mat.base_color.r, 0.f, 1.f), glm::clamp(mat.base_color.g, 0.f, 1.f),
-                                     glm::clamp(mat.base_color.b, 0.f, 1.f), glm::clamp(mat.base_color.a, 0.f, 1.f)}},
+    json pbr = {{"baseColorFactor",
+                 {glm::clamp(mat.base_color.r, 0.f, 1.f), glm::clamp(mat.base_color.g, 0.f, 1.f),
+                  glm::clamp(mat.base_color.b, 0.f, 1.f), glm::clamp(mat.base_color.a, 0.f, 1.f)}},
                 {"metallicFactor", 0.0},
                 {"roughnessFactor", 1.0}};
     json image;
@@ -148,13 +153,12 @@ std::string write_gltf(const Mesh& mesh, bool binary, const std::string& path, D
         image = {{"bufferView", buf.add_view(mat.texture_data.data(), mat.texture_data.size(), 0, views)},
                  {"mimeType", mime}};
       } else {
-        image = {{"uri", "data:" + mime + ";base64," +
-                             base64(std::string(mat.texture_data.begin(), mat.texture_data.end()))}};
+        image = {{"uri",
+                  "data:" + mime + ";base64," + base64(std::string(mat.texture_data.begin(), mat.texture_data.end()))}};
       }
     } else if (!mat.texture_path.empty()) {
       std::error_code ec;
-      std::filesystem::path rel =
-          std::filesystem::relative(std::filesystem::absolute(mat.texture_path), out_dir, ec);
+      std::filesystem::path rel = std::filesystem::relative(std::filesystem::absolute(mat.texture_path), out_dir, ec);
       image = {{"uri", ec || rel.empty() ? mat.texture_path : rel.generic_string()}};
     }
     if (!image.is_null()) {

@@ -25,12 +25,18 @@ std::optional<MeshFormat> mesh_format_from_path(const std::string& path) {
 
 const char* to_string(MeshFormat f) {
   switch (f) {
-    case MeshFormat::Glb: return "glb";
-    case MeshFormat::Gltf: return "gltf";
-    case MeshFormat::Obj: return "obj";
-    case MeshFormat::Ply: return "ply";
-    case MeshFormat::Off: return "off";
-    case MeshFormat::Stl: return "stl";
+    case MeshFormat::Glb:
+      return "glb";
+    case MeshFormat::Gltf:
+      return "gltf";
+    case MeshFormat::Obj:
+      return "obj";
+    case MeshFormat::Ply:
+      return "ply";
+    case MeshFormat::Off:
+      return "off";
+    case MeshFormat::Stl:
+      return "stl";
   }
   return "?";
 }
@@ -48,12 +54,24 @@ Mesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, const std:
   Diagnostics& d = diag ? *diag : local;
   Mesh mesh;
   switch (format) {
-    case MeshFormat::Glb: mesh = io::read_gltf(bytes, true, path, d); break;
-    case MeshFormat::Gltf: mesh = io::read_gltf(bytes, false, path, d); break;
-    case MeshFormat::Obj: mesh = io::read_obj(bytes, path, d); break;
-    case MeshFormat::Ply: mesh = io::read_ply(bytes, path, d); break;
-    case MeshFormat::Off: mesh = io::read_off(bytes, path, d); break;
-    case MeshFormat::Stl: mesh = io::read_stl(bytes, path, d); break;
+    case MeshFormat::Glb:
+      mesh = io::read_gltf(bytes, true, path, d);
+      break;
+    case MeshFormat::Gltf:
+      mesh = io::read_gltf(bytes, false, path, d);
+      break;
+    case MeshFormat::Obj:
+      mesh = io::read_obj(bytes, path, d);
+      break;
+    case MeshFormat::Ply:
+      mesh = io::read_ply(bytes, path, d);
+      break;
+    case MeshFormat::Off:
+      mesh = io::read_off(bytes, path, d);
+      break;
+    case MeshFormat::Stl:
+      mesh = io::read_stl(bytes, path, d);
+      break;
   }
   if (mesh.face_count() == 0) {
     std::string why;
@@ -78,20 +96,32 @@ void write_mesh(const Mesh& mesh, const std::string& path, Diagnostics* diag) {
   const MeshFormat f = require_format(path);
   mesh.validate();
   switch (f) {
-    case MeshFormat::Glb: write_file_atomic(path, io::write_gltf(mesh, true, path, d)); break;
-    case MeshFormat::Gltf: write_file_atomic(path, io::write_gltf(mesh, false, path, d)); break;
+    case MeshFormat::Glb:
+      write_file_atomic(path, io::write_gltf(mesh, true, path, d));
+      break;
+    case MeshFormat::Gltf:
+      write_file_atomic(path, io::write_gltf(mesh, false, path, d));
+      break;
     case MeshFormat::Obj: {
       const std::filesystem::path p(path);
       const std::string mtl_name = mesh.materials.empty() ? "" : p.stem().string() + ".mtl";
       std::string mtl;
       std::string obj = io::write_obj(mesh, mtl_name, &mtl);
-      if (mtl_name.empty()) write_file_atomic(path, obj);
-      else write_files_atomic({{(p.parent_path() / mtl_name).string(), mtl}, {path, obj}});
+      if (mtl_name.empty())
+        write_file_atomic(path, obj);
+      else
+        write_files_atomic({{(p.parent_path() / mtl_name).string(), mtl}, {path, obj}});
       break;
     }
-    case MeshFormat::Ply: write_file_atomic(path, io::write_ply(mesh)); break;
-    case MeshFormat::Off: write_file_atomic(path, io::write_off(mesh)); break;
-    case MeshFormat::Stl: write_file_atomic(path, io::write_stl(mesh)); break;
+    case MeshFormat::Ply:
+      write_file_atomic(path, io::write_ply(mesh));
+      break;
+    case MeshFormat::Off:
+      write_file_atomic(path, io::write_off(mesh));
+      break;
+    case MeshFormat::Stl:
+      write_file_atomic(path, io::write_stl(mesh));
+      break;
   }
 }
 

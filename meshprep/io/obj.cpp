@@ -186,7 +186,8 @@ Mesh read_obj(std::string_view bytes, const std::string& path, Diagnostics& diag
         if (c.v >= static_cast<std::int64_t>(v.size()))
           throw InputError(path, where + "vertex " + std::to_string(c.v + 1) + " of " + std::to_string(v.size()));
         if (c.t >= static_cast<std::int64_t>(vt.size()))
-          throw InputError(path, where + "texture coordinate " + std::to_string(c.t + 1) + " of " + std::to_string(vt.size()));
+          throw InputError(
+              path, where + "texture coordinate " + std::to_string(c.t + 1) + " of " + std::to_string(vt.size()));
         if (c.n >= static_cast<std::int64_t>(vn.size()))
           throw InputError(path, where + "normal " + std::to_string(c.n + 1) + " of " + std::to_string(vn.size()));
       }
@@ -300,7 +301,9 @@ std::string write_obj(const Mesh& mesh, const std::string& mtl_name, std::string
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     if (mats && mesh.has_face_materials() && mesh.face_material[f] != cur) {
       cur = mesh.face_material[f];
-      if (cur != kNoMaterial) out += "usemtl " + (mesh.materials[cur].name.empty() ? "m" + std::to_string(cur) : mesh.materials[cur].name) + "\n";
+      if (cur != kNoMaterial)
+        out += "usemtl " + (mesh.materials[cur].name.empty() ? "m" + std::to_string(cur) : mesh.materials[cur].name) +
+               "\n";
     }
     out += 'f';
     for (int k = 0; k < 3; ++k) {

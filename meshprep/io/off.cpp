@@ -43,7 +43,8 @@ class OffTokens {
     double v;
     if (t.empty()) throw InputError(path_, std::string("file ends early (expected ") + what + ")");
     if (!parse_double(t, v))
-      throw InputError(path_, "line " + std::to_string(s_.line_number()) + ": bad number '" + std::string(t) + "' (" + what + ")");
+      throw InputError(
+          path_, "line " + std::to_string(s_.line_number()) + ": bad number '" + std::string(t) + "' (" + what + ")");
     return v;
   }
   std::size_t line() const { return s_.line_number(); }

@@ -18,10 +18,10 @@ enum class Type { I8, U8, I16, U16, I32, U32, F32, F64 };
 
 bool parse_type(std::string_view t, Type& out) {
   static const std::pair<const char*, Type> names[] = {
-      {"char", Type::I8},    {"int8", Type::I8},     {"uchar", Type::U8},  {"uint8", Type::U8},
-      {"short", Type::I16},  {"int16", Type::I16},   {"ushort", Type::U16}, {"uint16", Type::U16},
-      {"int", Type::I32},    {"int32", Type::I32},   {"uint", Type::U32},  {"uint32", Type::U32},
-      {"float", Type::F32},  {"float32", Type::F32}, {"double", Type::F64}, {"float64", Type::F64}};
+      {"char", Type::I8},   {"int8", Type::I8},     {"uchar", Type::U8},   {"uint8", Type::U8},
+      {"short", Type::I16}, {"int16", Type::I16},   {"ushort", Type::U16}, {"uint16", Type::U16},
+      {"int", Type::I32},   {"int32", Type::I32},   {"uint", Type::U32},   {"uint32", Type::U32},
+      {"float", Type::F32}, {"float32", Type::F32}, {"double", Type::F64}, {"float64", Type::F64}};
   for (auto& [n, ty] : names)
     if (t == n) {
       out = ty;
@@ -32,10 +32,18 @@ bool parse_type(std::string_view t, Type& out) {
 
 std::size_t type_size(Type t) {
   switch (t) {
-    case Type::I8: case Type::U8: return 1;
-    case Type::I16: case Type::U16: return 2;
-    case Type::I32: case Type::U32: case Type::F32: return 4;
-    case Type::F64: return 8;
+    case Type::I8:
+    case Type::U8:
+      return 1;
+    case Type::I16:
+    case Type::U16:
+      return 2;
+    case Type::I32:
+    case Type::U32:
+    case Type::F32:
+      return 4;
+    case Type::F64:
+      return 8;
   }
   return 0;
 }
@@ -58,7 +66,8 @@ enum class Format { Ascii, Le, Be };
 /// Reads values one by one from the body, in any of the three encodings.
 class BodyReader {
  public:
-  BodyReader(std::string_view body, Format f, const std::string& path) : body_(body), fmt_(f), path_(path), text_(body) {
+  BodyReader(std::string_view body, Format f, const std::string& path)
+      : body_(body), fmt_(f), path_(path), text_(body) {
     if (f == Format::Ascii) text_.next_line();
   }
 
@@ -73,14 +82,40 @@ class BodyReader {
     if (!little)
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-      case Type::I8: return static_cast<std::int8_t>(b[0]);
-      case Type::U8: return b[0];
-      case Type::I16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case Type::U16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case Type::I32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case Type::U32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Type::F32: { float v; std::memcpy(&v, b, 4); return v; }
-      case Type::F64: { double v; std::memcpy(&v, b, 8); return v; }
+      case Type::I8:
+        return static_cast<std::int8_t>(b[0]);
+      case Type::U8:
+        return b[0];
+      case Type::I16: {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Type::U16: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Type::I32: {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Type::U32: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Type::F32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Type::F64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -128,10 +163,14 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
     if (key == "end_header") break;
     if (key == "format") {
       std::string_view f = h.token();
-      if (f == "ascii") fmt = Format::Ascii;
-      else if (f == "binary_little_endian") fmt = Format::Le;
-      else if (f == "binary_big_endian") fmt = Format::Be;
-      else bad("unknown format '" + std::string(f) + "'");
+      if (f == "ascii")
+        fmt = Format::Ascii;
+      else if (f == "binary_little_endian")
+        fmt = Format::Le;
+      else if (f == "binary_big_endian")
+        fmt = Format::Be;
+      else
+        bad("unknown format '" + std::string(f) + "'");
       have_format = true;
     } else if (key == "element") {
       Element e;
@@ -156,7 +195,8 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
       elements.back().props.push_back(std::move(p));
     } else {
       // Some exporters (old Blender) write free text into the header.
-      diag.warn(path + ": header line " + std::to_string(h.line_number()) + " ignored: '" + std::string(h.line()) + "'");
+      diag.warn(path + ": header line " + std::to_string(h.line_number()) + " ignored: '" + std::string(h.line()) +
+                "'");
     }
   }
   if (!have_format) throw InputError(path, "PLY header has no format line");
@@ -169,8 +209,8 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
     // Every element costs at least one byte per item: refuse counts the file
     // cannot hold before allocating for them.
     if (e.count > body.remaining() && !e.props.empty())
-      throw InputError(path, "element '" + e.name + "' claims " + std::to_string(e.count) +
-                                 " items, more than the file holds");
+      throw InputError(
+          path, "element '" + e.name + "' claims " + std::to_string(e.count) + " items, more than the file holds");
     if (e.name == "vertex") {
       if (have_vertices) throw InputError(path, "two vertex elements");
       have_vertices = true;
@@ -178,12 +218,30 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
       for (int i = 0; i < static_cast<int>(e.props.size()); ++i) {
         const std::string& n = e.props[i].name;
         if (e.props[i].is_list) continue;
-        if (n == "x") ix = i; else if (n == "y") iy = i; else if (n == "z") iz = i;
-        else if (n == "nx") inx = i; else if (n == "ny") iny = i; else if (n == "nz") inz = i;
-        else if (n == "s" || n == "u" || n == "texture_u" || n == "texture_s") iu = i;
-        else if (n == "t" || n == "v" || n == "texture_v" || n == "texture_t") iv = i;
-        else if (n == "red" || n == "r") ir = i; else if (n == "green" || n == "g") ig = i;
-        else if (n == "blue" || n == "b") ib = i; else if (n == "alpha" || n == "a") ia = i;
+        if (n == "x")
+          ix = i;
+        else if (n == "y")
+          iy = i;
+        else if (n == "z")
+          iz = i;
+        else if (n == "nx")
+          inx = i;
+        else if (n == "ny")
+          iny = i;
+        else if (n == "nz")
+          inz = i;
+        else if (n == "s" || n == "u" || n == "texture_u" || n == "texture_s")
+          iu = i;
+        else if (n == "t" || n == "v" || n == "texture_v" || n == "texture_t")
+          iv = i;
+        else if (n == "red" || n == "r")
+          ir = i;
+        else if (n == "green" || n == "g")
+          ig = i;
+        else if (n == "blue" || n == "b")
+          ib = i;
+        else if (n == "alpha" || n == "a")
+          ia = i;
       }
       if (ix < 0 || iy < 0 || iz < 0) throw InputError(path, "vertex element lacks x, y or z");
       const bool has_n = inx >= 0 && iny >= 0 && inz >= 0, has_uv = iu >= 0 && iv >= 0,
@@ -242,7 +300,8 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
             for (std::size_t j = 0; j < cnt; ++j) body.read(p.type);
             continue;
           }
-          if (cnt < 3) throw InputError(path, "face " + std::to_string(k) + " has " + std::to_string(cnt) + " vertices");
+          if (cnt < 3)
+            throw InputError(path, "face " + std::to_string(k) + " has " + std::to_string(cnt) + " vertices");
           poly.resize(cnt);
           for (std::size_t j = 0; j < cnt; ++j) {
             double vi = body.read(p.type);
@@ -301,15 +360,21 @@ std::string write_ply(const Mesh& mesh) {
   if (mesh.has_normals()) out += "property float nx\nproperty float ny\nproperty float nz\n";
   if (mesh.has_uv0()) out += "property float s\nproperty float t\n";
   if (mesh.has_colors()) out += "property float red\nproperty float green\nproperty float blue\nproperty float alpha\n";
-  out += "element face " + std::to_string(mesh.face_count()) + "\nproperty list uchar uint vertex_indices\nend_header\n";
+  out +=
+      "element face " + std::to_string(mesh.face_count()) + "\nproperty list uchar uint vertex_indices\nend_header\n";
   for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      if (need_double) put(out, mesh.positions[i][k]);
-      else put(out, static_cast<float>(mesh.positions[i][k]));
+      if (need_double)
+        put(out, mesh.positions[i][k]);
+      else
+        put(out, static_cast<float>(mesh.positions[i][k]));
     }
-    if (mesh.has_normals()) for (int k = 0; k < 3; ++k) put(out, mesh.normals[i][k]);
-    if (mesh.has_uv0()) for (int k = 0; k < 2; ++k) put(out, mesh.uv0[i][k]);
-    if (mesh.has_colors()) for (int k = 0; k < 4; ++k) put(out, mesh.colors[i][k]);
+    if (mesh.has_normals())
+      for (int k = 0; k < 3; ++k) put(out, mesh.normals[i][k]);
+    if (mesh.has_uv0())
+      for (int k = 0; k < 2; ++k) put(out, mesh.uv0[i][k]);
+    if (mesh.has_colors())
+      for (int k = 0; k < 4; ++k) put(out, mesh.colors[i][k]);
   }
   for (const auto& f : mesh.faces) {
     put(out, std::uint8_t(3));

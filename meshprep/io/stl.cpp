@@ -44,8 +44,10 @@ Mesh read_ascii(std::string_view b, const std::string& path) {
   while (s.next_line()) {
     std::string_view key = s.token();
     if (key.empty()) continue;
-    if (key == "solid") solid = true;
-    else if (key == "outer") in_loop = 0;
+    if (key == "solid")
+      solid = true;
+    else if (key == "outer")
+      in_loop = 0;
     else if (key == "vertex") {
       if (in_loop < 0) bad("vertex outside a facet loop");
       if (in_loop >= 3) bad("facet with more than 3 vertices");
@@ -84,15 +86,15 @@ Mesh read_stl(std::string_view b, const std::string& path, Diagnostics&) {
   while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
   if (b.substr(i, 5) == "solid") {
     bool binaryish = false;
-    for (std::size_t k = 0; k < std::min<std::size_t>(b.size(), 512) && !binaryish; ++k)
-      binaryish = b[k] == '\0';
+    for (std::size_t k = 0; k < std::min<std::size_t>(b.size(), 512) && !binaryish; ++k) binaryish = b[k] == '\0';
     if (!binaryish) return read_ascii(b, path);
   }
   if (b.size() >= 84) {
     std::uint32_t n;
     std::memcpy(&n, b.data() + 80, 4);
-    throw InputError(path, "binary STL claims " + std::to_string(n) + " facets (" + std::to_string(84 + std::uint64_t(n) * 50) +
-                               " bytes) but the file has " + std::to_string(b.size()) + " bytes");
+    throw InputError(path, "binary STL claims " + std::to_string(n) + " facets (" +
+                               std::to_string(84 + std::uint64_t(n) * 50) + " bytes) but the file has " +
+                               std::to_string(b.size()) + " bytes");
   }
   throw InputError(path, "not an STL file (too short for binary, no 'solid' for ASCII)");
 }

@@ -19,15 +19,15 @@ namespace meshprep::detail {
     if (!(cond)) ::meshprep::detail::check_failed(__FILE__, __LINE__, #cond); \
   } while (0)
 
-#define PANOPREP_CHECK_OP(a, op, b)                                                 \
-  do {                                                                              \
-    const auto& va_ = (a);                                                          \
-    const auto& vb_ = (b);                                                          \
-    if (!(va_ op vb_)) {                                                            \
-      std::ostringstream os_;                                                       \
-      os_ << #a " " #op " " #b " with " #a " = " << va_ << ", " #b " = " << vb_;    \
-      ::meshprep::detail::check_failed(__FILE__, __LINE__, os_.str());              \
-    }                                                                               \
+#define PANOPREP_CHECK_OP(a, op, b)                                              \
+  do {                                                                           \
+    const auto& va_ = (a);                                                       \
+    const auto& vb_ = (b);                                                       \
+    if (!(va_ op vb_)) {                                                         \
+      std::ostringstream os_;                                                    \
+      os_ << #a " " #op " " #b " with " #a " = " << va_ << ", " #b " = " << vb_; \
+      ::meshprep::detail::check_failed(__FILE__, __LINE__, os_.str());           \
+    }                                                                            \
   } while (0)
 
 #define PANOPREP_CHECK_EQ(a, b) PANOPREP_CHECK_OP(a, ==, b)

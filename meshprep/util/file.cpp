@@ -31,9 +31,7 @@ std::string read_file(const std::string& path) {
 }
 
 namespace {
-std::string temp_name(const std::string& path) {
-  return path + ".tmp-" + std::to_string(::getpid());
-}
+std::string temp_name(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
 
 void write_raw(const std::string& tmp, const std::string& target, std::string_view bytes) {
   std::FILE* f = std::fopen(tmp.c_str(), "wb");

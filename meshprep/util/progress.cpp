@@ -38,8 +38,8 @@ void Progress::print(int percent) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (tty_) {
     const int width = 30, fill = percent * width / 100;
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), fill, "==============================",
-                 width - fill, "", percent);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), fill, "==============================", width - fill,
+                 "", percent);
   } else {
     std::fprintf(stderr, "progress: %d%% (%s)\n", percent, label_.c_str());
   }
