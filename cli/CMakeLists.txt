@@ -2,6 +2,9 @@ add_executable(panoprep
   main.cpp
   commands/info.cpp
   commands/convert.cpp
+  commands/bake.cpp
+  commands/render.cpp
+  parse.cpp
   commands/generate_sample.cpp
   commands/demo.cpp
 )

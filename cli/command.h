@@ -29,6 +29,9 @@ struct Command {
 /// Each command adds its subcommand to `app`.
 Command add_info_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
+Command add_bake_depth_command(CLI::App& app);
+Command add_bake_reference_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_generate_sample_command(CLI::App& app);
 

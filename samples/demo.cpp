@@ -8,8 +8,10 @@
 #include "meshprep/stats.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
+#include "projector/bake.h"
 #include "projector/layout.h"
-#include "projector/preview.h"
+#include "projector/reference.h"
+#include "projector/renderer.h"
 #include "samples/html_report.h"
 #include "samples/sample_scene.h"
 
@@ -18,6 +20,9 @@ namespace samples {
 namespace fs = std::filesystem;
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string fmt(double v, int digits = 2) {
   char b[64];
@@ -37,66 +42,123 @@ std::vector<std::string> stats_row(const std::string& name, const meshprep::Mesh
           std::to_string(s.degenerate_faces)};
 }
 
+std::string swatch_legend(const projector::Layout& layout) {
+  std::string s;
+  for (std::size_t k = 0; k < layout.probes.size(); ++k) {
+    const glm::vec3 c = projector::MultiProbeRenderer::probe_color(static_cast<int>(k));
+    char rgb[32];
+    std::snprintf(rgb, sizeof rgb, "#%02x%02x%02x", int(255 * projector::linear_to_srgb(c.x)),
+                  int(255 * projector::linear_to_srgb(c.y)), int(255 * projector::linear_to_srgb(c.z)));
+    s += "<span style=\"background:" + std::string(rgb) + ";padding:2px 10px;margin-right:6px\">" +
+         html_escape(layout.probes[k].name) + "</span>";
+  }
+  return s;
+}
+
 }  // namespace
 
 DemoResult run_demo(const DemoOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  auto seconds_since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  const auto t0 = Clock::now();
   const fs::path out(opt.out_dir);
   fs::create_directories(out / "images");
+  std::vector<std::vector<std::string>> timings;
+  auto timed = [&](const std::string& what, auto&& fn) {
+    const auto t = Clock::now();
+    fn();
+    timings.push_back({what, fmt(since(t))});
+  };
 
-  meshprep::log::info("[1/3] sample scene");
+  meshprep::log::info("[1/5] sample scene");
   SampleOptions so;
   so.detail = opt.detail;
-  const SampleFiles files = write_sample((out / "sample").string(), so, opt.force_regenerate);
-  const auto t_load = clock::now();
-  const meshprep::Mesh dense = meshprep::read_mesh(files.dense);
-  const meshprep::Mesh simple = meshprep::read_mesh(files.simple);
-  const double load_s = seconds_since(t_load);
-  const projector::Layout layout = projector::read_layout(files.layout);
+  SampleFiles files;
+  meshprep::Mesh dense, simple;
+  projector::Layout layout;
+  timed("sample (generate or reuse, load both meshes)", [&] {
+    files = write_sample((out / "sample").string(), so, opt.force_regenerate);
+    dense = meshprep::read_mesh(files.dense);
+    simple = meshprep::read_mesh(files.simple);
+    layout = projector::read_layout(files.layout);
+  });
   const meshprep::MeshStats ds = meshprep::compute_stats(dense), ss = meshprep::compute_stats(simple);
-  meshprep::log::info("  dense: " + std::to_string(ds.faces) + " faces, low-poly stand-in: " +
-                      std::to_string(ss.faces) + " faces (loaded in " + fmt(load_s) + " s)");
+  meshprep::log::info("  dense: " + std::to_string(ds.faces) +
+                      " faces; low-poly stand-in: " + std::to_string(ss.faces) + " faces");
 
-  meshprep::log::info("[2/3] previews (Embree)");
-  const auto t_bvh = clock::now();
-  const projector::RayScene scene(dense);
-  const projector::RayScene scene_low(simple);
-  const double bvh_s = seconds_since(t_bvh);
-  std::vector<std::pair<std::string, std::string>> overview, probes, views;
+  meshprep::log::info("[2/5] reference 360 images of the dense mesh (the offline renders' stand-in)");
+  projector::BakeReferenceOptions ref;
+  ref.width = opt.preview_width;
+  projector::Layout with_color;
+  timed("bake-reference: " + std::to_string(layout.probes.size() + layout.views.size()) + " images of " +
+            std::to_string(ref.width) + " px",
+        [&] { with_color = projector::bake_references(dense, layout, (out / "reference").string(), ref); });
+
+  meshprep::log::info("[3/5] depth maps of the low-poly mesh");
+  projector::BakeDepthOptions bd;
+  bd.res = 2048;
+  projector::Layout with_depth;
+  timed("bake-depth: " + std::to_string(layout.probes.size()) + " lat-long f32 maps of 2048 px",
+        [&] { with_depth = projector::bake_depth_maps(simple, with_color, (out / "depth").string(), bd); });
+
+  meshprep::log::info("[4/5] multiprobe renders in every view mode");
+  std::vector<std::pair<std::string, std::string>> overview, refs, modes, exact;
   {
-    projector::PinholeCamera cam;
-    cam.position = {17, 9, 17};
-    cam.target = {-2, 1.0, -3};
-    cam.vfov_deg = 55;
-    cam.width = 1200;
-    cam.height = 675;
+    const projector::RayScene scene(dense), scene_low(simple);
+    const projector::MaterialSampler mats(dense), mats_low(simple);
+    const projector::Camera cam = projector::look_at({17, 9, 17}, {-2, 1.0, -3}, 1200, 675, 55);
     projector::write_image((out / "images/overview.png").string(),
-                           projector::rgb_only(projector::render_preview_pinhole(scene, cam)));
+                           projector::rgb_only(projector::render_shaded(scene, mats, cam)));
     projector::write_image((out / "images/overview_low.png").string(),
-                           projector::rgb_only(projector::render_preview_pinhole(scene_low, cam)));
+                           projector::rgb_only(projector::render_shaded(scene_low, mats_low, cam)));
     overview = {{"images/overview.png", "dense (" + std::to_string(ds.faces) + " faces)"},
                 {"images/overview_low.png", "low-poly stand-in (" + std::to_string(ss.faces) + " faces)"}};
   }
-  const auto t_pre = clock::now();
-  for (const auto& p : layout.probes) {
-    const std::string rel = "images/probe_" + p.name + ".png";
-    projector::write_image((out / rel).string(), projector::rgb_only(projector::render_preview_latlong(
-                                                     scene, p.position, opt.preview_width)));
-    probes.emplace_back(rel, "probe " + p.name);
+  for (const auto& p : with_color.probes) {
+    const std::string rel = "images/reference_" + p.name + ".png";
+    projector::write_image((out / rel).string(), projector::read_image(p.color));
+    refs.emplace_back(rel, "reference at probe " + p.name);
   }
-  for (std::size_t i = 0; i < layout.views.size(); ++i) {
-    const std::string rel = "images/view_" + std::to_string(i) + ".png";
-    projector::write_image((out / rel).string(), projector::rgb_only(projector::render_preview_latlong(
-                                                     scene, layout.views[i], opt.preview_width)));
-    views.emplace_back(rel, "walk view " + std::to_string(i));
-  }
-  const double preview_s = seconds_since(t_pre);
+  projector::RenderOptions ro;
+  double render_seconds = 0;
+  std::size_t render_pixels = 0;
+  timed("render: 6 modes x " + std::to_string(layout.views.size()) + " walk views, low-poly mesh", [&] {
+    const projector::MultiProbeRenderer renderer(simple, with_depth, ro);
+    projector::Camera cam;
+    cam.width = opt.preview_width;
+    for (std::size_t v = 0; v < layout.views.size(); ++v) {
+      cam.position = layout.views[v];
+      for (projector::ViewMode m :
+           {projector::ViewMode::Shaded, projector::ViewMode::ProbeIndex, projector::ViewMode::VisibleCount,
+            projector::ViewMode::Incidence, projector::ViewMode::Uv, projector::ViewMode::Fallback}) {
+        projector::RenderOptions r = ro;
+        r.mode = m;
+        const projector::RenderResult res = renderer.render(cam, r);
+        render_seconds += res.seconds_render;
+        render_pixels += res.pixels;
+        const std::string rel = "images/view" + std::to_string(v) + "_" + projector::to_string(m) + ".png";
+        projector::write_image((out / rel).string(), projector::rgb_only(res.image));
+        std::string cap = "view " + std::to_string(v) + ": " + projector::to_string(m);
+        if (m == projector::ViewMode::Shaded) cap += " (fallback on " + fmt(100 * res.fallback_fraction, 1) + " %)";
+        modes.emplace_back(rel, cap);
+      }
+    }
+  });
+  timed("render: the dense mesh through the probes at view 0 (exact geometry)", [&] {
+    const projector::MultiProbeRenderer renderer(dense, with_color, ro);
+    projector::Camera cam;
+    cam.width = opt.preview_width;
+    cam.position = layout.views[0];
+    const std::string rel = "images/view0_dense_shaded.png";
+    projector::write_image((out / rel).string(), projector::rgb_only(renderer.render(cam, ro).image));
+    exact = {{rel, "view 0, dense mesh through the probes"},
+             {"images/view0_shaded.png", "view 0, low-poly stand-in through the probes"}};
+    projector::write_image((out / "images/view0_reference.png").string(),
+                           projector::read_image(projector::view_image_path((out / "reference").string(), 0)));
+    exact.emplace_back("images/view0_reference.png", "view 0, reference render of the dense mesh");
+  });
 
-  meshprep::log::info("[3/3] report");
+  meshprep::log::info("[5/5] report");
   HtmlReport r("panoprep demo: the sample plaza");
-  r.paragraph("Generated " + std::string(files.generated ? "now" : "earlier (cached)") + " in " +
+  r.paragraph("Sample " + std::string(files.generated ? "generated now" : "reused from an earlier run") + " in " +
               fs::path(files.dense).parent_path().string() + ". Layout: " + std::to_string(layout.probes.size()) +
               " probes at eye height, " + std::to_string(layout.views.size()) + " walk views.");
   r.heading("Meshes");
@@ -104,20 +166,25 @@ DemoResult run_demo(const DemoOptions& opt) {
            "non-manifold edges (welded)", "degenerate faces"},
           {stats_row("dense", ds), stats_row("low-poly stand-in", ss)});
   r.figures(overview, 600);
-  r.heading("Probes (360 previews of the dense mesh)");
-  r.figures(probes, 440);
-  r.heading("Walk views");
-  r.figures(views, 440);
+  r.heading("Reference 360 images (dense mesh, materials, sun, sky and ambient occlusion)");
+  r.figures(refs, 420);
+  r.heading("The low-poly mesh projected from the probes, at walk views");
+  r.raw("<p>Probe colours: " + swatch_legend(layout) +
+        "</p><p>visible-count: red = no probe sees it, then dark blue (one) to yellow (all); incidence: "
+        "dark blue = head-on to yellow = grazing; uv: the chosen probe's lat-long coordinates; fallback: grey = a "
+        "probe, blue = global probe, cyan = vertex-alpha probe, green = vertex colour, magenta = flat colour.</p>");
+  r.figures(modes, 420);
+  r.heading("Exact geometry against the low-poly stand-in");
+  r.figures(exact, 420);
   r.heading("Timings");
-  r.table({"stage", "seconds"}, {{"load both meshes", fmt(load_s)},
-                                 {"Embree BVH of both", fmt(bvh_s)},
-                                 {"360 previews (" + std::to_string(probes.size() + views.size()) + " x " +
-                                      std::to_string(opt.preview_width) + " px)",
-                                  fmt(preview_s)}});
+  timings.push_back(
+      {"render pixel loop alone: " + std::to_string(render_pixels) + " pixels",
+       fmt(render_seconds) + " (" + fmt(render_pixels / std::max(render_seconds, 1e-9) / 1e6, 2) + " Mpx/s)"});
+  r.table({"stage", "seconds"}, timings);
   DemoResult res;
   res.report_html = (out / "report.html").string();
   meshprep::write_file_atomic(res.report_html, r.str());
-  res.seconds = seconds_since(t0);
+  res.seconds = since(t0);
   return res;
 }
 

@@ -17,6 +17,8 @@ class HtmlReport {
   void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
   /// Images with captions, side by side; paths relative to the report.
   void figures(const std::vector<std::pair<std::string, std::string>>& src_caption, int width_px = 480);
+  /// Markup as is (the caller escapes what it must).
+  void raw(const std::string& html) { body_ += html + "\n"; }
   std::string str() const;
 
  private:

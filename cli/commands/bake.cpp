@@ -1,0 +1,78 @@
+// panoprep bake-depth and bake-reference
+#include <cstdio>
+
+#include "cli/command.h"
+#include "meshprep/io/mesh_io.h"
+#include "projector/bake.h"
+
+namespace panoprep::cli {
+
+Command add_bake_depth_command(CLI::App& app) {
+  struct Opts {
+    std::string mesh, layout, out_dir, kind = "latlong", encoding = "f32";
+    int res = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("bake-depth", "One depth map a probe (Euclidean distance, metres)");
+  sub->add_option("MESH", o->mesh, "Mesh to bake")->required();
+  sub->add_option("--layout", o->layout, "Probe layout (.json)")->required();
+  sub->add_option("--out-dir", o->out_dir, "Folder for <probe>.exr|.png and layout.json")->required();
+  sub->add_option("--res", o->res, "Lat-long width, or cube face size (default 2048 / 512)")
+      ->check(CLI::Range(8, 32768));
+  sub->add_option("--kind", o->kind, "latlong | cubemap")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"latlong", "cubemap"}));
+  sub->add_option("--encoding", o->encoding, "f32 | f16 | u16 | rgba8")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"f32", "f16", "u16", "rgba8"}));
+  add_verbosity_flags(sub);
+  return {sub, [o]() {
+            projector::BakeDepthOptions opt;
+            projector::parse_depth_kind(o->kind, opt.kind);
+            projector::parse_depth_encoding(o->encoding, opt.encoding);
+            opt.res = o->res > 0 ? o->res : (opt.kind == projector::DepthKind::LatLong ? 2048 : 512);
+            if (opt.kind == projector::DepthKind::LatLong && opt.res % 2)
+              throw UsageError("--res must be even for latlong");
+            const projector::Layout layout = projector::read_layout(o->layout);
+            const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
+            projector::bake_depth_maps(mesh, layout, o->out_dir, opt);
+            std::printf("%zu depth maps and layout.json in %s\n", layout.probes.size(), o->out_dir.c_str());
+            return kOk;
+          }};
+}
+
+Command add_bake_reference_command(CLI::App& app) {
+  struct Opts {
+    std::string mesh, layout, out_dir;
+    projector::BakeReferenceOptions bake;
+    bool no_views = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("bake-reference", "360 colour images of a mesh at every probe and view");
+  sub->add_option("MESH", o->mesh, "Mesh with its materials")->required();
+  sub->add_option("--layout", o->layout, "Probe layout (.json)")->required();
+  sub->add_option("--out-dir", o->out_dir, "Folder for <probe>.exr, views/view_<i>.exr and layout.json")->required();
+  sub->add_option("--width", o->bake.width, "Image width (height is half)")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 16384));
+  sub->add_option("--spp", o->bake.shade.spp, "Samples per pixel along each axis")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
+  sub->add_option("--ao-rays", o->bake.shade.ao_rays, "Ambient-occlusion rays a sample")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  sub->add_flag("--no-views", o->no_views, "Only the probes");
+  add_verbosity_flags(sub);
+  return {sub, [o]() {
+            if (o->bake.width % 2) throw UsageError("--width must be even");
+            o->bake.views = !o->no_views;
+            const projector::Layout layout = projector::read_layout(o->layout);
+            const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
+            projector::bake_references(mesh, layout, o->out_dir, o->bake);
+            std::printf("%zu probe images%s and layout.json in %s\n", layout.probes.size(),
+                        o->bake.views ? " (and view images)" : "", o->out_dir.c_str());
+            return kOk;
+          }};
+}
+
+}  // namespace panoprep::cli

@@ -1,0 +1,350 @@
+#include "projector/depth_map.h"
+
+#include <Imath/half.h>
+#include <OpenImageIO/imageio.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+#include "meshprep/error.h"
+#include "projector/cubemap.h"
+#include "projector/latlong.h"
+
+namespace projector {
+
+namespace {
+constexpr float kPi = 3.14159265358979f;
+}
+
+const char* to_string(DepthKind k) { return k == DepthKind::LatLong ? "latlong" : "cubemap"; }
+const char* to_string(DepthEncoding e) {
+  switch (e) {
+    case DepthEncoding::F32:
+      return "f32";
+    case DepthEncoding::F16:
+      return "f16";
+    case DepthEncoding::U16:
+      return "u16";
+    case DepthEncoding::Rgba8:
+      return "rgba8";
+  }
+  return "?";
+}
+bool parse_depth_kind(const std::string& s, DepthKind& out) {
+  if (s == "latlong")
+    out = DepthKind::LatLong;
+  else if (s == "cubemap")
+    out = DepthKind::Cubemap;
+  else
+    return false;
+  return true;
+}
+bool parse_depth_encoding(const std::string& s, DepthEncoding& out) {
+  if (s == "f32")
+    out = DepthEncoding::F32;
+  else if (s == "f16")
+    out = DepthEncoding::F16;
+  else if (s == "u16")
+    out = DepthEncoding::U16;
+  else if (s == "rgba8")
+    out = DepthEncoding::Rgba8;
+  else
+    return false;
+  return true;
+}
+
+void DepthMap::texel(const glm::vec3& d, int& x, int& y, float& angle) const {
+  if (kind == DepthKind::LatLong) {
+    // Float trigonometry is ample here: a texel of an 8K map is 7.7e-4 rad.
+    const float lon = std::atan2(d.x, -d.z), lat = std::atan2(d.y, std::sqrt(d.x * d.x + d.z * d.z));
+    int xi = static_cast<int>((lon + kPi) * (0.5f / kPi) * width);
+    int yi = static_cast<int>((0.5f * kPi - lat) * (1.0f / kPi) * height);
+    xi = xi >= width ? xi - width : (xi < 0 ? xi + width : xi);  // wrap at the seam
+    x = std::clamp(xi, 0, width - 1);
+    y = std::clamp(yi, 0, height - 1);  // clamp at the poles
+    angle = kPi / height;
+  } else {
+    const CubeCoord c = cube_coords(glm::dvec3(d));
+    x = c.face * res + std::clamp(static_cast<int>(c.s * res), 0, res - 1);
+    y = std::clamp(static_cast<int>(c.t * res), 0, res - 1);
+    angle = 2.0f / res;  // the largest texel angle, at a face centre
+  }
+}
+
+float DepthMap::lookup(const glm::vec3& dir) const {
+  int x, y;
+  float a;
+  texel(dir, x, y, a);
+  return distance[std::size_t(y) * width + x];
+}
+
+glm::dvec3 DepthMap::texel_direction(int x, int y) const {
+  if (kind == DepthKind::LatLong) return latlong_direction(x + 0.5, y + 0.5, width, height);
+  return cube_direction(x / res, (x % res + 0.5) / res, (y + 0.5) / res);
+}
+
+float DepthMap::max_finite() const {
+  float m = 0;
+  for (float d : distance)
+    if (std::isfinite(d)) m = std::max(m, d);
+  return m;
+}
+
+std::ostream& operator<<(std::ostream& os, const DepthMap& d) {
+  return os << "DepthMap[" << to_string(d.kind) << " " << d.width << "x" << d.height << ", " << to_string(d.encoding)
+            << ", far " << d.far << "]";
+}
+
+DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind kind, int res) {
+  DepthMap m;
+  m.kind = kind;
+  m.res = res;
+  m.width = kind == DepthKind::LatLong ? res : 6 * res;
+  m.height = kind == DepthKind::LatLong ? res / 2 : res;
+  m.distance.assign(std::size_t(m.width) * m.height, DepthMap::kNone);
+  tbb::parallel_for(0, m.height, [&](int y) {
+    for (int x = 0; x < m.width; ++x) {
+      const Hit h = scene.intersect(center, m.texel_direction(x, y));
+      if (h.hit()) m.distance[std::size_t(y) * m.width + x] = h.t;
+    }
+  });
+  return m;
+}
+
+namespace {
+
+std::uint16_t u16_encode(float d, float near, float far) {
+  if (!std::isfinite(d)) return 65535;
+  const double v = std::log(std::max(d, near) / near) / std::log(far / near);
+  return static_cast<std::uint16_t>(std::clamp(std::lround(v * 65534.0), 0l, 65534l));
+}
+float u16_decode(std::uint16_t q, float near, float far) {
+  if (q == 65535) return DepthMap::kNone;
+  return static_cast<float>(near * std::exp(q / 65534.0 * std::log(double(far) / near)));
+}
+
+// EncodeFloatRGBA as shaders write it, in float32, then 8-bit channels.
+void rgba8_encode(float d, float far, std::uint8_t out[4]) {
+  if (!std::isfinite(d)) {
+    out[0] = out[1] = out[2] = out[3] = 255;
+    return;
+  }
+  const float v = std::clamp(d / far, 0.0f, 0.99999f);
+  float e[4] = {v, 255.0f * v, 65025.0f * v, 16581375.0f * v};
+  for (float& c : e) c -= std::floor(c);
+  e[0] -= e[1] / 255.0f;
+  e[1] -= e[2] / 255.0f;
+  e[2] -= e[3] / 255.0f;
+  for (int k = 0; k < 4; ++k) out[k] = static_cast<std::uint8_t>(std::clamp(std::lround(e[k] * 255.0f), 0l, 255l));
+}
+float rgba8_decode(const std::uint8_t c[4], float far) {
+  if (c[0] == 255 && c[1] == 255 && c[2] == 255 && c[3] == 255) return DepthMap::kNone;
+  const float v = c[0] / 255.0f + c[1] / 65025.0f + c[2] / 16581375.0f + c[3] / 4228250625.0f;
+  return v * far;
+}
+
+float default_far(const DepthMap& m) { return m.far > 0 ? m.far : std::max(1.01f * m.max_finite(), 1.0f); }
+
+}  // namespace
+
+DepthMap encode_decode(const DepthMap& map, DepthEncoding enc) {
+  DepthMap out = map;
+  out.encoding = enc;
+  if (enc == DepthEncoding::U16 || enc == DepthEncoding::Rgba8) out.far = default_far(map);
+  for (float& d : out.distance) {
+    switch (enc) {
+      case DepthEncoding::F32:
+        break;
+      case DepthEncoding::F16:
+        d = static_cast<float>(Imath::half(d));
+        break;
+      case DepthEncoding::U16:
+        d = u16_decode(u16_encode(d, out.near, out.far), out.near, out.far);
+        break;
+      case DepthEncoding::Rgba8: {
+        std::uint8_t c[4];
+        rgba8_encode(d, out.far, c);
+        d = rgba8_decode(c, out.far);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+float encoding_relative_error(const DepthMap& m, float d) {
+  switch (m.encoding) {
+    case DepthEncoding::F32:
+      return 1e-6f;
+    case DepthEncoding::F16:
+      return 4.9e-4f;
+    case DepthEncoding::U16:
+      return static_cast<float>(std::log(double(m.far) / m.near) / 65534.0) + 1e-6f;
+    case DepthEncoding::Rgba8:
+      // Measured (tests/depth_map_test.cpp): the float32 packing slips up to
+      // about 1/255^2 of the range.
+      return 2.0f * m.far / 65025.0f / std::max(d, 1e-3f) + 1e-6f;
+  }
+  return 0;
+}
+
+const char* depth_file_extension(DepthEncoding e) {
+  return e == DepthEncoding::F32 || e == DepthEncoding::F16 ? ".exr" : ".png";
+}
+
+namespace {
+const char* kMetaKey = "panoprep:depth";
+
+std::string meta_string(const DepthMap& m) {
+  std::ostringstream os;
+  os.precision(9);
+  os << "kind=" << to_string(m.kind) << " res=" << m.res << " encoding=" << to_string(m.encoding) << " near=" << m.near
+     << " far=" << m.far;
+  return os.str();
+}
+}  // namespace
+
+void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding enc) {
+  const DepthMap m = encode_decode(map, enc);
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string tmp =
+      (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw meshprep::InputError(path, "no image writer for this extension");
+  const std::size_t n = m.distance.size();
+  OIIO::ImageSpec spec;
+  const void* data = nullptr;
+  OIIO::TypeDesc type;
+  std::vector<std::uint16_t> q16;
+  std::vector<std::uint8_t> q8;
+  std::vector<float> f = m.distance;
+  if (enc == DepthEncoding::F32 || enc == DepthEncoding::F16) {
+    type = OIIO::TypeDesc::FLOAT;
+    spec =
+        OIIO::ImageSpec(m.width, m.height, 1, enc == DepthEncoding::F16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"Z"};
+    data = f.data();
+  } else if (enc == DepthEncoding::U16) {
+    q16.resize(n);
+    for (std::size_t i = 0; i < n; ++i) q16[i] = u16_encode(map.distance[i], m.near, m.far);
+    type = OIIO::TypeDesc::UINT16;
+    spec = OIIO::ImageSpec(m.width, m.height, 1, OIIO::TypeDesc::UINT16);
+    data = q16.data();
+  } else {
+    q8.resize(n * 4);
+    for (std::size_t i = 0; i < n; ++i) rgba8_encode(map.distance[i], m.far, &q8[4 * i]);
+    type = OIIO::TypeDesc::UINT8;
+    spec = OIIO::ImageSpec(m.width, m.height, 4, OIIO::TypeDesc::UINT8);
+    // The fourth channel is data, not coverage: no (un)premultiplication.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    data = q8.data();
+  }
+  spec.attribute(kMetaKey, meta_string(m));
+  spec.attribute("ImageDescription", std::string("panoprep depth map: ") + meta_string(m));
+  if (!out->open(tmp, spec) || !out->write_image(type, data) || !out->close()) {
+    const std::string err = out->geterror();
+    std::remove(tmp.c_str());
+    throw meshprep::InputError(path, "cannot write depth map: " + err);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw meshprep::InputError(path, "cannot rename the depth map into place");
+  }
+}
+
+DepthMap read_depth_map(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw meshprep::InputError(path, "no such file");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // rgba8 maps carry data in alpha
+  auto in = OIIO::ImageInput::open(path, &config);
+  if (!in) throw meshprep::InputError(path, "cannot read depth map: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  DepthMap m;
+  std::string meta = spec.get_string_attribute(kMetaKey);
+  if (meta.empty()) {
+    const std::string desc = spec.get_string_attribute("ImageDescription");
+    const auto at = desc.find("kind=");
+    if (at != std::string::npos) meta = desc.substr(at);
+  }
+  std::string kind = "latlong", enc = "f32";
+  if (!meta.empty()) {
+    std::istringstream is(meta);
+    std::string tok;
+    while (is >> tok) {
+      const auto eq = tok.find('=');
+      if (eq == std::string::npos) continue;
+      const std::string k = tok.substr(0, eq), v = tok.substr(eq + 1);
+      if (k == "kind")
+        kind = v;
+      else if (k == "encoding")
+        enc = v;
+      else if (k == "res")
+        m.res = std::atoi(v.c_str());
+      else if (k == "near")
+        m.near = std::strtof(v.c_str(), nullptr);
+      else if (k == "far")
+        m.far = std::strtof(v.c_str(), nullptr);
+    }
+  } else if (spec.format.basesize() < 2 || spec.nchannels != 1) {
+    throw meshprep::InputError(path, "not a panoprep depth map (no metadata, not a 1-channel float image)");
+  }
+  if (!parse_depth_kind(kind, m.kind) || !parse_depth_encoding(enc, m.encoding))
+    throw meshprep::InputError(path, "bad depth map metadata '" + meta + "'");
+  m.width = spec.width;
+  m.height = spec.height;
+  if (m.kind == DepthKind::LatLong) {
+    if (m.width != 2 * m.height) throw meshprep::InputError(path, "a lat-long depth map must be twice as wide as high");
+    m.res = m.width;
+  } else {
+    if (m.width != 6 * m.height) throw meshprep::InputError(path, "a cube-map depth map must be 6 faces side by side");
+    m.res = m.height;
+  }
+  if ((m.encoding == DepthEncoding::U16 || m.encoding == DepthEncoding::Rgba8) && !(m.far > m.near && m.near > 0))
+    throw meshprep::InputError(path, "depth map range (near/far) is missing or bad");
+  const std::size_t n = std::size_t(m.width) * m.height;
+  m.distance.resize(n);
+  bool ok = true;
+  if (m.encoding == DepthEncoding::F32 || m.encoding == DepthEncoding::F16) {
+    std::vector<float> buf(n * spec.nchannels);
+    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, buf.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      const float d = buf[i * spec.nchannels];
+      m.distance[i] = std::isnan(d) || d < 0 ? DepthMap::kNone : d;
+    }
+  } else if (m.encoding == DepthEncoding::U16) {
+    if (spec.nchannels != 1) throw meshprep::InputError(path, "a u16 depth map has one channel");
+    std::vector<std::uint16_t> buf(n);
+    ok = in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, buf.data());
+    for (std::size_t i = 0; i < n; ++i) m.distance[i] = u16_decode(buf[i], m.near, m.far);
+  } else {
+    if (spec.nchannels != 4) throw meshprep::InputError(path, "an rgba8 depth map has four channels");
+    std::vector<std::uint8_t> buf(n * 4);
+    ok = in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, buf.data());
+    for (std::size_t i = 0; i < n; ++i) m.distance[i] = rgba8_decode(&buf[4 * i], m.far);
+  }
+  if (!ok) throw meshprep::InputError(path, "cannot read depth map data: " + in->geterror());
+  return m;
+}
+
+bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float cos_incidence, const DepthBias& b) {
+  int x, y;
+  float angle;
+  map.texel(dir, x, y, angle);
+  const float stored = map.distance[std::size_t(y) * map.width + x];
+  if (!std::isfinite(stored)) return true;  // nothing stored: nothing in front
+  const float c = std::clamp(std::abs(cos_incidence), 1e-3f, 1.0f);
+  const float tan_inc = std::min(std::sqrt(1.0f - c * c) / c, b.max_slope_tan);
+  const float bias =
+      b.constant + b.slope * dist * angle * tan_inc + b.relative * encoding_relative_error(map, dist) * dist;
+  return dist <= stored + bias;
+}
+
+}  // namespace projector

@@ -1,0 +1,95 @@
+// Probe depth maps: the Euclidean distance in metres from the probe centre to
+// the first surface along each direction (CONTRACT.md); +infinity where there
+// is none. Lat-long (W x W/2) or cube map (six res x res faces).
+//
+// Encodings model what a file can hold (`encode`/`decode` are what writing
+// and reading do, so their error can be measured in memory):
+//   f32    float, exact
+//   f16    half float: relative step ~1e-3 (4.9e-4 max), overflows at 65504 m
+//   u16    16-bit logarithmic between `near` and `far`: relative step
+//          ln(far/near)/65534 (1.5e-4 for 5 cm..1 km); 65535 = no surface
+//   rgba8  the distance over `far` packed into four 8-bit channels as game
+//          engines pack floats (EncodeFloatRGBA): float32 arithmetic and the
+//          rounding of each channel slip about half a step of the top byte
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "projector/ray_scene.h"
+
+namespace projector {
+
+enum class DepthKind { LatLong, Cubemap };
+enum class DepthEncoding { F32, F16, U16, Rgba8 };
+
+const char* to_string(DepthKind k);
+const char* to_string(DepthEncoding e);
+/// Parses "latlong"/"cubemap" and "f32"/"f16"/"u16"/"rgba8"; false if unknown.
+bool parse_depth_kind(const std::string& s, DepthKind& out);
+bool parse_depth_encoding(const std::string& s, DepthEncoding& out);
+
+struct DepthMap {
+  DepthKind kind = DepthKind::LatLong;
+  int res = 0;                ///< lat-long: the width (height is res/2); cube map: the face size
+  int width = 0, height = 0;  ///< the texel grid (cube map: 6*res x res)
+  std::vector<float> distance;
+  DepthEncoding encoding = DepthEncoding::F32;  ///< what the values went through
+  float near = 0.05f, far = 0.0f;               ///< u16/rgba8 range (far = 0: not set)
+
+  static constexpr float kNone = std::numeric_limits<float>::infinity();
+
+  /// Texel (column, row) a direction falls in, and its angular size in radians.
+  void texel(const glm::vec3& dir, int& x, int& y, float& angle) const;
+  /// Distance stored in the texel that `dir` falls in.
+  float lookup(const glm::vec3& dir) const;
+  /// Unit direction through the centre of texel (x, y).
+  glm::dvec3 texel_direction(int x, int y) const;
+  /// Largest finite distance (0 when there is none).
+  float max_finite() const;
+};
+
+std::ostream& operator<<(std::ostream& os, const DepthMap& d);
+
+/// Bakes a depth map from `center` with one ray through every texel centre.
+/// Deterministic whatever the thread count.
+DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind kind, int res);
+
+/// The map as `encoding` stores and gives it back (quantised values).
+/// `far` for u16/rgba8 defaults to 1.01 x the largest finite distance.
+DepthMap encode_decode(const DepthMap& map, DepthEncoding encoding);
+
+/// Relative precision of an encoding at distance d over the map's range:
+/// an upper bound on |decoded - d| / d used by the visibility bias.
+float encoding_relative_error(const DepthMap& map, float d);
+
+/// File name extension for an encoding: ".exr" (f32, f16) or ".png".
+const char* depth_file_extension(DepthEncoding e);
+
+/// Writes `map` encoded as `encoding` (EXR or PNG by the extension rule
+/// above; kind, encoding and range in the file's metadata). Atomic.
+void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding encoding);
+/// Reads a depth map written by write_depth_map; a single-channel float EXR
+/// without panoprep metadata is taken as a lat-long f32 map. InputError on
+/// anything else.
+DepthMap read_depth_map(const std::string& path);
+
+/// Visibility of a surface point from a probe through its depth map.
+struct DepthBias {
+  float constant = 0.01f;  ///< metres (SIBR's 1e-2)
+  float slope = 1.5f;      ///< x the distance a texel spans on the surface at this incidence
+  float relative = 2.0f;   ///< x the encoding's relative error
+  float max_slope_tan = 20.0f;
+};
+
+/// True when `point` (at `dist` from the probe along unit `dir`, surface
+/// normal `n` facing either way) is not behind what the depth map stores.
+bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float cos_incidence,
+                   const DepthBias& bias = {});
+
+}  // namespace projector

@@ -1,0 +1,377 @@
+#include "projector/renderer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "meshprep/error.h"
+#include "meshprep/util/log.h"
+
+namespace projector {
+
+namespace {
+constexpr float kPi = 3.14159265358979f;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+glm::vec3 ramp(float t) {
+  // A perceptually ordered ramp (dark blue -> teal -> yellow), viridis-like.
+  t = std::clamp(t, 0.0f, 1.0f);
+  const glm::vec3 a(0.27f, 0.0f, 0.33f), b(0.13f, 0.57f, 0.55f), c(0.99f, 0.91f, 0.14f);
+  return t < 0.5f ? glm::mix(a, b, t * 2) : glm::mix(b, c, t * 2 - 1);
+}
+}  // namespace
+
+const char* to_string(ViewMode m) {
+  switch (m) {
+    case ViewMode::Shaded:
+      return "shaded";
+    case ViewMode::ProbeIndex:
+      return "probe-index";
+    case ViewMode::VisibleCount:
+      return "visible-count";
+    case ViewMode::Incidence:
+      return "incidence";
+    case ViewMode::Uv:
+      return "uv";
+    case ViewMode::Fallback:
+      return "fallback";
+  }
+  return "?";
+}
+const char* to_string(Fallback f) {
+  switch (f) {
+    case Fallback::None:
+      return "none";
+    case Fallback::GlobalProbe:
+      return "global-probe";
+    case Fallback::VertexProbe:
+      return "vertex-probe";
+    case Fallback::VertexColor:
+      return "vertex-color";
+    case Fallback::FlatColor:
+      return "flat-color";
+    case Fallback::Miss:
+      return "miss";
+  }
+  return "?";
+}
+bool parse_view_mode(const std::string& s, ViewMode& out) {
+  for (ViewMode m : {ViewMode::Shaded, ViewMode::ProbeIndex, ViewMode::VisibleCount, ViewMode::Incidence, ViewMode::Uv,
+                     ViewMode::Fallback})
+    if (s == to_string(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+glm::vec3 MultiProbeRenderer::probe_color(int i) {
+  static const glm::vec3 palette[] = {{0.90f, 0.10f, 0.29f}, {0.24f, 0.71f, 0.29f}, {0.26f, 0.39f, 0.85f},
+                                      {1.00f, 0.88f, 0.10f}, {0.96f, 0.51f, 0.19f}, {0.57f, 0.12f, 0.71f},
+                                      {0.27f, 0.94f, 0.94f}, {0.94f, 0.20f, 0.90f}, {0.74f, 0.96f, 0.05f},
+                                      {0.98f, 0.75f, 0.83f}, {0.00f, 0.50f, 0.50f}, {0.67f, 0.43f, 0.16f}};
+  constexpr int n = sizeof palette / sizeof *palette;
+  if (i < 0) return glm::vec3(0.2f);
+  const glm::vec3 c = palette[i % n];
+  return i < n ? c : c * (i / n % 2 ? 0.6f : 1.0f);
+}
+
+glm::vec3 MultiProbeRenderer::fallback_color(Fallback f) {
+  switch (f) {
+    case Fallback::None:
+      return {0.55f, 0.55f, 0.55f};
+    case Fallback::GlobalProbe:
+      return {0.15f, 0.35f, 1.0f};
+    case Fallback::VertexProbe:
+      return {0.1f, 0.9f, 0.9f};
+    case Fallback::VertexColor:
+      return {0.15f, 0.85f, 0.2f};
+    case Fallback::FlatColor:
+      return {1.0f, 0.1f, 0.8f};
+    case Fallback::Miss:
+      return {0.0f, 0.0f, 0.0f};
+  }
+  return {0, 0, 0};
+}
+
+MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RenderOptions& opt)
+    : mesh_(mesh), layout_(layout) {
+  const auto t0 = Clock::now();
+  scene_ = std::make_unique<RayScene>(mesh_);
+  colors_.resize(layout_.probes.size());
+  depths_.resize(layout_.probes.size());
+  for (std::size_t i = 0; i < layout_.probes.size(); ++i) {
+    const Probe& p = layout_.probes[i];
+    if (std::find(opt.exclude.begin(), opt.exclude.end(), p.name) != opt.exclude.end()) continue;
+    if (!p.color.empty())
+      colors_[i] = ProbeImage(read_image(p.color));
+    else
+      meshprep::log::warn("probe " + p.name + " has no colour image: it cannot colour anything");
+    if (opt.visibility == Visibility::Depth) {
+      if (!p.depth.empty()) {
+        depths_[i] = read_depth_map(p.depth);
+      } else {
+        meshprep::log::debug("baking a depth map for probe " + p.name);
+        depths_[i] = encode_decode(bake_depth(*scene_, p.position, opt.bake_kind, opt.bake_res), opt.bake_encoding);
+      }
+    }
+  }
+  init(opt);
+  seconds_setup_ = since(t0);
+}
+
+MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, std::vector<ProbeImage> colors,
+                                       std::vector<DepthMap> depths, const RenderOptions& opt)
+    : mesh_(mesh), layout_(layout), colors_(std::move(colors)), depths_(std::move(depths)) {
+  const auto t0 = Clock::now();
+  scene_ = std::make_unique<RayScene>(mesh_);
+  colors_.resize(layout_.probes.size());
+  depths_.resize(layout_.probes.size());
+  if (opt.visibility == Visibility::Depth)
+    for (std::size_t i = 0; i < layout_.probes.size(); ++i)
+      if (depths_[i].distance.empty())
+        depths_[i] = encode_decode(bake_depth(*scene_, layout_.probes[i].position, opt.bake_kind, opt.bake_res),
+                                   opt.bake_encoding);
+  init(opt);
+  seconds_setup_ = since(t0);
+}
+
+MultiProbeRenderer::~MultiProbeRenderer() = default;
+
+void MultiProbeRenderer::init(const RenderOptions&) {
+  global_probe_ = layout_.global_probe.empty() ? -1 : layout_.find(layout_.global_probe);
+}
+
+std::size_t MultiProbeRenderer::probe_memory_bytes() const {
+  std::size_t b = 0;
+  for (const auto& c : colors_) b += c.bytes();
+  for (const auto& d : depths_) b += d.distance.size() * sizeof(float);
+  return b;
+}
+
+struct MultiProbeRenderer::Sample {
+  glm::vec3 color{0.0f};
+  float alpha = 0.0f;
+  int probe = -1;
+  Fallback fallback = Fallback::Miss;
+};
+
+MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, const glm::dvec3& dir,
+                                                     const RenderOptions& opt, const std::vector<char>& active) const {
+  Sample s;
+  const Hit h = scene_->intersect(origin, dir);
+  if (!h.hit()) {
+    // The environment (sky) along the ray, from the global probe, or black.
+    if (opt.mode == ViewMode::Shaded && global_probe_ >= 0 && !colors_[global_probe_].empty())
+      s.color = colors_[global_probe_].sample(glm::vec3(dir));
+    return s;
+  }
+  s.alpha = 1.0f;
+  const glm::dvec3 p = origin + dir * double(h.t);
+  const glm::vec3 vdir(dir);
+  glm::vec3 n = h.normal;
+  if (glm::dot(n, vdir) > 0) n = -n;  // the side the viewer sees
+  const float cos_view = std::max(-glm::dot(n, vdir), 0.05f);
+  const float view_footprint = h.t / cos_view;
+
+  struct Cand {
+    float cost;
+    int k;
+    glm::vec3 dir;
+    float cos_inc;
+  };
+  Cand best[8];
+  int nbest = 0, visible = 0;
+  const int keep = std::clamp(opt.blend_k + 1, 2, 8);  // one more than blended: the ULR threshold
+  const ScoreWeights& w = opt.score;
+  for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
+    if (!active[k]) continue;
+    const Probe& pr = layout_.probes[k];
+    const glm::vec3 v(p - pr.position);
+    const float dist = glm::length(v);
+    if (!(dist > 1e-6f)) continue;
+    const glm::vec3 dk = v / dist;  // probe -> point
+    const float cos_inc = -glm::dot(n, dk);
+    if (cos_inc <= 0.0f) continue;  // the probe sees the other side
+    bool vis;
+    if (opt.visibility == Visibility::Depth) {
+      vis = depth_visible(depths_[k], dk, dist, cos_inc, opt.bias);
+    } else {
+      const float eps = 1e-4f * (1.0f + dist);
+      vis = !scene_->occluded(pr.position, glm::dvec3(dk), 0.0f, dist - eps);
+    }
+    if (!vis) continue;
+    ++visible;
+    if (colors_[k].empty()) continue;
+    const float angle = std::acos(std::clamp(glm::dot(vdir, dk), -1.0f, 1.0f));
+    const float footprint = dist / std::max(cos_inc, 0.05f);
+    const float pen = float(w.angle) * angle +
+                      float(w.resolution) * std::max(0.0f, std::log(footprint / view_footprint)) +
+                      float(w.incidence) * (1.0f - cos_inc);
+    double influence = 1.0;
+    if (!pr.volumes.empty()) {
+      influence = 0.0;
+      for (const Volume& vol : pr.volumes)
+        if (vol.contains(p)) influence = std::max(influence, vol.weight);
+      if (influence <= 0.0) influence = w.outside_volume;
+    }
+    const float cost = (pen + 1e-4f) / float(std::max(pr.weight * influence, 1e-6));
+    // Insertion into the small sorted list; ties keep the lower probe index.
+    Cand c{cost, static_cast<int>(k), dk, cos_inc};
+    int at = nbest < keep ? nbest++ : keep;
+    if (at == keep) {
+      if (cost >= best[keep - 1].cost) continue;
+      at = keep - 1;
+    }
+    while (at > 0 && best[at - 1].cost > cost) {
+      best[at] = best[at - 1];
+      --at;
+    }
+    best[at] = c;
+  }
+
+  auto lookup = [&](int k, const glm::vec3& d) {
+    return opt.nearest_lookup ? colors_[k].sample_nearest(d) : colors_[k].sample(d);
+  };
+  if (nbest > 0) {
+    s.probe = best[0].k;
+    s.fallback = Fallback::None;
+    const int k = std::min(opt.blend_k, nbest);
+    if (k <= 1) {
+      s.color = lookup(best[0].k, best[0].dir);
+    } else {
+      // Unstructured-lumigraph weights: 1 - cost / threshold, threshold the
+      // next-best cost (or, with no next, twice the worst blended one).
+      const float thresh = nbest > k ? best[k].cost : 2.0f * best[k - 1].cost;
+      float wsum = 0.0f;
+      glm::vec3 acc(0.0f);
+      for (int i = 0; i < k; ++i) {
+        const float wi = std::max(1.0f - best[i].cost / thresh, 0.0f) / std::max(best[i].cost, 1e-4f);
+        acc += wi * lookup(best[i].k, best[i].dir);
+        wsum += wi;
+      }
+      s.color = wsum > 0 ? acc / wsum : lookup(best[0].k, best[0].dir);
+    }
+  } else if (global_probe_ >= 0 && !colors_[global_probe_].empty()) {
+    s.fallback = Fallback::GlobalProbe;
+    s.probe = global_probe_;
+    s.color = colors_[global_probe_].sample(glm::normalize(glm::vec3(p - layout_.probes[global_probe_].position)));
+  } else if (mesh_.has_colors()) {
+    const glm::uvec3 f = mesh_.faces[h.face];
+    const glm::vec4 vc = (1.0f - h.u - h.v) * mesh_.colors[f.x] + h.u * mesh_.colors[f.y] + h.v * mesh_.colors[f.z];
+    const int idx = static_cast<int>(std::lround(vc.a * 255.0f)) - 1;
+    if (idx >= 0 && idx < 254 && static_cast<std::size_t>(idx) < colors_.size() && !colors_[idx].empty()) {
+      s.fallback = Fallback::VertexProbe;
+      s.probe = idx;
+      s.color = colors_[idx].sample(glm::normalize(glm::vec3(p - layout_.probes[idx].position)));
+    } else {
+      s.fallback = Fallback::VertexColor;
+      s.color = glm::vec3(vc);
+    }
+  } else {
+    s.fallback = Fallback::FlatColor;
+    s.color = layout_.fallback_color ? glm::vec3(*layout_.fallback_color) : glm::vec3(0.0f);
+  }
+
+  // Debug views replace the colour; shading by the view angle keeps shapes readable.
+  const float shade = 0.45f + 0.55f * cos_view;
+  switch (opt.mode) {
+    case ViewMode::Shaded:
+      break;
+    case ViewMode::ProbeIndex:
+      s.color = (s.fallback == Fallback::None ? probe_color(s.probe) : glm::vec3(0.15f)) * shade;
+      break;
+    case ViewMode::VisibleCount:
+      s.color = (visible == 0 ? glm::vec3(0.9f, 0.1f, 0.1f)
+                              : ramp(float(visible - 1) / float(std::max<std::size_t>(layout_.probes.size() - 1, 1)))) *
+                shade;
+      break;
+    case ViewMode::Incidence:
+      s.color = nbest ? ramp(std::acos(std::clamp(best[0].cos_inc, 0.0f, 1.0f)) / (0.5f * kPi)) * shade
+                      : glm::vec3(0.15f) * shade;
+      break;
+    case ViewMode::Uv:
+      if (nbest) {
+        const glm::vec2 uv = colors_[best[0].k].uv(best[0].dir);
+        s.color = glm::vec3(uv.x, uv.y, 0.0f);
+      } else {
+        s.color = glm::vec3(0.0f, 0.0f, 0.3f);
+      }
+      break;
+    case ViewMode::Fallback:
+      s.color = fallback_color(s.fallback) * shade;
+      break;
+  }
+  return s;
+}
+
+RenderResult MultiProbeRenderer::render(const Camera& cam) const { return render(cam, RenderOptions{}); }
+
+RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& opt) const {
+  const int W = cam.width, H = cam.image_height();
+  RenderResult r;
+  r.image = Image(W, H, 4);
+  r.probe.assign(std::size_t(W) * H, -1);
+  r.fallback.assign(std::size_t(W) * H, Fallback::Miss);
+  r.pixels = std::size_t(W) * H;
+  std::vector<char> active(layout_.probes.size(), 1);
+  for (std::size_t k = 0; k < layout_.probes.size(); ++k)
+    if (std::find(opt.exclude.begin(), opt.exclude.end(), layout_.probes[k].name) != opt.exclude.end()) active[k] = 0;
+  if (opt.visibility == Visibility::Depth)
+    for (std::size_t k = 0; k < active.size(); ++k)
+      if (active[k] && depths_[k].distance.empty())
+        throw std::logic_error("probe " + layout_.probes[k].name + " has no depth map");
+  const int spp = std::max(1, opt.spp);
+  const auto t0 = Clock::now();
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      glm::vec3 acc(0.0f), background(0.0f);
+      float alpha = 0.0f;
+      Sample first;
+      for (int sy = 0; sy < spp; ++sy)
+        for (int sx = 0; sx < spp; ++sx) {
+          glm::dvec3 o, d;
+          cam.ray(x + (sx + 0.5) / spp, y + (sy + 0.5) / spp, o, d);
+          const Sample s = shade(o, d, opt, active);
+          // Categorical views keep the sample nearest the centre.
+          if ((sx == spp / 2 && sy == spp / 2)) first = s;
+          acc += s.color * s.alpha;
+          background += s.color * (1.0f - s.alpha);
+          alpha += s.alpha;
+        }
+      const float inv = 1.0f / float(spp * spp);
+      float* px = r.image.at(x, y);
+      // Covered samples give the colour; uncovered ones (sky) only where no
+      // sample hit, so that the alpha channel alone carries coverage.
+      const glm::vec3 c = alpha > 0 ? acc / alpha : background / float(spp * spp);
+      px[0] = c.x;
+      px[1] = c.y;
+      px[2] = c.z;
+      px[3] = alpha * inv;
+      r.probe[std::size_t(y) * W + x] = static_cast<std::int16_t>(first.probe);
+      r.fallback[std::size_t(y) * W + x] = first.fallback;
+    }
+  });
+  r.seconds_render = since(t0);
+  double hit_area = 0, fallback_area = 0;
+  r.probe_pixels.assign(layout_.probes.size(), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (r.fallback[i] == Fallback::Miss) continue;
+      const double a = cam.pixel_solid_angle(x, y);
+      ++r.hit_pixels;
+      hit_area += a;
+      if (r.fallback[i] != Fallback::None)
+        fallback_area += a;
+      else
+        ++r.probe_pixels[r.probe[i]];
+    }
+  r.fallback_fraction = hit_area > 0 ? fallback_area / hit_area : 0.0;
+  return r;
+}
+
+}  // namespace projector

@@ -1,0 +1,117 @@
+// The multiprobe projection renderer: per pixel, a primary ray on the mesh,
+// the visibility of the hit point from each probe (depth map or exact ray),
+// a score per visible probe, and the colour of the best probe's 360 image
+// (or a soft blend of the best k). Where no probe sees the point, fallbacks
+// fire in order: the global probe, the vertex colour (alpha = probe index + 1
+// over 255 picks that probe; otherwise RGB is a flat colour), the layout's
+// fallback colour.
+//
+// Score (lower cost wins): cost = penalty / (weight x influence), where
+//   penalty = angle between the viewer's ray and the probe's ray (radians)
+//           + resolution x max(0, ln(probe footprint / viewer footprint))
+//           + incidence x (1 - cos(angle of incidence at the probe)),
+//   footprint = distance / max(cos incidence, 0.05), and influence is the
+//   largest weight of the probe's volumes that contain the point (1 without
+//   volumes; `outside_volume` when it has some but none contains the point).
+//
+// Build once, render many views: the Embree scene, probe images and depth
+// maps are made in the constructor. render() is thread-safe and its output
+// does not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "meshprep/mesh.h"
+#include "projector/camera.h"
+#include "projector/depth_map.h"
+#include "projector/image.h"
+#include "projector/layout.h"
+#include "projector/probe_image.h"
+#include "projector/ray_scene.h"
+
+namespace projector {
+
+enum class ViewMode { Shaded, ProbeIndex, VisibleCount, Incidence, Uv, Fallback };
+enum class Visibility { Depth, Ray };
+
+/// Which fallback gave a pixel its colour.
+enum class Fallback : std::uint8_t { None = 0, GlobalProbe, VertexProbe, VertexColor, FlatColor, Miss };
+
+const char* to_string(ViewMode m);
+const char* to_string(Fallback f);
+bool parse_view_mode(const std::string& s, ViewMode& out);
+
+struct ScoreWeights {
+  double angle = 1.0;       ///< per radian between the viewer's and the probe's ray
+  double resolution = 0.5;  ///< per e-fold of footprint ratio
+  double incidence = 0.5;   ///< for a grazing probe (cos = 0)
+  double outside_volume = 0.25;
+};
+
+struct RenderOptions {
+  ViewMode mode = ViewMode::Shaded;
+  Visibility visibility = Visibility::Depth;
+  int spp = 1;                  ///< samples per pixel along each axis (spp x spp, stratified)
+  int blend_k = 1;              ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
+  bool nearest_lookup = false;  ///< nearest texel instead of bilinear (for comparisons)
+  ScoreWeights score;
+  DepthBias bias;
+  std::vector<std::string> exclude;          ///< probes left out (leave-one-out)
+  DepthKind bake_kind = DepthKind::LatLong;  ///< for depth maps baked in memory
+  int bake_res = 2048;
+  DepthEncoding bake_encoding = DepthEncoding::F32;
+};
+
+struct RenderResult {
+  Image image;                      ///< RGBA linear; alpha = coverage of the mesh
+  std::vector<std::int16_t> probe;  ///< per pixel: chosen probe (-1: none)
+  std::vector<Fallback> fallback;   ///< per pixel
+  std::size_t pixels = 0, hit_pixels = 0;
+  double fallback_fraction = 0;           ///< solid-angle weighted, over hit pixels
+  double seconds_render = 0;              ///< the pixel loop alone
+  std::vector<std::size_t> probe_pixels;  ///< pixels won by each probe
+};
+
+class MultiProbeRenderer {
+ public:
+  /// Loads the probes' colour images and depth maps named in `layout` (and
+  /// bakes, from `mesh`, depth maps a probe lacks when visibility is depth).
+  /// Throws meshprep::InputError for unreadable images or maps.
+  MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RenderOptions& opt);
+  /// With probe images and depth maps given directly (for tests and the
+  /// benchmark); maps may be empty when visibility is ray.
+  MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, std::vector<ProbeImage> colors,
+                     std::vector<DepthMap> depths, const RenderOptions& opt);
+  ~MultiProbeRenderer();
+
+  RenderResult render(const Camera& cam) const;
+  RenderResult render(const Camera& cam, const RenderOptions& opt) const;
+
+  const Layout& layout() const { return layout_; }
+  const RayScene& scene() const { return *scene_; }
+  /// Seconds spent loading and baking in the constructor.
+  double seconds_setup() const { return seconds_setup_; }
+  /// A distinct, readable colour for probe `i` (probe-index mode, legends).
+  static glm::vec3 probe_color(int i);
+  static glm::vec3 fallback_color(Fallback f);
+  std::size_t probe_memory_bytes() const;
+
+ private:
+  struct Sample;
+  Sample shade(const glm::dvec3& origin, const glm::dvec3& dir, const RenderOptions& opt,
+               const std::vector<char>& active) const;
+  void init(const RenderOptions& opt);
+
+  const meshprep::Mesh& mesh_;
+  Layout layout_;
+  std::unique_ptr<RayScene> scene_;
+  std::vector<ProbeImage> colors_;
+  std::vector<DepthMap> depths_;
+  int global_probe_ = -1;
+  double seconds_setup_ = 0;
+};
+
+}  // namespace projector

@@ -1,0 +1,294 @@
+// The multiprobe renderer on analytic scenes with known answers.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+#include "projector/latlong.h"
+#include "projector/renderer.h"
+#include "test_util.h"
+
+using namespace projector;
+
+namespace {
+
+/// An inward-facing box (a closed room) around `c`.
+meshprep::Mesh room(const glm::dvec3& c, double h) {
+  meshprep::Mesh m = testutil::make_cube(c - glm::dvec3(h), 2 * h);
+  for (auto& f : m.faces) std::swap(f.y, f.z);
+  return m;
+}
+
+/// A smooth, direction-dependent colour (the probe's "photograph").
+glm::vec3 pattern(const glm::dvec3& d) {
+  const double lon = std::atan2(d.x, -d.z), lat = std::asin(std::clamp(d.y, -1.0, 1.0));
+  return glm::vec3(0.5 + 0.4 * std::sin(3 * lon) * std::cos(lat), 0.5 + 0.4 * std::sin(2 * lat),
+                   0.5 + 0.3 * std::cos(lon));
+}
+
+Image pattern_image(int w) {
+  Image im(w, w / 2, 3);
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < w; ++x) {
+      const glm::vec3 c = pattern(latlong_direction(x + 0.5, y + 0.5, w, im.height));
+      float* p = im.at(x, y);
+      p[0] = c.x, p[1] = c.y, p[2] = c.z;
+    }
+  return im;
+}
+
+Image flat_image(int w, glm::vec3 c) {
+  Image im(w, w / 2, 3);
+  for (std::size_t i = 0; i < im.pixels.size(); i += 3)
+    im.pixels[i] = c.x, im.pixels[i + 1] = c.y, im.pixels[i + 2] = c.z;
+  return im;
+}
+
+Layout layout_of(std::initializer_list<glm::dvec3> positions) {
+  Layout l;
+  int i = 0;
+  for (const auto& p : positions) {
+    Probe pr;
+    pr.name = "p" + std::to_string(i++);
+    pr.position = p;
+    l.probes.push_back(pr);
+  }
+  return l;
+}
+
+/// WS-PSNR of the hit pixels of `a` against `b` (cos-latitude weights).
+double ws_psnr(const Image& a, const Image& b) {
+  double se = 0, wsum = 0;
+  for (int y = 0; y < a.height; ++y) {
+    const double w = latlong_row_weight(y, a.height);
+    for (int x = 0; x < a.width; ++x) {
+      if (a.at(x, y)[3] <= 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double e = std::clamp(a.at(x, y)[c], 0.f, 1.f) - std::clamp(b.at(x, y)[c], 0.f, 1.f);
+        se += w * e * e;
+      }
+      wsum += 3 * w;
+    }
+  }
+  return se > 0 ? 10 * std::log10(wsum / se) : INFINITY;
+}
+
+}  // namespace
+
+TEST(Renderer, ProbeInsideATexturedBoxRendersItsImageBack) {
+  const glm::dvec3 c(1.0, 1.7, -2.0);
+  const meshprep::Mesh m = room(c, 3.0);
+  const Layout l = layout_of({c});
+  const Image img = pattern_image(256);
+  for (Visibility vis : {Visibility::Depth, Visibility::Ray}) {
+    RenderOptions o;
+    o.visibility = vis;
+    o.bake_res = 512;
+    const MultiProbeRenderer r(m, l, {ProbeImage(img)}, {}, o);
+    Camera cam;
+    cam.position = c;
+    cam.width = 256;
+    const RenderResult res = r.render(cam, o);
+    EXPECT_EQ(res.hit_pixels, res.pixels);
+    EXPECT_EQ(res.fallback_fraction, 0.0);
+    EXPECT_GE(ws_psnr(res.image, img), 40.0);
+    // No cracks at the seam (first and last columns) or the poles (rows 0, H-1).
+    for (int y : {0, 1, 64, 126, 127})
+      for (int x : {0, 1, 128, 254, 255}) {
+        const float* p = res.image.at(x, y);
+        const float* q = img.at(x, y);
+        ASSERT_EQ(p[3], 1.0f) << x << "," << y;
+        for (int k = 0; k < 3; ++k) ASSERT_NEAR(p[k], q[k], 0.02) << x << "," << y;
+      }
+  }
+}
+
+TEST(Renderer, SeamLookupInterpolatesAcrossTheEdge) {
+  Image im(8, 4, 3, 0.0f);
+  for (int y = 0; y < 4; ++y) im.at(0, y)[0] = 1.0f;  // first column red, last black
+  const ProbeImage p(im);
+  // +Z is exactly the seam: halfway between the last and the first column.
+  EXPECT_NEAR(p.sample({0, 0, 1}).x, 0.5f, 1e-3f);
+  EXPECT_NEAR(p.sample(glm::normalize(glm::vec3(1e-4f, 0, 1))).x, 0.5f, 0.01f);
+  // The poles are finite and clamp to the top and bottom rows.
+  EXPECT_TRUE(std::isfinite(p.sample({0, 1, 0}).x));
+  EXPECT_TRUE(std::isfinite(p.sample({0, -1, 0}).y));
+}
+
+namespace {
+/// Ground and a 3 m wall at x = 0; probe A left of it, probe B right.
+meshprep::Mesh divided_plaza() {
+  meshprep::Mesh g = testutil::make_grid(20, 20.0);
+  for (auto& p : g.positions) p -= glm::dvec3(10.0, 0.0, 10.0);
+  g.append(testutil::make_cube(glm::dvec3(-0.1, 0.0, -10.0), 1.0),
+           glm::scale(glm::dmat4(1.0), glm::dvec3(0.2, 3.0, 20.0)), 1000);
+  return g;
+}
+}  // namespace
+
+TEST(Renderer, APointSeenByOneProbeOnlyTakesItsColour) {
+  const meshprep::Mesh m = divided_plaza();
+  const Layout l = layout_of({{-3, 1.7, 0}, {3, 1.7, 0}});
+  const std::vector<ProbeImage> colors = {ProbeImage(flat_image(64, {1, 0, 0})), ProbeImage(flat_image(64, {0, 0, 1}))};
+  for (Visibility vis : {Visibility::Depth, Visibility::Ray})
+    for (DepthEncoding enc : {DepthEncoding::F32, DepthEncoding::F16, DepthEncoding::U16, DepthEncoding::Rgba8}) {
+      if (vis == Visibility::Ray && enc != DepthEncoding::F32) continue;
+      RenderOptions o;
+      o.visibility = vis;
+      o.bake_encoding = enc;
+      o.bake_res = 1024;
+      const MultiProbeRenderer r(m, l, colors, {}, o);
+      Camera cam;
+      cam.position = {-2, 1.6, -1};
+      cam.width = 256;
+      const RenderResult res = r.render(cam, o);
+      int left = 0, wrong = 0;
+      for (int y = 0; y < res.image.height; ++y)
+        for (int x = 0; x < res.image.width; ++x) {
+          glm::dvec3 o3, d;
+          cam.ray(x + 0.5, y + 0.5, o3, d);
+          const Hit h = r.scene().intersect(o3, d);
+          if (!h.hit()) continue;
+          const glm::dvec3 p = o3 + d * double(h.t);
+          if (p.x > -0.15) continue;  // the left half, wall included
+          ++left;
+          const float* px = res.image.at(x, y);
+          if (res.probe[std::size_t(y) * res.image.width + x] == 1 || px[2] > 0.01f) ++wrong;
+        }
+      EXPECT_GT(left, 1000);
+      EXPECT_EQ(wrong, 0) << "visibility " << (vis == Visibility::Ray ? "ray" : "depth") << " " << to_string(enc);
+    }
+}
+
+TEST(Renderer, EachFallbackFiresWhereExpected) {
+  // The viewer stands in a closed room no probe is in: nothing is visible.
+  const glm::dvec3 c(0, 1.5, 0);
+  meshprep::Mesh m = room(c, 2.0);
+  const Layout base = layout_of({{10, 1.7, 0}, {-10, 1.7, 0}});
+  const std::vector<ProbeImage> colors = {ProbeImage(flat_image(32, {1, 0, 0})), ProbeImage(flat_image(32, {0, 1, 0}))};
+  Camera cam;
+  cam.position = c;
+  cam.width = 64;
+  auto fallbacks_of = [&](const meshprep::Mesh& mesh, const Layout& l) {
+    RenderOptions o;
+    o.visibility = Visibility::Ray;
+    const MultiProbeRenderer r(mesh, l, colors, {}, o);
+    return r.render(cam, o);
+  };
+  auto all_are = [](const RenderResult& res, Fallback f) {
+    for (auto x : res.fallback)
+      if (x != f) return false;
+    return true;
+  };
+  Layout with_global = base;
+  with_global.global_probe = "p1";
+  RenderResult res = fallbacks_of(m, with_global);
+  EXPECT_TRUE(all_are(res, Fallback::GlobalProbe));
+  EXPECT_NEAR(res.image.at(5, 20)[1], 1.0f, 1e-3f);  // the global probe's green
+  EXPECT_DOUBLE_EQ(res.fallback_fraction, 1.0);
+
+  m.colors.assign(m.vertex_count(), glm::vec4(0.2f, 0.3f, 0.4f, 1.0f));  // alpha 1: a flat colour
+  res = fallbacks_of(m, base);
+  EXPECT_TRUE(all_are(res, Fallback::VertexColor));
+  EXPECT_NEAR(res.image.at(10, 10)[2], 0.4f, 1e-5f);
+
+  m.colors.assign(m.vertex_count(), glm::vec4(0.2f, 0.3f, 0.4f, 1.0f / 255.0f));  // alpha 1/255: probe 0
+  res = fallbacks_of(m, base);
+  EXPECT_TRUE(all_are(res, Fallback::VertexProbe));
+  EXPECT_NEAR(res.image.at(10, 10)[0], 1.0f, 1e-3f);
+
+  m.colors.clear();
+  Layout flat = base;
+  flat.fallback_color = glm::dvec3(0.25, 0.5, 0.75);
+  res = fallbacks_of(m, flat);
+  EXPECT_TRUE(all_are(res, Fallback::FlatColor));
+  EXPECT_NEAR(res.image.at(3, 3)[0], 0.25f, 1e-6f);
+  EXPECT_NEAR(res.image.at(3, 3)[2], 0.75f, 1e-6f);
+}
+
+TEST(Renderer, ExcludedProbesAreNotUsed) {
+  const glm::dvec3 c(0, 1.5, 0);
+  const meshprep::Mesh m = room(c, 3.0);
+  const Layout l = layout_of({c + glm::dvec3(0.5, 0, 0), c - glm::dvec3(0.5, 0, 0)});
+  const std::vector<ProbeImage> colors = {ProbeImage(flat_image(32, {1, 0, 0})), ProbeImage(flat_image(32, {0, 1, 0}))};
+  RenderOptions o;
+  o.visibility = Visibility::Ray;
+  o.exclude = {"p0"};
+  const MultiProbeRenderer r(m, l, colors, {}, o);
+  Camera cam;
+  cam.position = c;
+  cam.width = 64;
+  const RenderResult res = r.render(cam, o);
+  EXPECT_EQ(res.probe_pixels[0], 0u);
+  EXPECT_EQ(res.probe_pixels[1], res.hit_pixels);
+}
+
+TEST(Renderer, PinholeAndEquirectAgreeWhereTheyOverlap) {
+  const glm::dvec3 c(0.3, 1.7, -0.2);
+  const meshprep::Mesh m = room(glm::dvec3(0, 1.5, 0), 4.0);
+  const Layout l = layout_of({c});
+  const Image img = pattern_image(512);
+  RenderOptions o;
+  o.visibility = Visibility::Ray;
+  const MultiProbeRenderer r(m, l, {ProbeImage(img)}, {}, o);
+  Camera eq;
+  eq.position = c + glm::dvec3(0.4, -0.1, 0.3);  // off the probe: a real projection
+  eq.width = 1024;
+  const RenderResult e = r.render(eq, o);
+  for (double yaw : {0.0, 100.0, 180.0}) {
+    Camera ph = eq;
+    ph.type = Camera::Type::Pinhole;
+    ph.width = 160;
+    ph.height = 120;
+    ph.vfov_deg = 70;
+    ph.yaw_deg = yaw;
+    ph.pitch_deg = 20;
+    const RenderResult p = r.render(ph, o);
+    double err = 0;
+    for (int y = 0; y < ph.height; ++y)
+      for (int x = 0; x < ph.width; ++x) {
+        glm::dvec3 o3, d;
+        ph.ray(x + 0.5, y + 0.5, o3, d);
+        const glm::dvec2 xy = latlong_coords(d, eq.width, eq.width / 2);
+        const int ex = std::min(int(xy.x), eq.width - 1), ey = std::min(int(xy.y), eq.width / 2 - 1);
+        for (int k = 0; k < 3; ++k) err += std::abs(p.image.at(x, y)[k] - e.image.at(ex, ey)[k]);
+      }
+    EXPECT_LT(err / (3.0 * ph.width * ph.height), 0.01) << "yaw " << yaw;
+  }
+}
+
+TEST(Renderer, OutputDoesNotDependOnTheThreadCount) {
+  const meshprep::Mesh m = divided_plaza();
+  const Layout l = layout_of({{-3, 1.7, 0}, {3, 1.7, 2}});
+  const std::vector<ProbeImage> colors = {ProbeImage(pattern_image(128)), ProbeImage(pattern_image(128))};
+  RenderOptions o;
+  o.spp = 2;
+  o.blend_k = 2;
+  o.bake_res = 256;
+  const MultiProbeRenderer r(m, l, colors, {}, o);
+  Camera cam;
+  cam.position = {0.5, 1.6, 3};
+  cam.width = 128;
+  const RenderResult a = r.render(cam, o);
+  RenderResult b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    b = r.render(cam, o);
+  }
+  EXPECT_EQ(a.image.pixels, b.image.pixels);
+  EXPECT_EQ(a.probe, b.probe);
+}
+
+TEST(Renderer, StereoPairIsOverUnderWithEyesApart) {
+  Camera cam;
+  cam.width = 64;
+  cam.ipd = 0.064;
+  EXPECT_EQ(cam.image_height(), 64);
+  glm::dvec3 ol, or_, d;
+  cam.ray(16.5, 10.5, ol, d);
+  cam.ray(16.5, 42.5, or_, d);
+  EXPECT_NEAR(glm::length(ol - or_), 0.064, 1e-9);
+}
