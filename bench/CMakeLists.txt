@@ -4,3 +4,7 @@ target_compile_definitions(panoprep_bench_io PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(panoprep_bench_io PRIVATE meshprep panoprep_samples benchmark::benchmark ${OPENMESH_CORE_LIBRARY})
 # GCC 12 false positive inside OpenMesh headers.
 target_compile_options(panoprep_bench_io PRIVATE -Wno-maybe-uninitialized)
+
+# A harness that prints one line a case (speed and quality in one run).
+add_executable(panoprep_bench_render render_bench.cpp)
+target_link_libraries(panoprep_bench_render PRIVATE projector panoprep_samples)

@@ -21,6 +21,8 @@ namespace meshprep {
 struct Material {
   std::string name;
   glm::vec4 base_color{1.0f};  ///< linear RGBA factor
+  float metallic = 0.0f;       ///< glTF metallic factor (reference bakes' specular colour)
+  float roughness = 1.0f;      ///< glTF roughness factor (1: no highlight)
   /// Base colour texture: a path (absolute, or relative to the current
   /// directory) or, when `texture_data` is set, an embedded encoded image.
   std::string texture_path;

@@ -48,6 +48,9 @@ struct DepthMap {
   void texel(const glm::vec3& dir, int& x, int& y, float& angle) const;
   /// Distance stored in the texel that `dir` falls in.
   float lookup(const glm::vec3& dir) const;
+  /// The largest distance of the 2 x 2 texels around `dir` (bilinear
+  /// footprint, wrapping at the seam); `angle` gets the texel angle.
+  float lookup_max2x2(const glm::vec3& dir, float& angle) const;
   /// Unit direction through the centre of texel (x, y).
   glm::dvec3 texel_direction(int x, int y) const;
   /// Largest finite distance (0 when there is none).
@@ -81,10 +84,10 @@ DepthMap read_depth_map(const std::string& path);
 
 /// Visibility of a surface point from a probe through its depth map.
 struct DepthBias {
-  float constant = 0.01f;  ///< metres (SIBR's 1e-2)
-  float slope = 1.5f;      ///< x the distance a texel spans on the surface at this incidence
-  float relative = 2.0f;   ///< x the encoding's relative error
-  float max_slope_tan = 20.0f;
+  float constant = 0.01f;      ///< metres (SIBR's 1e-2)
+  float slope = 0.5f;          ///< x the distance a texel spans on the surface at this incidence
+  float relative = 2.0f;       ///< x the encoding's relative error
+  float max_slope_tan = 4.0f;  ///< beyond ~76 degrees the 2 x 2 maximum covers the slope
 };
 
 /// True when `point` (at `dist` from the probe along unit `dir`, surface

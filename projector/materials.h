@@ -18,6 +18,11 @@ class MaterialSampler {
   explicit MaterialSampler(const meshprep::Mesh& mesh);
   /// Linear RGBA at a hit of `mesh` (the mesh given to the constructor).
   glm::vec4 albedo(const Hit& h) const;
+  /// The material of the hit face, or nullptr.
+  const meshprep::Material* material(const Hit& h) const {
+    if (!mesh_.has_face_materials() || mesh_.face_material[h.face] == meshprep::kNoMaterial) return nullptr;
+    return &mesh_.materials[mesh_.face_material[h.face]];
+  }
   std::size_t textures_decoded() const;
 
  private:

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace projector {
@@ -55,8 +56,28 @@ glm::vec4 shade(const RayScene& scene, const MaterialSampler& mats, const glm::d
     ao = float(open) / opt.ao_rays;
   }
   const float sky = opt.sky * static_cast<float>(0.8 + 0.2 * n.y) * (0.25f + 0.75f * ao);
-  const glm::vec4 a = mats.albedo(h);
-  return glm::vec4(glm::vec3(a) * (sky + opt.sun * sun), 1.0f);
+  const glm::vec3 albedo(mats.albedo(h));
+  const meshprep::Material* mat = mats.material(h);
+  const float rough = mat ? std::clamp(mat->roughness, 0.02f, 1.0f) : 1.0f, metal = mat ? mat->metallic : 0.0f;
+  glm::vec3 c = albedo * (1.0f - metal) * (sky + opt.sun * sun);
+  if (rough < 0.95f) {
+    // View-dependent terms, as offline renders have them: a Blinn-Phong sun
+    // highlight and the sky's reflection, with Schlick's Fresnel.
+    const float gloss = (1.0f - rough) * (1.0f - rough);
+    const float cos_v = static_cast<float>(std::max(-glm::dot(d, n), 0.0));
+    const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), albedo, metal);
+    const glm::vec3 fresnel = f0 + (glm::vec3(1.0f) - f0) * std::pow(1.0f - cos_v, 5.0f);
+    const glm::dvec3 refl = d - 2.0 * glm::dot(d, n) * n;
+    glm::vec3 spec = sky_color(refl) * (opt.sky * 1.5f) * (0.25f + 0.75f * ao);
+    if (sun > 0) {
+      const glm::dvec3 half = glm::normalize(opt.sun_direction - d);
+      const float e = 2.0f / std::max(rough * rough * rough * rough, 1e-3f) - 2.0f;
+      const float blinn = std::pow(static_cast<float>(std::max(glm::dot(n, half), 0.0)), e) * (e + 8.0f) / 25.13f;
+      spec += glm::vec3(opt.sun * blinn * sun);
+    }
+    c += gloss * fresnel * spec;
+  }
+  return glm::vec4(c, 1.0f);
 }
 
 }  // namespace

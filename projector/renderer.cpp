@@ -22,6 +22,14 @@ glm::vec3 ramp(float t) {
   const glm::vec3 a(0.27f, 0.0f, 0.33f), b(0.13f, 0.57f, 0.55f), c(0.99f, 0.91f, 0.14f);
   return t < 0.5f ? glm::mix(a, b, t * 2) : glm::mix(b, c, t * 2 - 1);
 }
+/// acos to 7e-5 rad (Abramowitz & Stegun 4.4.45), a few times faster than std::acos.
+inline float fast_acos(float x) {
+  x = std::clamp(x, -1.0f, 1.0f);
+  const float ax = std::abs(x);
+  const float r = std::sqrt(1.0f - ax) * (1.5707288f + ax * (-0.2121144f + ax * (0.0742610f - 0.0187293f * ax)));
+  return x >= 0 ? r : kPi - r;
+}
+
 }  // namespace
 
 const char* to_string(ViewMode m) {
@@ -177,18 +185,20 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
   const float cos_view = std::max(-glm::dot(n, vdir), 0.05f);
   const float view_footprint = h.t / cos_view;
 
+  // Score every probe facing the point first (cheap), then test visibility
+  // (the expensive part) in order of cost, stopping once enough are found.
   struct Cand {
     float cost;
     int k;
     glm::vec3 dir;
-    float cos_inc;
+    float dist, cos_inc;
   };
-  Cand best[8];
-  int nbest = 0, visible = 0;
-  const int keep = std::clamp(opt.blend_k + 1, 2, 8);  // one more than blended: the ULR threshold
+  thread_local std::vector<Cand> cands;
+  cands.clear();
   const ScoreWeights& w = opt.score;
+  const bool count_all = opt.mode == ViewMode::VisibleCount;
   for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
-    if (!active[k]) continue;
+    if (!active[k] || (colors_[k].empty() && !count_all)) continue;
     const Probe& pr = layout_.probes[k];
     const glm::vec3 v(p - pr.position);
     const float dist = glm::length(v);
@@ -196,41 +206,49 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
     const glm::vec3 dk = v / dist;  // probe -> point
     const float cos_inc = -glm::dot(n, dk);
     if (cos_inc <= 0.0f) continue;  // the probe sees the other side
+    float cost;
+    if (opt.nearest_probe) {
+      cost = dist;
+    } else {
+      const float angle = fast_acos(glm::dot(vdir, dk));
+      const float footprint = dist / std::max(cos_inc, 0.05f);
+      double influence = 1.0;
+      if (!pr.volumes.empty()) {
+        influence = 0.0;
+        for (const Volume& vol : pr.volumes)
+          if (vol.contains(p)) influence = std::max(influence, vol.weight);
+        if (influence <= 0.0) influence = w.outside_volume;
+      }
+      // A log-cost: footprint ratios multiply, angles and weights add.
+      // Farther probes (coarser footprint) pay in full; closer ones gain a little.
+      const float lr = std::log(footprint / view_footprint);
+      cost = (lr > 0 ? float(w.resolution) : float(w.closer)) * lr + float(w.angle) * angle +
+             float(w.incidence) * (1.0f - cos_inc) - float(std::log(std::max(pr.weight * influence, 1e-6)));
+      // A probe whose ray is within half a texel of the viewer's sees what
+      // the viewer sees: it wins, so a render at a probe gives its image back.
+      if (angle < 0.5f * kPi / std::max(colors_[k].height(), 1)) cost = -1e30f;
+    }
+    cands.push_back(
+        {colors_[k].empty() ? std::numeric_limits<float>::infinity() : cost, static_cast<int>(k), dk, dist, cos_inc});
+  }
+  // Insertion sort: few probes; ties keep the lower probe index.
+  for (std::size_t i = 1; i < cands.size(); ++i)
+    for (std::size_t j = i; j > 0 && cands[j - 1].cost > cands[j].cost; --j) std::swap(cands[j], cands[j - 1]);
+  const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
+  Cand best[8];
+  int nbest = 0, visible = 0;
+  for (const Cand& c : cands) {
+    if (nbest >= want && !count_all) break;
     bool vis;
     if (opt.visibility == Visibility::Depth) {
-      vis = depth_visible(depths_[k], dk, dist, cos_inc, opt.bias);
+      vis = depth_visible(depths_[c.k], c.dir, c.dist, c.cos_inc, opt.bias);
     } else {
-      const float eps = 1e-4f * (1.0f + dist);
-      vis = !scene_->occluded(pr.position, glm::dvec3(dk), 0.0f, dist - eps);
+      const float eps = 1e-4f * (1.0f + c.dist);
+      vis = !scene_->occluded(layout_.probes[c.k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
     }
     if (!vis) continue;
     ++visible;
-    if (colors_[k].empty()) continue;
-    const float angle = std::acos(std::clamp(glm::dot(vdir, dk), -1.0f, 1.0f));
-    const float footprint = dist / std::max(cos_inc, 0.05f);
-    const float pen = float(w.angle) * angle +
-                      float(w.resolution) * std::max(0.0f, std::log(footprint / view_footprint)) +
-                      float(w.incidence) * (1.0f - cos_inc);
-    double influence = 1.0;
-    if (!pr.volumes.empty()) {
-      influence = 0.0;
-      for (const Volume& vol : pr.volumes)
-        if (vol.contains(p)) influence = std::max(influence, vol.weight);
-      if (influence <= 0.0) influence = w.outside_volume;
-    }
-    const float cost = (pen + 1e-4f) / float(std::max(pr.weight * influence, 1e-6));
-    // Insertion into the small sorted list; ties keep the lower probe index.
-    Cand c{cost, static_cast<int>(k), dk, cos_inc};
-    int at = nbest < keep ? nbest++ : keep;
-    if (at == keep) {
-      if (cost >= best[keep - 1].cost) continue;
-      at = keep - 1;
-    }
-    while (at > 0 && best[at - 1].cost > cost) {
-      best[at] = best[at - 1];
-      --at;
-    }
-    best[at] = c;
+    if (nbest < want && std::isfinite(c.cost)) best[nbest++] = c;
   }
 
   auto lookup = [&](int k, const glm::vec3& d) {
@@ -243,13 +261,14 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
     if (k <= 1) {
       s.color = lookup(best[0].k, best[0].dir);
     } else {
-      // Unstructured-lumigraph weights: 1 - cost / threshold, threshold the
-      // next-best cost (or, with no next, twice the worst blended one).
-      const float thresh = nbest > k ? best[k].cost : 2.0f * best[k - 1].cost;
+      // Soft weights falling with the log-cost above the best, cut to zero
+      // at the next-best candidate (the unstructured-lumigraph threshold).
+      const float thresh = nbest > k ? best[k].cost : best[k - 1].cost + 1.0f;
       float wsum = 0.0f;
       glm::vec3 acc(0.0f);
       for (int i = 0; i < k; ++i) {
-        const float wi = std::max(1.0f - best[i].cost / thresh, 0.0f) / std::max(best[i].cost, 1e-4f);
+        const float span = std::max(thresh - best[0].cost, 1e-4f);
+        const float wi = std::max(1.0f - (best[i].cost - best[0].cost) / span, 0.0f) + (i == 0 ? 1e-3f : 0.0f);
         acc += wi * lookup(best[i].k, best[i].dir);
         wsum += wi;
       }

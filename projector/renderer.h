@@ -6,13 +6,18 @@
 // over 255 picks that probe; otherwise RGB is a flat colour), the layout's
 // fallback colour.
 //
-// Score (lower cost wins): cost = penalty / (weight x influence), where
-//   penalty = angle between the viewer's ray and the probe's ray (radians)
-//           + resolution x max(0, ln(probe footprint / viewer footprint))
-//           + incidence x (1 - cos(angle of incidence at the probe)),
-//   footprint = distance / max(cos incidence, 0.05), and influence is the
-//   largest weight of the probe's volumes that contain the point (1 without
-//   volumes; `outside_volume` when it has some but none contains the point).
+// Score: a log-cost per visible probe, lowest wins:
+//   cost = resolution x ln(r) if r > 1, closer x ln(r) if r <= 1
+//        + angle x (angle between the viewer's ray and the probe's, radians)
+//        + incidence x (1 - cos incidence at the probe)
+//        - ln(weight x influence),
+//   r = probe footprint / viewer footprint, footprint = distance / max(cos
+//   incidence, 0.05); influence is the largest weight of the probe's volumes
+//   that contain the point (1 without volumes; `outside_volume` when it has
+//   some but none contains it). A probe whose ray is within half a texel of
+//   the viewer's wins outright (a render at a probe gives its image back).
+//   Blending weights fall linearly with the cost above the best, reaching
+//   zero at the next-best candidate (the unstructured-lumigraph threshold).
 //
 // Build once, render many views: the Embree scene, probe images and depth
 // maps are made in the constructor. render() is thread-safe and its output
@@ -45,9 +50,11 @@ const char* to_string(Fallback f);
 bool parse_view_mode(const std::string& s, ViewMode& out);
 
 struct ScoreWeights {
-  double angle = 1.0;       ///< per radian between the viewer's and the probe's ray
-  double resolution = 0.5;  ///< per e-fold of footprint ratio
-  double incidence = 0.5;   ///< for a grazing probe (cos = 0)
+  // Defaults chosen by bench/render_bench (PANOPREP_SWEEP_WEIGHTS=1) on the sample.
+  double angle = 0.1;       ///< per radian between the viewer's and the probe's ray
+  double resolution = 1.0;  ///< per e-fold of footprint ratio, for a coarser probe than the viewer
+  double closer = 0.25;     ///< per e-fold of footprint ratio, for a sharper one (a gain)
+  double incidence = 0.0;   ///< for a grazing probe (cos = 0); the footprint already counts incidence
   double outside_volume = 0.25;
 };
 
@@ -57,6 +64,7 @@ struct RenderOptions {
   int spp = 1;                  ///< samples per pixel along each axis (spp x spp, stratified)
   int blend_k = 1;              ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
   bool nearest_lookup = false;  ///< nearest texel instead of bilinear (for comparisons)
+  bool nearest_probe = false;   ///< the naive choice: the nearest visible probe, no score (for comparisons)
   ScoreWeights score;
   DepthBias bias;
   std::vector<std::string> exclude;          ///< probes left out (leave-one-out)

@@ -21,10 +21,12 @@ double WaveNoise::operator()(const glm::dvec3& p) const {
   return s;
 }
 
-std::uint32_t Builder::material(const std::string& name, const glm::vec4& base_color) {
+std::uint32_t Builder::material(const std::string& name, const glm::vec4& base_color, float metallic, float roughness) {
   meshprep::Material m;
   m.name = name;
   m.base_color = base_color;
+  m.metallic = metallic;
+  m.roughness = roughness;
   mesh_.materials.push_back(m);
   return static_cast<std::uint32_t>(mesh_.materials.size() - 1);
 }

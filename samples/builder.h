@@ -49,7 +49,8 @@ class Builder {
   using SurfaceFn = std::function<glm::dvec3(double u, double v)>;
   using ColorFn = std::function<glm::vec4(const glm::dvec3& p)>;
 
-  std::uint32_t material(const std::string& name, const glm::vec4& base_color);
+  std::uint32_t material(const std::string& name, const glm::vec4& base_color, float metallic = 0.0f,
+                         float roughness = 1.0f);
 
   /// A grid of nu x nv quads over P(u, v), u, v in [0, 1]. The front side is
   /// dP/du x dP/dv. UVs are (u * uv_scale.x, v * uv_scale.y).

@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 /// Bumped whenever the generated scene changes, so caches are rebuilt.
-constexpr int kGeneratorVersion = 1;
+constexpr int kGeneratorVersion = 2;
 
 glm::dvec3 revolve(double r, double y, double theta, const glm::dvec3& c) {
   return c + glm::dvec3(r * std::sin(theta), y, r * std::cos(theta));
@@ -249,11 +249,11 @@ projector::Layout sample_layout() {
 SampleScene build_sample_scene(const SampleOptions& opt) {
   const double d = opt.detail;
   Builder b;
-  const auto ground = b.material("paving", {1, 1, 1, 1});
-  const auto facade = b.material("facade", {1, 1, 1, 1});
-  const auto stone = b.material("stone", {0.82f, 0.8f, 0.74f, 1});
-  const auto iron = b.material("iron", {0.12f, 0.12f, 0.13f, 1});
-  const auto bronze = b.material("bronze", {1, 1, 1, 1});
+  const auto ground = b.material("paving", {1, 1, 1, 1}, 0.0f, 0.75f);
+  const auto facade = b.material("facade", {1, 1, 1, 1}, 0.0f, 0.6f);
+  const auto stone = b.material("stone", {0.82f, 0.8f, 0.74f, 1}, 0.0f, 0.55f);
+  const auto iron = b.material("iron", {0.12f, 0.12f, 0.13f, 1}, 1.0f, 0.4f);
+  const auto bronze = b.material("bronze", {1, 1, 1, 1}, 0.9f, 0.3f);
   add_ground(b, d, ground);
   add_buildings(b, d, facade);
   add_arcade(b, d, stone);

@@ -76,6 +76,8 @@ class GltfReader {
       const auto& gm = m_.materials[i];
       Material mat;
       mat.name = gm.name;
+      mat.metallic = static_cast<float>(gm.pbrMetallicRoughness.metallicFactor);
+      mat.roughness = static_cast<float>(gm.pbrMetallicRoughness.roughnessFactor);
       const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
       if (f.size() == 4) mat.base_color = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
       const auto& ti = gm.pbrMetallicRoughness.baseColorTexture;

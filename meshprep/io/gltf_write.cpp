@@ -144,8 +144,8 @@ std::string write_gltf(const Mesh& mesh, bool binary, const std::string& path, D
     json pbr = {{"baseColorFactor",
                  {glm::clamp(mat.base_color.r, 0.f, 1.f), glm::clamp(mat.base_color.g, 0.f, 1.f),
                   glm::clamp(mat.base_color.b, 0.f, 1.f), glm::clamp(mat.base_color.a, 0.f, 1.f)}},
-                {"metallicFactor", 0.0},
-                {"roughnessFactor", 1.0}};
+                {"metallicFactor", glm::clamp(mat.metallic, 0.f, 1.f)},
+                {"roughnessFactor", glm::clamp(mat.roughness, 0.f, 1.f)}};
     json image;
     if (!mat.texture_data.empty()) {
       const std::string mime = mat.texture_mime.empty() ? "image/png" : mat.texture_mime;

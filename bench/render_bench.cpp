@@ -1,0 +1,199 @@
+// The multiprobe renderer on the sample plaza: speed side by side with bare
+// Embree primary rays on the same mesh and camera, and quality at the walk
+// views (between probes) against the reference renders, side by side with the
+// naive choice "nearest visible probe, bilinear lookup". One line a case.
+//   build/bin/panoprep_bench_render [WIDTH=2048]
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "projector/latlong.h"
+#include "projector/reference.h"
+#include "projector/renderer.h"
+#include "samples/sample_scene.h"
+
+using namespace projector;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double ws_psnr(const Image& a, const Image& b) {
+  double se = 0, wsum = 0;
+  for (int y = 0; y < a.height; ++y) {
+    const double w = latlong_row_weight(y, a.height);
+    for (int x = 0; x < a.width; ++x) {
+      if (a.at(x, y)[3] <= 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double e = std::clamp(a.at(x, y)[c], 0.f, 1.f) - std::clamp(b.at(x, y)[c], 0.f, 1.f);
+        se += w * e * e;
+      }
+      wsum += 3 * w;
+    }
+  }
+  return se > 0 ? 10 * std::log10(wsum / se) : INFINITY;
+}
+
+/// Bare Embree: one primary ray a pixel of the same camera, nothing else.
+double bare_rays_seconds(const RayScene& scene, const Camera& cam, std::size_t* hits) {
+  const int W = cam.width, H = cam.image_height();
+  std::vector<char> hit(std::size_t(W) * H);
+  const auto t0 = Clock::now();
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      glm::dvec3 o, d;
+      cam.ray(x + 0.5, y + 0.5, o, d);
+      hit[std::size_t(y) * W + x] = scene.intersect(o, d).hit();
+    }
+  });
+  const double s = since(t0);
+  *hits = 0;
+  for (char c : hit) *hits += c;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int width = argc > 1 ? std::atoi(argv[1]) : 2048;
+  const samples::SampleScene dense = samples::build_sample_scene();
+  samples::SampleOptions lo;
+  lo.detail = 0.02;
+  const samples::SampleScene low = samples::build_sample_scene(lo);
+  Layout layout = dense.layout;
+  for (const glm::dvec3 extra : {glm::dvec3(5, 1.7, -5), glm::dvec3(-5, 1.7, 10)}) {  // nine probes
+    Probe p;
+    p.name = "p" + std::to_string(layout.probes.size());
+    p.position = extra;
+    layout.probes.push_back(p);
+  }
+
+  // Reference renders of the dense mesh at the probes and the views.
+  const auto t_ref = Clock::now();
+  const RayScene dense_scene(dense.mesh);
+  const MaterialSampler mats(dense.mesh);
+  ShadeOptions shade;
+  shade.spp = 1;
+  std::vector<ProbeImage> colors;
+  std::vector<Image> probe_truth;
+  Camera cam;
+  cam.width = width;
+  for (const Probe& p : layout.probes) {
+    cam.position = p.position;
+    probe_truth.push_back(render_shaded(dense_scene, mats, cam, shade));
+    colors.emplace_back(probe_truth.back());
+  }
+  std::vector<Image> view_refs;
+  for (const auto& v : layout.views) {
+    cam.position = v;
+    view_refs.push_back(render_shaded(dense_scene, mats, cam, shade));
+  }
+  std::printf("setup: %zu reference images of %d x %d in %.1f s\n", colors.size() + view_refs.size(), width, width / 2,
+              since(t_ref));
+
+  for (const auto* scene_mesh : {&dense, &low}) {
+    const char* name = scene_mesh == &dense ? "dense" : "low";
+    RenderOptions opt;
+    opt.bake_res = width;
+    const auto t_setup = Clock::now();
+    const MultiProbeRenderer r(scene_mesh->mesh, layout, colors, {}, opt);
+    const double setup = since(t_setup);
+    std::printf("%s mesh: %zu faces, %zu probes, depth maps baked in %.2f s, probe memory %.0f MB\n", name,
+                scene_mesh->mesh.face_count(), layout.probes.size(), setup, r.probe_memory_bytes() / 1e6);
+    // Speed at a walk view, best of three.
+    cam.position = layout.views[1];
+    double bare = 1e30, ours = 1e30;
+    std::size_t hits = 0, px = std::size_t(cam.width) * cam.image_height();
+    for (int i = 0; i < 3; ++i) {
+      bare = std::min(bare, bare_rays_seconds(r.scene(), cam, &hits));
+      ours = std::min(ours, r.render(cam, opt).seconds_render);
+    }
+    std::printf("speed %-5s bare embree primary rays  %d x %d: %.3f s  %.2f Mrays/s (%.0f %% hit)\n", name, cam.width,
+                cam.image_height(), bare, px / bare / 1e6, 100.0 * hits / px);
+    std::printf("speed %-5s multiprobe depth, 9 probes %d x %d: %.3f s  %.2f Mpx/s  = %.0f %% of bare rays\n", name,
+                cam.width, cam.image_height(), ours, px / ours / 1e6, 100.0 * bare / ours);
+    // Quality at the walk views.
+    struct Variant {
+      const char* label;
+      RenderOptions o;
+    };
+    RenderOptions naive = opt, best = opt, blend = opt;
+    naive.nearest_probe = true;
+    blend.blend_k = 3;
+    std::vector<Variant> variants = {
+        {"naive nearest visible probe", naive}, {"scored best probe", best}, {"scored blend of 3", blend}};
+    static std::vector<std::string> labels;
+    labels.reserve(64);
+    if (std::getenv("PANOPREP_RAY_VARIANTS")) {
+      RenderOptions nr = naive, br = best;
+      nr.visibility = br.visibility = Visibility::Ray;
+      variants.push_back({"naive, ray visibility", nr});
+      variants.push_back({"scored, ray visibility", br});
+      RenderOptions bc = best;
+      bc.score.closer = 0.0;
+      variants.push_back({"scored, no closer gain", bc});
+    }
+    if (std::getenv("PANOPREP_SWEEP_WEIGHTS")) {
+      for (double a : {0.1, 0.3, 0.6})
+        for (double closer : {0.25, 0.5})
+          for (double inc : {0.0, 0.5}) {
+            RenderOptions o = opt;
+            o.score.angle = a, o.score.closer = closer, o.score.incidence = inc;
+            char b[64];
+            std::snprintf(b, sizeof b, "angle %.1f closer %.2f inc %.1f", a, closer, inc);
+            labels.push_back(b);
+            variants.push_back({labels.back().c_str(), o});
+          }
+    }
+    for (const Variant& v : variants) {
+      double sum = 0;
+      std::string per;
+      for (std::size_t i = 0; i < layout.views.size(); ++i) {
+        cam.position = layout.views[i];
+        const double q = ws_psnr(r.render(cam, v.o).image, view_refs[i]);
+        sum += q;
+        char b[32];
+        std::snprintf(b, sizeof b, " %.2f", q);
+        per += b;
+      }
+      double at_probe = 1e30;
+      if (scene_mesh == &dense && !v.o.nearest_probe)
+        for (std::size_t k = 0; k < layout.probes.size(); k += 2) {
+          cam.position = layout.probes[k].position;
+          at_probe = std::min(at_probe, ws_psnr(r.render(cam, v.o).image, probe_truth[k]));
+        }
+      std::printf("quality %-5s %-28s mean WS-PSNR %.2f dB (views:%s)%s\n", name, v.label, sum / layout.views.size(),
+                  per.c_str(),
+                  at_probe < 1e29 ? (" at-probe worst " + std::to_string(at_probe).substr(0, 5) + " dB").c_str() : "");
+    }
+    // At the probes themselves (the exact geometry should give the image back).
+    if (scene_mesh == &dense) {
+      double worst = 1e30;
+      for (std::size_t k = 0; k < layout.probes.size(); ++k) {
+        cam.position = layout.probes[k].position;
+        Image im(width, width / 2, 4);
+        const RenderResult res = r.render(cam, opt);
+        Image ref(width, width / 2, 4);
+        for (int y = 0; y < ref.height; ++y)
+          for (int x = 0; x < ref.width; ++x) {
+            const glm::vec3 c = colors[k].sample(glm::vec3(latlong_direction(x + 0.5, y + 0.5, width, width / 2)));
+            float* p = ref.at(x, y);
+            p[0] = c.x, p[1] = c.y, p[2] = c.z, p[3] = 1;
+          }
+        worst = std::min(worst, ws_psnr(res.image, ref));
+      }
+      std::printf("quality dense at-probe (exact geometry)        worst WS-PSNR %.2f dB over %zu probes\n", worst,
+                  layout.probes.size());
+    }
+  }
+  const double per_probe_8k = 8192.0 * 4096 * (3 * 2 + 4);
+  std::printf("memory: a probe of 8192 x 4096 holds %.0f MB (half RGB + f32 depth); 9 probes %.2f GB\n",
+              per_probe_8k / 1e6, 9 * per_probe_8k / 1e9);
+  return 0;
+}
