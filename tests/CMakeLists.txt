@@ -22,6 +22,7 @@ target_compile_definitions(panoprep_tests PRIVATE PANOPREP_SOURCE_DIR="${PROJECT
 gtest_discover_tests(panoprep_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 foreach(case info_json info_text info_missing_file info_malformed info_unknown_extension usage_errors help quiet convert
+             bake_and_render
              sample_and_demo)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:panoprep>
                                     ${PROJECT_SOURCE_DIR} ${case})

@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert demo sample; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render demo sample; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -108,6 +108,38 @@ case "$case_name" in
     [[ ! -e "$DIR/out.glb" ]] || fail "a failed convert left an output"
     run 3 convert "$DIR/cube.obj" "$DIR/no/such/dir/out.glb"
     grep -q "out.glb: cannot write" "$DIR/stderr" || fail "unwritable output not named: $(cat "$DIR/stderr")"
+    ;;
+  bake_and_render)
+    run 0 sample "$DIR/s" --detail 0.02 -q
+    run 0 bake-reference "$DIR/s/plaza_dense.glb" --layout "$DIR/s/plaza.json" --out-dir "$DIR/ref" --width 64 --spp 1 --ao-rays 1 -q
+    [[ -s "$DIR/ref/p0.exr" && -s "$DIR/ref/views/view_0.exr" && -s "$DIR/ref/layout.json" ]] || fail "bake-reference outputs missing"
+    for enc in f32 f16 u16 rgba8; do
+      run 0 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --out-dir "$DIR/depth_$enc" --res 64 --encoding $enc -q
+    done
+    [[ -s "$DIR/depth_u16/p0.png" && -s "$DIR/depth_f16/p0.exr" ]] || fail "bake-depth outputs missing"
+    run 0 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --out-dir "$DIR/cube" --kind cubemap --res 16 -q
+    for mode in shaded probe-index visible-count incidence uv fallback; do
+      run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/depth_u16/layout.json" --at -6,1.6,7.4 -o "$DIR/r_$mode.exr" \
+        --width 64 --mode $mode --report "$DIR/r_$mode.json"
+      grep -q '"seconds_render"' "$DIR/r_$mode.json" || fail "render report lacks seconds_render"
+    done
+    run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/cube/layout.json" --probe p1 -o "$DIR/cube.png" --width 64 -q
+    run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --probe p1 -o "$DIR/pin.png" --camera pinhole \
+      --width 48 --visibility ray --ipd 0.064 --exclude p1,p2 -q
+    run 0 info "$DIR/s/plaza_low.glb" -q
+    # Usage and input errors.
+    run 2 render "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" -o "$DIR/x.exr"
+    run 2 render "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --probe nope -o "$DIR/x.exr"
+    run 2 render "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --at 1,2 -o "$DIR/x.exr"
+    run 2 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --out-dir "$DIR/d" --encoding f8
+    echo '{"version":1,"probes":[{"name":"a","position":[0,1,0],"colour":"x.exr"}]}' >"$DIR/bad.json"
+    run 3 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/bad.json" --out-dir "$DIR/d"
+    same_as bake_bad_layout.txt "$DIR/stderr"
+    echo '{"version":1,"probes":[{"name":"a","position":[0,1,0],"color":"missing.exr"}]}' >"$DIR/missing.json"
+    run 3 render "$DIR/s/plaza_low.glb" --layout "$DIR/missing.json" --probe a -o "$DIR/x.exr"
+    same_as render_missing_image.txt "$DIR/stderr"
+    [[ ! -e "$DIR/x.exr" ]] || fail "a failed render left an output"
+    ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
     ;;
   sample_and_demo)
     run 0 sample "$DIR/s" --detail 0.02
