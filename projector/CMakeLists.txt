@@ -14,3 +14,6 @@ add_library(projector
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree panoprep_oiio TBB::tbb)
+# The per-pixel scoring loop is written to vectorise (no errno from sqrt lets GCC do it).
+# (It has no double -> float -> double round trip, which GCC 12's SLP folds.)
+set_source_files_properties(renderer.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ftree-vectorize;-fno-math-errno")

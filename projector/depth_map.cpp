@@ -14,6 +14,7 @@
 
 #include "meshprep/error.h"
 #include "projector/cubemap.h"
+#include "projector/fast_math.h"
 #include "projector/latlong.h"
 
 namespace projector {
@@ -335,34 +336,49 @@ DepthMap read_depth_map(const std::string& path) {
 }
 
 float DepthMap::lookup_max2x2(const glm::vec3& d, float& angle) const {
-  int x0, x1, y0, y1, row0 = 0;
-  float fx, fy;
-  if (kind == DepthKind::LatLong) {
-    const float lon = std::atan2(d.x, -d.z), lat = std::atan2(d.y, std::sqrt(d.x * d.x + d.z * d.z));
-    fx = (lon + kPi) * (0.5f / kPi) * width - 0.5f;
-    fy = (0.5f * kPi - lat) * (1.0f / kPi) * height - 0.5f;
-    x0 = static_cast<int>(std::floor(fx));
-    x1 = x0 + 1;
-    x0 = x0 < 0 ? x0 + width : (x0 >= width ? x0 - width : x0);  // wrap at the seam
-    x1 = x1 >= width ? x1 - width : x1;
-    angle = kPi / height;
-  } else {
-    const CubeCoord c = cube_coords(glm::dvec3(d));
-    fx = static_cast<float>(c.s) * res - 0.5f;
-    fy = static_cast<float>(c.t) * res - 0.5f;
-    x0 = std::clamp(static_cast<int>(std::floor(fx)), 0, res - 1);  // clamp at face edges
-    x1 = std::min(x0 + 1, res - 1);
-    row0 = c.face * res;
-    x0 += row0;
-    x1 += row0;
-    angle = 2.0f / res;
-  }
+  if (kind == DepthKind::LatLong) return lookup_max2x2_uv(fast_latlong_uv(d), angle);
+  int x0, x1, y0, y1;
+  const CubeCoord c = cube_coords(glm::dvec3(d));
+  const float fx = static_cast<float>(c.s) * res - 0.5f;
+  const float fy = static_cast<float>(c.t) * res - 0.5f;
+  x0 = std::clamp(static_cast<int>(std::floor(fx)), 0, res - 1);  // clamp at face edges
+  x1 = std::min(x0 + 1, res - 1);
+  x0 += c.face * res;
+  x1 += c.face * res;
+  angle = 2.0f / res;
   y0 = std::clamp(static_cast<int>(std::floor(fy)), 0, height - 1);
   y1 = std::min(y0 + 1, height - 1);
   const float* r0 = &distance[std::size_t(y0) * width];
   const float* r1 = &distance[std::size_t(y1) * width];
   return std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
 }
+
+float DepthMap::lookup_max2x2_uv(const glm::vec2& uv, float& angle) const {
+  int x0, x1, y0, y1;
+  const float fx = uv.x * width - 0.5f, fy = uv.y * height - 0.5f;
+  x0 = static_cast<int>(std::floor(fx));
+  x1 = x0 + 1;
+  x0 = x0 < 0 ? x0 + width : (x0 >= width ? x0 - width : x0);  // wrap at the seam
+  x1 = x1 >= width ? x1 - width : x1;
+  angle = kPi / height;
+  y0 = std::clamp(static_cast<int>(std::floor(fy)), 0, height - 1);
+  y1 = std::min(y0 + 1, height - 1);
+  const float* r0 = &distance[std::size_t(y0) * width];
+  const float* r1 = &distance[std::size_t(y1) * width];
+  return std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
+}
+
+namespace {
+bool visible_given(const DepthMap& map, float stored, float angle, float dist, float cos_incidence,
+                   const DepthBias& b) {
+  if (!std::isfinite(stored)) return true;  // nothing stored: nothing in front
+  const float c = std::clamp(std::abs(cos_incidence), 1e-3f, 1.0f);
+  const float tan_inc = std::min(std::sqrt(1.0f - c * c) / c, b.max_slope_tan);
+  const float bias =
+      b.constant + b.slope * dist * angle * tan_inc + b.relative * encoding_relative_error(map, dist) * dist;
+  return dist <= stored + bias;
+}
+}  // namespace
 
 bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float cos_incidence, const DepthBias& b) {
   // The largest of the four texels around the lookup: on any smooth surface
@@ -371,12 +387,13 @@ bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float 
   // behind occluder edges through).
   float angle;
   const float stored = map.lookup_max2x2(dir, angle);
-  if (!std::isfinite(stored)) return true;  // nothing stored: nothing in front
-  const float c = std::clamp(std::abs(cos_incidence), 1e-3f, 1.0f);
-  const float tan_inc = std::min(std::sqrt(1.0f - c * c) / c, b.max_slope_tan);
-  const float bias =
-      b.constant + b.slope * dist * angle * tan_inc + b.relative * encoding_relative_error(map, dist) * dist;
-  return dist <= stored + bias;
+  return visible_given(map, stored, angle, dist, cos_incidence, b);
+}
+
+bool depth_visible_uv(const DepthMap& map, const glm::vec2& uv, float dist, float cos_incidence, const DepthBias& b) {
+  float angle;
+  const float stored = map.lookup_max2x2_uv(uv, angle);
+  return visible_given(map, stored, angle, dist, cos_incidence, b);
 }
 
 }  // namespace projector

@@ -51,6 +51,8 @@ struct DepthMap {
   /// The largest distance of the 2 x 2 texels around `dir` (bilinear
   /// footprint, wrapping at the seam); `angle` gets the texel angle.
   float lookup_max2x2(const glm::vec3& dir, float& angle) const;
+  /// The same for a lat-long map at lat-long coordinates `uv` in [0, 1]^2.
+  float lookup_max2x2_uv(const glm::vec2& uv, float& angle) const;
   /// Unit direction through the centre of texel (x, y).
   glm::dvec3 texel_direction(int x, int y) const;
   /// Largest finite distance (0 when there is none).
@@ -94,5 +96,9 @@ struct DepthBias {
 /// normal `n` facing either way) is not behind what the depth map stores.
 bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float cos_incidence,
                    const DepthBias& bias = {});
+/// The same for a lat-long map, given the direction's lat-long coordinates
+/// (shared with the colour lookup of the same probe).
+bool depth_visible_uv(const DepthMap& map, const glm::vec2& uv, float dist, float cos_incidence,
+                      const DepthBias& bias = {});
 
 }  // namespace projector

@@ -1,13 +1,11 @@
 #include "projector/probe_image.h"
 
+#include "projector/fast_math.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace projector {
-
-namespace {
-constexpr float kPi = 3.14159265358979f;
-}
 
 ProbeImage::ProbeImage(const Image& im) : width_(im.width), height_(im.height) {
   texels_.resize(std::size_t(width_) * height_ * 3);
@@ -16,13 +14,11 @@ ProbeImage::ProbeImage(const Image& im) : width_(im.width), height_(im.height) {
       texels_[3 * i + c] = Imath::half(im.pixels[i * im.channels + std::min(c, im.channels - 1)]);
 }
 
-glm::vec2 ProbeImage::uv(const glm::vec3& d) const {
-  const float lon = std::atan2(d.x, -d.z), lat = std::atan2(d.y, std::sqrt(d.x * d.x + d.z * d.z));
-  return {(lon + kPi) * (0.5f / kPi), (0.5f * kPi - lat) * (1.0f / kPi)};
-}
+glm::vec2 ProbeImage::uv(const glm::vec3& d) const { return fast_latlong_uv(d); }
 
-glm::vec3 ProbeImage::sample(const glm::vec3& dir) const {
-  const glm::vec2 t = uv(dir);
+glm::vec3 ProbeImage::sample(const glm::vec3& dir) const { return sample_uv(fast_latlong_uv(dir)); }
+
+glm::vec3 ProbeImage::sample_uv(const glm::vec2& t) const {
   // Texel centres sit at half-integers: interpolate between the two around.
   const float x = t.x * width_ - 0.5f, y = t.y * height_ - 0.5f;
   const float fx = std::floor(x), fy = std::floor(y);

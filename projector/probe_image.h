@@ -27,6 +27,8 @@ class ProbeImage {
 
   /// Bilinear colour along unit direction `dir`.
   glm::vec3 sample(const glm::vec3& dir) const;
+  /// Bilinear colour at lat-long coordinates `uv` in [0, 1]^2 (see uv()).
+  glm::vec3 sample_uv(const glm::vec2& uv) const;
   /// Colour of the texel `dir` falls in (the naive lookup, for comparison).
   glm::vec3 sample_nearest(const glm::vec3& dir) const;
   /// Continuous lat-long coordinates of `dir` in [0,1]^2 (u right, v down).

@@ -8,6 +8,7 @@
 
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
+#include "projector/fast_math.h"
 
 namespace projector {
 
@@ -22,14 +23,6 @@ glm::vec3 ramp(float t) {
   const glm::vec3 a(0.27f, 0.0f, 0.33f), b(0.13f, 0.57f, 0.55f), c(0.99f, 0.91f, 0.14f);
   return t < 0.5f ? glm::mix(a, b, t * 2) : glm::mix(b, c, t * 2 - 1);
 }
-/// acos to 7e-5 rad (Abramowitz & Stegun 4.4.45), a few times faster than std::acos.
-inline float fast_acos(float x) {
-  x = std::clamp(x, -1.0f, 1.0f);
-  const float ax = std::abs(x);
-  const float r = std::sqrt(1.0f - ax) * (1.5707288f + ax * (-0.2121144f + ax * (0.0742610f - 0.0187293f * ax)));
-  return x >= 0 ? r : kPi - r;
-}
-
 }  // namespace
 
 const char* to_string(ViewMode m) {
@@ -151,6 +144,15 @@ MultiProbeRenderer::~MultiProbeRenderer() = default;
 
 void MultiProbeRenderer::init(const RenderOptions&) {
   global_probe_ = layout_.global_probe.empty() ? -1 : layout_.find(layout_.global_probe);
+  // Per-pixel work is in float, relative to the scene's origin (kept in
+  // double), so far-from-origin scenes lose nothing.
+  px_.clear(), py_.clear(), pz_.clear(), log_weight_.clear(), exact_angle_.clear();
+  for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
+    const glm::vec3 rel(layout_.probes[k].position - scene_->origin());
+    px_.push_back(rel.x), py_.push_back(rel.y), pz_.push_back(rel.z);
+    log_weight_.push_back(static_cast<float>(std::log(std::max(layout_.probes[k].weight, 1e-6))));
+    exact_angle_.push_back(0.5f * kPiF / std::max(colors_[k].height(), 1));
+  }
 }
 
 std::size_t MultiProbeRenderer::probe_memory_bytes() const {
@@ -192,74 +194,125 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
     int k;
     glm::vec3 dir;
     float dist, cos_inc;
+    glm::vec2 uv;  ///< lat-long coordinates of dir, once computed
+    bool has_uv;
   };
-  thread_local std::vector<Cand> cands;
-  cands.clear();
+  // Per-probe scratch lives on the stack; layouts beyond kStack probes spill.
+  constexpr int kStack = 64;
   const ScoreWeights& w = opt.score;
   const bool count_all = opt.mode == ViewMode::VisibleCount;
-  for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
-    if (!active[k] || (colors_[k].empty() && !count_all)) continue;
-    const Probe& pr = layout_.probes[k];
-    const glm::vec3 v(p - pr.position);
-    const float dist = glm::length(v);
-    if (!(dist > 1e-6f)) continue;
-    const glm::vec3 dk = v / dist;  // probe -> point
-    const float cos_inc = -glm::dot(n, dk);
-    if (cos_inc <= 0.0f) continue;  // the probe sees the other side
-    float cost;
-    if (opt.nearest_probe) {
-      cost = dist;
-    } else {
-      const float angle = fast_acos(glm::dot(vdir, dk));
-      const float footprint = dist / std::max(cos_inc, 0.05f);
-      double influence = 1.0;
-      if (!pr.volumes.empty()) {
-        influence = 0.0;
-        for (const Volume& vol : pr.volumes)
-          if (vol.contains(p)) influence = std::max(influence, vol.weight);
-        if (influence <= 0.0) influence = w.outside_volume;
-      }
-      // A log-cost: footprint ratios multiply, angles and weights add.
-      // Farther probes (coarser footprint) pay in full; closer ones gain a little.
-      const float lr = std::log(footprint / view_footprint);
-      cost = (lr > 0 ? float(w.resolution) : float(w.closer)) * lr + float(w.angle) * angle +
-             float(w.incidence) * (1.0f - cos_inc) - float(std::log(std::max(pr.weight * influence, 1e-6)));
+  const glm::vec3 pf(p - scene_->origin());
+  const float log_view_footprint = fast_log(view_footprint);
+  const int np = static_cast<int>(layout_.probes.size());
+  // Pass 1, branch-free over all probes (the compiler vectorises it):
+  // distance, direction, incidence and cost.
+  float sdist[kStack], scos[kStack], scost[kStack], sdx[kStack], sdy[kStack], sdz[kStack];
+  thread_local std::vector<float> spill_f;
+  float *dist_a = sdist, *cos_a = scos, *cost_a = scost, *dx_a = sdx, *dy_a = sdy, *dz_a = sdz;
+  if (np > kStack) {
+    spill_f.resize(6 * std::size_t(np));
+    dist_a = spill_f.data(), cos_a = dist_a + np, cost_a = cos_a + np, dx_a = cost_a + np, dy_a = dx_a + np,
+    dz_a = dy_a + np;
+  }
+  {
+    const float wr = float(w.resolution), wc = float(w.closer), wa = float(w.angle), wi = float(w.incidence);
+    const float* px = px_.data();
+    const float* py = py_.data();
+    const float* pz = pz_.data();
+    const float* lw = log_weight_.data();
+    const float* exact = exact_angle_.data();
+    for (int k = 0; k < np; ++k) {
+      const float vx = pf.x - px[k], vy = pf.y - py[k], vz = pf.z - pz[k];
+      const float dist = std::sqrt(vx * vx + vy * vy + vz * vz);
+      const float inv = 1.0f / std::max(dist, 1e-20f);
+      const float dx = vx * inv, dy = vy * inv, dz = vz * inv;
+      const float ci = -(n.x * dx + n.y * dy + n.z * dz);
+      const float angle = fast_acos(vdir.x * dx + vdir.y * dy + vdir.z * dz);
+      const float lr = fast_log(dist / std::max(ci, 0.05f)) - log_view_footprint;
+      float cost = (lr > 0 ? wr : wc) * lr + wa * angle + wi * (1.0f - ci) - lw[k];
       // A probe whose ray is within half a texel of the viewer's sees what
       // the viewer sees: it wins, so a render at a probe gives its image back.
-      if (angle < 0.5f * kPi / std::max(colors_[k].height(), 1)) cost = -1e30f;
+      cost = angle < exact[k] ? -1e30f : cost;
+      dist_a[k] = dist, cos_a[k] = ci, cost_a[k] = cost, dx_a[k] = dx, dy_a[k] = dy, dz_a[k] = dz;
     }
-    cands.push_back(
-        {colors_[k].empty() ? std::numeric_limits<float>::infinity() : cost, static_cast<int>(k), dk, dist, cos_inc});
   }
-  // Insertion sort: few probes; ties keep the lower probe index.
-  for (std::size_t i = 1; i < cands.size(); ++i)
-    for (std::size_t j = i; j > 0 && cands[j - 1].cost > cands[j].cost; --j) std::swap(cands[j], cands[j - 1]);
+  // Pass 2: the probes that can take part, with influence volumes if any;
+  // (cost, probe) pairs, sorted (insertion: few probes; ties keep the lower
+  // probe index).
+  struct Key {
+    float cost;
+    int k;
+  };
+  Key skeys[kStack];
+  thread_local std::vector<Key> spill_k;
+  Key* keys = skeys;
+  if (np > kStack) {
+    spill_k.resize(np);
+    keys = spill_k.data();
+  }
+  int ncand = 0;
+  for (int k = 0; k < np; ++k) {
+    if (!active[k] || (colors_[k].empty() && !count_all)) continue;
+    if (!(dist_a[k] > 1e-6f) || cos_a[k] <= 0.0f) continue;  // at the point, or seeing its other side
+    float cost = opt.nearest_probe ? dist_a[k] : cost_a[k];
+    const Probe& pr = layout_.probes[k];
+    if (!opt.nearest_probe && !pr.volumes.empty() && cost > -1e29f) {
+      double influence = 0.0;
+      for (const Volume& vol : pr.volumes)
+        if (vol.contains(p)) influence = std::max(influence, vol.weight);
+      if (influence <= 0.0) influence = w.outside_volume;
+      cost -= static_cast<float>(std::log(std::max(influence, 1e-6)));
+    }
+    if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();
+    int j = ncand++;
+    while (j > 0 && keys[j - 1].cost > cost) {
+      keys[j] = keys[j - 1];
+      --j;
+    }
+    keys[j] = {cost, k};
+  }
   const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
   Cand best[8];
   int nbest = 0, visible = 0;
-  for (const Cand& c : cands) {
+  for (int ci = 0; ci < ncand; ++ci) {
     if (nbest >= want && !count_all) break;
+    const int k = keys[ci].k;
+    Cand c;
+    c.cost = keys[ci].cost;
+    c.k = k;
+    c.dir = glm::vec3(dx_a[k], dy_a[k], dz_a[k]);
+    c.dist = dist_a[k];
+    c.cos_inc = cos_a[k];
+    c.has_uv = false;
     bool vis;
     if (opt.visibility == Visibility::Depth) {
-      vis = depth_visible(depths_[c.k], c.dir, c.dist, c.cos_inc, opt.bias);
+      const DepthMap& dm = depths_[k];
+      if (dm.kind == DepthKind::LatLong) {
+        c.uv = fast_latlong_uv(c.dir);
+        c.has_uv = true;
+        vis = depth_visible_uv(dm, c.uv, c.dist, c.cos_inc, opt.bias);
+      } else {
+        vis = depth_visible(dm, c.dir, c.dist, c.cos_inc, opt.bias);
+      }
     } else {
       const float eps = 1e-4f * (1.0f + c.dist);
-      vis = !scene_->occluded(layout_.probes[c.k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
+      vis = !scene_->occluded(layout_.probes[k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
     }
     if (!vis) continue;
     ++visible;
     if (nbest < want && std::isfinite(c.cost)) best[nbest++] = c;
   }
 
-  auto lookup = [&](int k, const glm::vec3& d) {
-    return opt.nearest_lookup ? colors_[k].sample_nearest(d) : colors_[k].sample(d);
+  auto lookup = [&](const Cand& c) {
+    if (opt.nearest_lookup) return colors_[c.k].sample_nearest(c.dir);
+    return c.has_uv ? colors_[c.k].sample_uv(c.uv) : colors_[c.k].sample(c.dir);
   };
   if (nbest > 0) {
     s.probe = best[0].k;
     s.fallback = Fallback::None;
     const int k = std::min(opt.blend_k, nbest);
     if (k <= 1) {
-      s.color = lookup(best[0].k, best[0].dir);
+      s.color = lookup(best[0]);
     } else {
       // Soft weights falling with the log-cost above the best, cut to zero
       // at the next-best candidate (the unstructured-lumigraph threshold).
@@ -269,10 +322,10 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
       for (int i = 0; i < k; ++i) {
         const float span = std::max(thresh - best[0].cost, 1e-4f);
         const float wi = std::max(1.0f - (best[i].cost - best[0].cost) / span, 0.0f) + (i == 0 ? 1e-3f : 0.0f);
-        acc += wi * lookup(best[i].k, best[i].dir);
+        acc += wi * lookup(best[i]);
         wsum += wi;
       }
-      s.color = wsum > 0 ? acc / wsum : lookup(best[0].k, best[0].dir);
+      s.color = wsum > 0 ? acc / wsum : lookup(best[0]);
     }
   } else if (global_probe_ >= 0 && !colors_[global_probe_].empty()) {
     s.fallback = Fallback::GlobalProbe;
@@ -314,7 +367,7 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
       break;
     case ViewMode::Uv:
       if (nbest) {
-        const glm::vec2 uv = colors_[best[0].k].uv(best[0].dir);
+        const glm::vec2 uv = best[0].has_uv ? best[0].uv : colors_[best[0].k].uv(best[0].dir);
         s.color = glm::vec3(uv.x, uv.y, 0.0f);
       } else {
         s.color = glm::vec3(0.0f, 0.0f, 0.3f);

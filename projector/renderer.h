@@ -119,6 +119,8 @@ class MultiProbeRenderer {
   std::vector<ProbeImage> colors_;
   std::vector<DepthMap> depths_;
   int global_probe_ = -1;
+  // Probe positions relative to the scene origin, structure of arrays.
+  std::vector<float> px_, py_, pz_, log_weight_, exact_angle_;
   double seconds_setup_ = 0;
 };
 
