@@ -4,6 +4,7 @@ add_executable(panoprep
   commands/convert.cpp
   commands/bake.cpp
   commands/render.cpp
+  commands/evaluate.cpp
   parse.cpp
   commands/generate_sample.cpp
   commands/demo.cpp

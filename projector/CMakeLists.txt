@@ -11,6 +11,9 @@ add_library(projector
   probe_image.cpp
   camera.cpp
   renderer.cpp
+  image_metrics.cpp
+  silhouette.cpp
+  score.cpp
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree panoprep_oiio TBB::tbb)

@@ -16,7 +16,7 @@ struct RayScene::Impl {
   }
 };
 
-RayScene::RayScene(const meshprep::Mesh& mesh) : impl_(std::make_unique<Impl>()), mesh_(mesh) {
+RayScene::RayScene(const meshprep::Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   origin_ = mesh.bounds().empty() ? glm::dvec3(0.0) : mesh.bounds().center();
   impl_->device = rtcNewDevice("verbose=0");
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
@@ -39,6 +39,16 @@ RayScene::RayScene(const meshprep::Mesh& mesh) : impl_(std::make_unique<Impl>())
     idx[3 * f] = mesh.faces[f].x;
     idx[3 * f + 1] = mesh.faces[f].y;
     idx[3 * f + 2] = mesh.faces[f].z;
+  }
+  // Normals from the double-precision mesh: Embree's Ng has the opposite
+  // orientation and float rounding.
+  normals_.resize(mesh.face_count());
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const glm::uvec3 t = mesh.faces[f];
+    const glm::dvec3 n =
+        glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+    const double len = glm::length(n);
+    normals_[f] = len > 0 ? glm::vec3(n / len) : glm::vec3(0.0f);
   }
   rtcCommitGeometry(geom);
   rtcAttachGeometry(impl_->scene, geom);
@@ -76,13 +86,7 @@ Hit RayScene::intersect(const glm::dvec3& origin, const glm::dvec3& dir, float t
   h.face = rh.hit.primID;
   h.u = rh.hit.u;
   h.v = rh.hit.v;
-  // From the double-precision mesh, right-handed (counter-clockwise = front);
-  // Embree's Ng has the opposite orientation and float rounding.
-  const glm::uvec3 f = mesh_.faces[h.face];
-  const glm::dvec3 n =
-      glm::cross(mesh_.positions[f.y] - mesh_.positions[f.x], mesh_.positions[f.z] - mesh_.positions[f.x]);
-  const double len = glm::length(n);
-  h.normal = len > 0 ? glm::vec3(n / len) : glm::vec3(0.0f);
+  h.normal = normals_[h.face];
   return h;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -23,8 +24,8 @@ struct Hit {
 
 class RayScene {
  public:
-  /// Builds the BVH of `mesh` (which must outlive this scene only for
-  /// `mesh()`; the geometry is copied into Embree's buffers).
+  /// Builds the BVH of `mesh`. The geometry is copied (into Embree's buffers,
+  /// and unit face normals computed in double): `mesh` need not outlive it.
   explicit RayScene(const meshprep::Mesh& mesh);
   ~RayScene();
   RayScene(const RayScene&) = delete;
@@ -38,13 +39,13 @@ class RayScene {
   bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, float tnear, float tfar) const;
 
   const glm::dvec3& origin() const { return origin_; }
-  const meshprep::Mesh& mesh() const { return mesh_; }
+  std::size_t face_count() const { return normals_.size(); }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   glm::dvec3 origin_;
-  const meshprep::Mesh& mesh_;
+  std::vector<glm::vec3> normals_;  ///< unit, right-handed (counter-clockwise = front)
 };
 
 }  // namespace projector

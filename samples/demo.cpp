@@ -12,6 +12,8 @@
 #include "projector/layout.h"
 #include "projector/reference.h"
 #include "projector/renderer.h"
+#include "projector/score.h"
+#include "projector/silhouette.h"
 #include "samples/html_report.h"
 #include "samples/sample_scene.h"
 
@@ -68,7 +70,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     timings.push_back({what, fmt(since(t))});
   };
 
-  meshprep::log::info("[1/5] sample scene");
+  meshprep::log::info("[1/6] sample scene");
   SampleOptions so;
   so.detail = opt.detail;
   SampleFiles files;
@@ -84,7 +86,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::log::info("  dense: " + std::to_string(ds.faces) +
                       " faces; low-poly stand-in: " + std::to_string(ss.faces) + " faces");
 
-  meshprep::log::info("[2/5] reference 360 images of the dense mesh (the offline renders' stand-in)");
+  meshprep::log::info("[2/6] reference 360 images of the dense mesh (the offline renders' stand-in)");
   projector::BakeReferenceOptions ref;
   ref.width = opt.preview_width;
   projector::Layout with_color;
@@ -92,14 +94,14 @@ DemoResult run_demo(const DemoOptions& opt) {
             std::to_string(ref.width) + " px",
         [&] { with_color = projector::bake_references(dense, layout, (out / "reference").string(), ref); });
 
-  meshprep::log::info("[3/5] depth maps of the low-poly mesh");
+  meshprep::log::info("[3/6] depth maps of the low-poly mesh");
   projector::BakeDepthOptions bd;
   bd.res = 2048;
   projector::Layout with_depth;
   timed("bake-depth: " + std::to_string(layout.probes.size()) + " lat-long f32 maps of 2048 px",
         [&] { with_depth = projector::bake_depth_maps(simple, with_color, (out / "depth").string(), bd); });
 
-  meshprep::log::info("[4/5] multiprobe renders in every view mode");
+  meshprep::log::info("[4/6] multiprobe renders in every view mode");
   std::vector<std::pair<std::string, std::string>> overview, refs, modes, exact;
   {
     const projector::RayScene scene(dense), scene_low(simple);
@@ -156,7 +158,26 @@ DemoResult run_demo(const DemoOptions& opt) {
     exact.emplace_back("images/view0_reference.png", "view 0, reference render of the dense mesh");
   });
 
-  meshprep::log::info("[5/5] report");
+  meshprep::log::info("[5/6] scores: silhouette against the dense mesh, images against the probes");
+  projector::SilhouetteReport sil;
+  projector::ScoreReport at_probe, loo;
+  timed("silhouette: low-poly against dense, " + std::to_string(layout.probes.size() + layout.views.size()) +
+            " viewpoints",
+        [&] {
+          projector::SilhouetteOptions so2;
+          so2.images_dir = (out / "images/silhouette").string();
+          sil = projector::silhouette(dense, simple, layout, so2);
+        });
+  timed("score: low-poly at every probe, then leave-one-out", [&] {
+    projector::ScoreOptions sc;
+    sc.images_dir = (out / "images/score").string();
+    at_probe = projector::score(simple, files.layout, with_depth, sc);
+    sc.leave_one_out = true;
+    sc.images_dir = (out / "images/score_loo").string();
+    loo = projector::score(simple, files.layout, with_depth, sc);
+  });
+
+  meshprep::log::info("[6/6] report");
   HtmlReport r("panoprep demo: the sample plaza");
   r.paragraph("Sample " + std::string(files.generated ? "generated now" : "reused from an earlier run") + " in " +
               fs::path(files.dense).parent_path().string() + ". Layout: " + std::to_string(layout.probes.size()) +
@@ -176,6 +197,48 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.figures(modes, 420);
   r.heading("Exact geometry against the low-poly stand-in");
   r.figures(exact, 420);
+  r.heading("Silhouette of the low-poly mesh against the dense one");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& v : sil.viewpoints)
+      rows.push_back(
+          {v.name, fmt(100 * v.coverage_error, 2), fmt(100 * v.wrong_surface, 2), fmt(v.contour_chamfer_deg, 3)});
+    rows.push_back({"mean", fmt(100 * sil.mean.coverage_error, 2), fmt(100 * sil.mean.wrong_surface, 2),
+                    fmt(sil.mean.contour_chamfer_deg, 3)});
+    r.table({"viewpoint", "coverage error (%)", "wrong surface (%)", "contour chamfer (deg)"}, rows);
+    r.paragraph(
+        "Difference maps: red = only the dense mesh is there, blue = only the low-poly one, yellow = both but "
+        "more than 2 % apart in depth. Contours: green = dense, magenta = low-poly, white = both.");
+    std::vector<std::pair<std::string, std::string>> figs;
+    for (const char* v : {"view0", "view1"}) {
+      figs.emplace_back(std::string("images/silhouette/") + v + "_diff.png", std::string(v) + ": difference");
+      figs.emplace_back(std::string("images/silhouette/") + v + "_contours.png", std::string(v) + ": contours");
+    }
+    r.figures(figs, 420);
+  }
+  r.heading("Image scores of the low-poly mesh projected from the probes");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t i = 0; i < at_probe.probes.size(); ++i)
+      rows.push_back({at_probe.probes[i].name, fmt(at_probe.probes[i].ws_psnr_db), fmt(at_probe.probes[i].ssim, 4),
+                      fmt(loo.probes[i].ws_psnr_db), fmt(loo.probes[i].ssim, 4),
+                      fmt(100 * loo.probes[i].fallback_fraction, 2)});
+    rows.push_back({"mean", fmt(at_probe.mean.ws_psnr_db), fmt(at_probe.mean.ssim, 4), fmt(loo.mean.ws_psnr_db),
+                    fmt(loo.mean.ssim, 4), fmt(100 * loo.mean.fallback_fraction, 2)});
+    r.table({"probe", "at-probe WS-PSNR (dB)", "at-probe SSIM", "leave-one-out WS-PSNR (dB)", "leave-one-out SSIM",
+             "leave-one-out fallback (%)"},
+            rows);
+    r.paragraph(
+        "At a probe, the error is the geometry's alone (the silhouettes of the low-poly mesh against the "
+        "image); leave-one-out asks how well the other probes predict it. Error heatmaps (|difference|, "
+        "0 to 0.25):");
+    std::vector<std::pair<std::string, std::string>> figs;
+    for (const char* p : {"p0", "p3"}) {
+      figs.emplace_back(std::string("images/score/") + p + "_error.png", std::string(p) + ": at-probe error");
+      figs.emplace_back(std::string("images/score_loo/") + p + "_error.png", std::string(p) + ": leave-one-out error");
+    }
+    r.figures(figs, 420);
+  }
   r.heading("Timings");
   timings.push_back(
       {"render pixel loop alone: " + std::to_string(render_pixels) + " pixels",

@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert bake-depth bake-reference render demo sample; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render silhouette score demo sample; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -139,6 +139,22 @@ case "$case_name" in
     run 3 render "$DIR/s/plaza_low.glb" --layout "$DIR/missing.json" --probe a -o "$DIR/x.exr"
     same_as render_missing_image.txt "$DIR/stderr"
     [[ ! -e "$DIR/x.exr" ]] || fail "a failed render left an output"
+    # Scores: the low mesh against the dense one, and against the probes.
+    run 0 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/sil.json" \
+      --width 64 --images "$DIR/sil" -q
+    grep -q '"contour_chamfer_deg"' "$DIR/sil.json" || fail "silhouette report lacks contour_chamfer_deg"
+    [[ -s "$DIR/sil/view0_diff.png" && -s "$DIR/sil/view0_contours.png" ]] || fail "silhouette images missing"
+    run 0 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_dense.glb" --layout "$DIR/s/plaza.json" --report "$DIR/self.json" \
+      --width 64 --max-wrong-surface 0 --max-coverage-error 0 --max-contour-chamfer-deg 0 -q
+    run 1 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/sil2.json" \
+      --width 64 --max-wrong-surface 0 -q
+    run 0 score "$DIR/s/plaza_low.glb" --layout "$DIR/depth_u16/layout.json" --report "$DIR/score.json" --images "$DIR/sc" -q
+    grep -q '"ws_psnr_db"' "$DIR/score.json" || fail "score report lacks ws_psnr_db"
+    [[ -s "$DIR/sc/p0.exr" && -s "$DIR/sc/p0_error.png" ]] || fail "score images missing"
+    run 1 score "$DIR/s/plaza_low.glb" --layout "$DIR/depth_u16/layout.json" --report "$DIR/score2.json" --leave-one-out \
+      --min-ws-psnr 99 -q
+    run 3 score "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/score3.json"
+    grep -q "plaza.json: no probe has a colour image" "$DIR/stderr" || fail "score without images: $(cat "$DIR/stderr")"
     ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
     ;;
   sample_and_demo)

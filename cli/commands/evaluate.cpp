@@ -1,0 +1,131 @@
+// panoprep silhouette DENSE SIMPLE and panoprep score MESH
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "meshprep/io/mesh_io.h"
+#include "meshprep/util/file.h"
+#include "projector/score.h"
+#include "projector/silhouette.h"
+
+namespace panoprep::cli {
+
+namespace {
+/// JSON has no infinity: +inf is written as the string "inf", NaN as null.
+nlohmann::json number(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+}  // namespace
+
+Command add_silhouette_command(CLI::App& app) {
+  struct Opts {
+    std::string dense, simple, layout, report;
+    projector::SilhouetteOptions s;
+    double max_coverage = -1, max_wrong = -1, max_chamfer = -1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("silhouette", "Silhouette error of a simplified mesh against the dense one");
+  sub->add_option("DENSE", o->dense, "The dense (reference) mesh")->required();
+  sub->add_option("SIMPLE", o->simple, "The simplified mesh")->required();
+  sub->add_option("--layout", o->layout, "Probe layout: its probes and views are the viewpoints")->required();
+  sub->add_option("--report", o->report, "JSON report")->required();
+  sub->add_option("--width", o->s.width, "Width of the 360 depth renders")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 16384));
+  sub->add_option("--walk-samples", o->s.walk_samples, "Extra viewpoints sampled in the walk volumes")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10000));
+  sub->add_option("--images", o->s.images_dir, "Folder for <viewpoint>_diff.png and <viewpoint>_contours.png");
+  sub->add_option("--max-coverage-error", o->max_coverage, "Exit 1 when the mean is above")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--max-wrong-surface", o->max_wrong, "Exit 1 when the mean is above")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--max-contour-chamfer-deg", o->max_chamfer, "Exit 1 when the mean is above")
+      ->check(CLI::Range(0.0, 180.0));
+  add_verbosity_flags(sub);
+  return {sub, [o]() {
+            if (o->s.width % 2) throw UsageError("--width must be even");
+            const projector::Layout layout = projector::read_layout(o->layout);
+            const meshprep::Mesh dense = meshprep::read_mesh(o->dense), simple = meshprep::read_mesh(o->simple);
+            const projector::SilhouetteReport r = projector::silhouette(dense, simple, layout, o->s);
+            auto row = [](const projector::ViewpointSilhouette& v) {
+              return nlohmann::json{{"coverage_error", number(v.coverage_error)},
+                                    {"wrong_surface", number(v.wrong_surface)},
+                                    {"contour_chamfer_deg", number(v.contour_chamfer_deg)}};
+            };
+            nlohmann::json vps = nlohmann::json::array();
+            for (const auto& v : r.viewpoints) {
+              nlohmann::json j = row(v);
+              j["name"] = v.name;
+              j["position"] = {v.position.x, v.position.y, v.position.z};
+              vps.push_back(j);
+            }
+            const nlohmann::json report = {{"dense", o->dense}, {"simple", o->simple}, {"width", o->s.width},
+                                           {"viewpoints", vps}, {"mean", row(r.mean)}, {"seconds", r.seconds}};
+            meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
+            std::printf("%zu viewpoints: coverage error %.4f, wrong surface %.4f, contour chamfer %.3f deg\n",
+                        r.viewpoints.size(), r.mean.coverage_error, r.mean.wrong_surface, r.mean.contour_chamfer_deg);
+            const bool fail = (o->max_coverage >= 0 && r.mean.coverage_error > o->max_coverage) ||
+                              (o->max_wrong >= 0 && r.mean.wrong_surface > o->max_wrong) ||
+                              (o->max_chamfer >= 0 && r.mean.contour_chamfer_deg > o->max_chamfer);
+            return fail ? kCheckFailed : kOk;
+          }};
+}
+
+Command add_score_command(CLI::App& app) {
+  struct Opts {
+    std::string mesh, layout, report, visibility = "depth";
+    projector::ScoreOptions s;
+    double min_psnr = -1, min_ssim = -1, max_fallback = -1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("score", "Renders at each probe and compares with its colour image");
+  sub->add_option("MESH", o->mesh, "The mesh to project (usually the simplified one)")->required();
+  sub->add_option("--layout", o->layout, "Probe layout with colour images")->required();
+  sub->add_option("--report", o->report, "JSON report")->required();
+  sub->add_flag("--leave-one-out", o->s.leave_one_out, "Render each probe without that probe");
+  sub->add_option("--images", o->s.images_dir, "Folder for <probe>.exr renders and <probe>_error.png heatmaps");
+  sub->add_option("--visibility", o->visibility, "depth | ray")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"depth", "ray"}));
+  sub->add_option("--blend", o->s.render.blend_k, "Blend the best K probes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 7));
+  sub->add_option("--min-ws-psnr", o->min_psnr, "Exit 1 when the mean WS-PSNR (dB) is below");
+  sub->add_option("--min-ssim", o->min_ssim, "Exit 1 when the mean SSIM is below")->check(CLI::Range(-1.0, 1.0));
+  sub->add_option("--max-fallback", o->max_fallback, "Exit 1 when the mean fallback fraction is above")
+      ->check(CLI::Range(0.0, 1.0));
+  add_verbosity_flags(sub);
+  return {sub, [o]() {
+            o->s.render.visibility = o->visibility == "ray" ? projector::Visibility::Ray : projector::Visibility::Depth;
+            const projector::Layout layout = projector::read_layout(o->layout);
+            const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
+            const projector::ScoreReport r = projector::score(mesh, o->layout, layout, o->s);
+            auto row = [](const projector::ProbeScore& p) {
+              return nlohmann::json{{"name", p.name},
+                                    {"ws_psnr_db", number(p.ws_psnr_db)},
+                                    {"ssim", number(p.ssim)},
+                                    {"fallback_fraction", number(p.fallback_fraction)}};
+            };
+            nlohmann::json probes = nlohmann::json::array();
+            for (const auto& p : r.probes) probes.push_back(row(p));
+            const nlohmann::json report = {{"mesh", o->mesh},
+                                           {"leave_one_out", o->s.leave_one_out},
+                                           {"probes", probes},
+                                           {"mean", row(r.mean)},
+                                           {"seconds", r.seconds}};
+            meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
+            std::printf("%zu probes%s: WS-PSNR %.2f dB, SSIM %.4f, fallback %.2f %%\n", r.probes.size(),
+                        o->s.leave_one_out ? " (leave-one-out)" : "", r.mean.ws_psnr_db, r.mean.ssim,
+                        100 * r.mean.fallback_fraction);
+            const bool fail = (o->min_psnr >= 0 && !(r.mean.ws_psnr_db >= o->min_psnr)) ||
+                              (o->min_ssim > -1 && !(r.mean.ssim >= o->min_ssim)) ||
+                              (o->max_fallback >= 0 && r.mean.fallback_fraction > o->max_fallback);
+            return fail ? kCheckFailed : kOk;
+          }};
+}
+
+}  // namespace panoprep::cli

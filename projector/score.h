@@ -1,0 +1,39 @@
+// Image scores of a mesh projected from the probes (CONTRACT.md `score`):
+// render at each probe (with leave_one_out, without that probe) and compare
+// with the probe's colour image over the pixels where the mesh is hit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meshprep/mesh.h"
+#include "projector/layout.h"
+#include "projector/renderer.h"
+
+namespace projector {
+
+struct ScoreOptions {
+  bool leave_one_out = false;
+  std::string images_dir;  ///< when set: <probe>.exr (the render) and <probe>_error.png (a heatmap)
+  RenderOptions render;
+};
+
+struct ProbeScore {
+  std::string name;
+  double ws_psnr_db = 0;  ///< +inf when the render equals the image
+  double ssim = 0;
+  double fallback_fraction = 0;
+};
+
+struct ScoreReport {
+  std::vector<ProbeScore> probes;
+  ProbeScore mean;  ///< name "mean"; WS-PSNR from the pooled squared error
+  double seconds = 0;
+};
+
+/// Probes without a colour image are skipped (with a warning); a layout
+/// with none is an InputError.
+ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, const Layout& layout,
+                  const ScoreOptions& opt);
+
+}  // namespace projector

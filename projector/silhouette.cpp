@@ -1,0 +1,232 @@
+#include "projector/silhouette.h"
+
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <unordered_map>
+
+#include "projector/latlong.h"
+
+namespace projector {
+
+DepthView render_depth_view(const RayScene& scene, const glm::dvec3& at, int width) {
+  DepthView v;
+  v.width = width;
+  v.height = width / 2;
+  v.dist.assign(std::size_t(v.width) * v.height, std::numeric_limits<float>::infinity());
+  v.normal.assign(v.dist.size(), glm::vec3(0.0f));
+  tbb::parallel_for(0, v.height, [&](int y) {
+    for (int x = 0; x < v.width; ++x) {
+      const Hit h = scene.intersect(at, latlong_direction(x + 0.5, y + 0.5, v.width, v.height));
+      if (!h.hit()) continue;
+      v.dist[std::size_t(y) * v.width + x] = h.t;
+      v.normal[std::size_t(y) * v.width + x] = h.normal;
+    }
+  });
+  return v;
+}
+
+std::vector<char> contour_pixels(const DepthView& v, double threshold) {
+  const int W = v.width, H = v.height;
+  std::vector<char> c(v.dist.size(), 0);
+  // Hit points relative to the viewpoint, for the tangent-plane test.
+  auto point = [&](int x, int y) {
+    return glm::vec3(latlong_direction(x + 0.5, y + 0.5, W, H)) * v.dist[std::size_t(y) * W + x];
+  };
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (!v.hit(i)) continue;
+      const float d = v.dist[i];
+      const glm::vec3 p = point(x, y);
+      const int nx[4] = {(x + 1) % W, (x + W - 1) % W, x, x};
+      const int ny[4] = {y, y, std::max(y - 1, 0), std::min(y + 1, H - 1)};
+      for (int k = 0; k < 4 && !c[i]; ++k) {
+        if (nx[k] == x && ny[k] == y) continue;
+        const std::size_t j = std::size_t(ny[k]) * W + nx[k];
+        if (!v.hit(j)) {
+          c[i] = 1;
+          continue;
+        }
+        const float dn = v.dist[j];
+        if (dn - d <= threshold * d) continue;
+        const float off_plane = std::abs(glm::dot(point(nx[k], ny[k]) - p, v.normal[i]));
+        if (off_plane > threshold * d) c[i] = 1;
+      }
+    }
+  });
+  return c;
+}
+
+namespace {
+
+/// Nearest-neighbour queries on unit vectors through a uniform 3D grid.
+class SphereIndex {
+ public:
+  SphereIndex(std::vector<glm::vec3> pts, float cell) : pts_(std::move(pts)), cell_(cell) {
+    for (std::size_t i = 0; i < pts_.size(); ++i) grid_[key(cell_of(pts_[i]))].push_back(static_cast<int>(i));
+  }
+  /// Chord distance to the nearest point (inf when empty).
+  float nearest(const glm::vec3& q) const {
+    if (pts_.empty()) return std::numeric_limits<float>::infinity();
+    const glm::ivec3 c = cell_of(q);
+    float best = std::numeric_limits<float>::infinity();
+    for (int r = 0;; ++r) {
+      // Shell r: the cells at Chebyshev distance r.
+      for (int dx = -r; dx <= r; ++dx)
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dz = -r; dz <= r; ++dz) {
+            if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != r) continue;
+            auto it = grid_.find(key(c + glm::ivec3(dx, dy, dz)));
+            if (it == grid_.end()) continue;
+            for (int i : it->second) best = std::min(best, glm::length(pts_[i] - q));
+          }
+      // Anything unseen is at least r cells away.
+      if (best <= r * cell_ || r * cell_ > 2.0f) return best;
+    }
+  }
+
+ private:
+  glm::ivec3 cell_of(const glm::vec3& p) const { return glm::ivec3(glm::floor((p + 1.0f) / cell_)); }
+  static std::int64_t key(const glm::ivec3& c) {
+    return (std::int64_t(c.x + 1024) << 40) | (std::int64_t(c.y + 1024) << 20) | std::int64_t(c.z + 1024);
+  }
+  std::vector<glm::vec3> pts_;
+  float cell_;
+  std::unordered_map<std::int64_t, std::vector<int>> grid_;
+};
+
+std::vector<glm::vec3> directions_of(const std::vector<char>& m, int W, int H) {
+  std::vector<glm::vec3> out;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (m[std::size_t(y) * W + x]) out.emplace_back(latlong_direction(x + 0.5, y + 0.5, W, H));
+  return out;
+}
+
+double mean_nearest_deg(const std::vector<glm::vec3>& from, const SphereIndex& to) {
+  std::vector<double> d(from.size());
+  tbb::parallel_for(std::size_t(0), from.size(), [&](std::size_t i) {
+    const float chord = std::min(to.nearest(from[i]), 2.0f);
+    d[i] = 2.0 * std::asin(chord / 2.0) * 180.0 / 3.14159265358979323846;
+  });
+  double s = 0;
+  for (double v : d) s += v;  // summed in order: deterministic
+  return from.empty() ? 0.0 : s / from.size();
+}
+
+}  // namespace
+
+double contour_chamfer_deg(const std::vector<char>& a, const std::vector<char>& b, int W, int H) {
+  const std::vector<glm::vec3> pa = directions_of(a, W, H), pb = directions_of(b, W, H);
+  if (pa.empty() && pb.empty()) return 0.0;
+  if (pa.empty() || pb.empty()) return 180.0;
+  const float cell = static_cast<float>(4.0 * 3.14159265358979323846 / H);  // about four pixels
+  const SphereIndex ia(pa, cell), ib(pb, cell);
+  return 0.5 * (mean_nearest_deg(pa, ib) + mean_nearest_deg(pb, ia));
+}
+
+ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView& simple, const SilhouetteOptions& opt,
+                                        Image* diff, Image* contours) {
+  const int W = dense.width, H = dense.height;
+  double uni = 0, one = 0, wrong = 0;
+  for (int y = 0; y < H; ++y) {
+    const double w = latlong_pixel_solid_angle(y, W, H);
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      const bool a = dense.hit(i), b = simple.hit(i);
+      if (!a && !b) continue;
+      uni += w;
+      if (a != b)
+        one += w;
+      else if (std::abs(simple.dist[i] - dense.dist[i]) > opt.depth_tolerance * dense.dist[i])
+        wrong += w;
+    }
+  }
+  ViewpointSilhouette r;
+  r.coverage_error = uni > 0 ? one / uni : 0.0;
+  r.wrong_surface = uni > 0 ? wrong / uni : 0.0;
+  const std::vector<char> ca = contour_pixels(dense, opt.contour_threshold),
+                          cb = contour_pixels(simple, opt.contour_threshold);
+  r.contour_chamfer_deg = contour_chamfer_deg(ca, cb, W, H);
+  if (diff) {
+    *diff = Image(W, H, 3);
+    for (std::size_t i = 0; i < dense.dist.size(); ++i) {
+      const bool a = dense.hit(i), b = simple.hit(i);
+      glm::vec3 c(0.0f);
+      if (a && !b)
+        c = {0.9f, 0.1f, 0.1f};
+      else if (b && !a)
+        c = {0.1f, 0.3f, 1.0f};
+      else if (a && std::abs(simple.dist[i] - dense.dist[i]) > opt.depth_tolerance * dense.dist[i])
+        c = {1.0f, 0.85f, 0.0f};
+      else if (a)
+        c = glm::vec3(0.25f + 0.3f * std::abs(dense.normal[i].y));
+      diff->pixels[3 * i] = c.x, diff->pixels[3 * i + 1] = c.y, diff->pixels[3 * i + 2] = c.z;
+    }
+  }
+  if (contours) {
+    *contours = Image(W, H, 3, 0.08f);
+    for (std::size_t i = 0; i < ca.size(); ++i) {
+      glm::vec3 c = dense.hit(i) ? glm::vec3(0.2f) : glm::vec3(0.08f);
+      if (ca[i] && cb[i])
+        c = glm::vec3(1.0f);
+      else if (ca[i])
+        c = {0.1f, 0.9f, 0.2f};
+      else if (cb[i])
+        c = {1.0f, 0.1f, 0.9f};
+      contours->pixels[3 * i] = c.x, contours->pixels[3 * i + 1] = c.y, contours->pixels[3 * i + 2] = c.z;
+    }
+  }
+  return r;
+}
+
+SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
+                            const SilhouetteOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const RayScene sd(dense), ss(simple);
+  std::vector<ViewpointSilhouette> vps;
+  for (const Probe& p : layout.probes) vps.push_back({p.name, p.position});
+  for (std::size_t i = 0; i < layout.views.size(); ++i) vps.push_back({"view" + std::to_string(i), layout.views[i]});
+  if (opt.walk_samples > 0) {
+    const std::vector<Volume> region = layout.viewing_region();
+    std::uint64_t s = opt.seed * 0x9E3779B97F4A7C15ull + 7;
+    auto uniform = [&] {
+      s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+      return double(s >> 11) * (1.0 / 9007199254740992.0);
+    };
+    for (int i = 0; i < opt.walk_samples && !region.empty(); ++i) {
+      const Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
+      const glm::dvec3 p = v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform());
+      vps.push_back({"walk" + std::to_string(i), p});
+    }
+  }
+  if (!opt.images_dir.empty()) std::filesystem::create_directories(opt.images_dir);
+  SilhouetteReport rep;
+  for (auto& vp : vps) {
+    const DepthView a = render_depth_view(sd, vp.position, opt.width),
+                    b = render_depth_view(ss, vp.position, opt.width);
+    Image diff, cont;
+    const bool images = !opt.images_dir.empty();
+    ViewpointSilhouette r = compare_depth_views(a, b, opt, images ? &diff : nullptr, images ? &cont : nullptr);
+    r.name = vp.name;
+    r.position = vp.position;
+    if (images) {
+      write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_diff.png")).string(), diff);
+      write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_contours.png")).string(), cont);
+    }
+    rep.viewpoints.push_back(r);
+  }
+  rep.mean.name = "mean";
+  for (const auto& r : rep.viewpoints) {
+    rep.mean.coverage_error += r.coverage_error / rep.viewpoints.size();
+    rep.mean.wrong_surface += r.wrong_surface / rep.viewpoints.size();
+    rep.mean.contour_chamfer_deg += r.contour_chamfer_deg / rep.viewpoints.size();
+  }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace projector

@@ -1,0 +1,76 @@
+// Silhouette error of a simplified mesh against the dense one, from
+// viewpoints (CONTRACT.md `silhouette`), with solid-angle weights:
+//   coverage_error      area where exactly one mesh is hit / area where either is
+//   wrong_surface       area where both are hit but the distances differ by more
+//                       than `depth_tolerance` (2 %) of the dense distance / the same union
+//   contour_chamfer_deg mean symmetric angular distance between the two meshes'
+//                       depth-discontinuity contours, in degrees
+// Contour rule: a hit pixel is on the contour when a 4-neighbour (wrapping in
+// longitude, clamped in latitude) is a miss, or when the neighbour's hit is
+// farther by more than `contour_threshold` x the pixel's distance AND lies
+// off the pixel's tangent plane by more than that much (so grazing planes
+// and concave corners are not contours; occluding edges are, on their near
+// side). When one mesh has contours and the other none, the chamfer is 180.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meshprep/mesh.h"
+#include "projector/image.h"
+#include "projector/layout.h"
+#include "projector/ray_scene.h"
+
+namespace projector {
+
+/// Distance and unit normal per pixel of a 360 view (+inf where nothing is hit).
+struct DepthView {
+  int width = 0, height = 0;
+  std::vector<float> dist;
+  std::vector<glm::vec3> normal;
+  bool hit(std::size_t i) const { return std::isfinite(dist[i]); }
+};
+
+DepthView render_depth_view(const RayScene& scene, const glm::dvec3& at, int width);
+
+/// Contour mask by the rule above.
+std::vector<char> contour_pixels(const DepthView& v, double threshold = 0.05);
+
+/// Mean symmetric angular distance, degrees, between two contour masks of
+/// the same lat-long size (exact angles between pixel centres).
+double contour_chamfer_deg(const std::vector<char>& a, const std::vector<char>& b, int width, int height);
+
+struct SilhouetteOptions {
+  int width = 1024;               ///< lat-long width of the depth renders
+  double depth_tolerance = 0.02;  ///< wrong surface beyond this fraction of the dense distance
+  double contour_threshold = 0.05;
+  int walk_samples = 0;  ///< extra viewpoints sampled in the walk volumes
+  std::uint64_t seed = 1;
+  std::string images_dir;  ///< when set: <name>_diff.png and <name>_contours.png
+};
+
+struct ViewpointSilhouette {
+  std::string name;
+  glm::dvec3 position{0.0};
+  double coverage_error = 0, wrong_surface = 0, contour_chamfer_deg = 0;
+};
+
+struct SilhouetteReport {
+  std::vector<ViewpointSilhouette> viewpoints;
+  ViewpointSilhouette mean;  ///< name "mean"
+  double seconds = 0;
+};
+
+/// The metrics between two depth views of the same viewpoint; with `diff`
+/// and `contours` set, also the images (only dense: red, only simple: blue,
+/// wrong surface: yellow, agreeing: grey; contours: dense green, simple
+/// magenta, both white).
+ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView& simple, const SilhouetteOptions& opt,
+                                        Image* diff = nullptr, Image* contours = nullptr);
+
+/// From every probe and view of `layout` (and `walk_samples` random points
+/// of its viewing region).
+SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
+                            const SilhouetteOptions& opt);
+
+}  // namespace projector
