@@ -34,6 +34,7 @@ Command add_bake_reference_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_silhouette_command(CLI::App& app);
 Command add_score_command(CLI::App& app);
+Command add_author_fallback_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_generate_sample_command(CLI::App& app);
 

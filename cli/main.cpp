@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_info_command(app),           add_convert_command(app),         add_bake_depth_command(app),
       add_bake_reference_command(app), add_render_command(app),          add_silhouette_command(app),
-      add_score_command(app),          add_generate_sample_command(app), add_demo_command(app)};
+      add_score_command(app),          add_author_fallback_command(app), add_generate_sample_command(app),
+      add_demo_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -14,6 +14,7 @@ add_library(projector
   image_metrics.cpp
   silhouette.cpp
   score.cpp
+  fallback_authoring.cpp
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree panoprep_oiio TBB::tbb)

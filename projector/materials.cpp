@@ -66,7 +66,8 @@ glm::vec4 MaterialSampler::albedo(const Hit& h) const {
   const meshprep::Mesh& m = mesh_;
   const glm::uvec3 f = m.faces[h.face];
   const float w0 = 1.0f - h.u - h.v;
-  glm::vec4 c(0.8f, 0.8f, 0.8f, 1.0f);
+  // Without a material: the vertex colour alone, or a light grey.
+  glm::vec4 c = m.has_colors() ? glm::vec4(1.0f) : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
   if (m.has_face_materials() && m.face_material[h.face] != meshprep::kNoMaterial) {
     const std::uint32_t mi = m.face_material[h.face];
     c = m.materials[mi].base_color;

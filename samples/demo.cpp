@@ -9,6 +9,7 @@
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "projector/bake.h"
+#include "projector/fallback_authoring.h"
 #include "projector/layout.h"
 #include "projector/reference.h"
 #include "projector/renderer.h"
@@ -119,11 +120,18 @@ DemoResult run_demo(const DemoOptions& opt) {
     projector::write_image((out / rel).string(), projector::read_image(p.color));
     refs.emplace_back(rel, "reference at probe " + p.name);
   }
+  // The fallbacks artists painted by hand: flat colours from the dense mesh
+  // for faces no probe sees, the best probe in vertex alpha.
+  projector::FallbackAuthoringResult authored;
+  timed("author-fallback: vertex colours and alpha probe indices for the low-poly mesh",
+        [&] { authored = projector::author_fallbacks(simple, dense, layout); });
+  meshprep::write_mesh(authored.mesh, (out / "plaza_low_fallbacks.glb").string());
+  const meshprep::Mesh& low_colored = authored.mesh;
   projector::RenderOptions ro;
   double render_seconds = 0;
   std::size_t render_pixels = 0;
   timed("render: 6 modes x " + std::to_string(layout.views.size()) + " walk views, low-poly mesh", [&] {
-    const projector::MultiProbeRenderer renderer(simple, with_depth, ro);
+    const projector::MultiProbeRenderer renderer(low_colored, with_depth, ro);
     projector::Camera cam;
     cam.width = opt.preview_width;
     for (std::size_t v = 0; v < layout.views.size(); ++v) {
@@ -194,6 +202,9 @@ DemoResult run_demo(const DemoOptions& opt) {
         "</p><p>visible-count: red = no probe sees it, then dark blue (one) to yellow (all); incidence: "
         "dark blue = head-on to yellow = grazing; uv: the chosen probe's lat-long coordinates; fallback: grey = a "
         "probe, blue = global probe, cyan = vertex-alpha probe, green = vertex colour, magenta = flat colour.</p>");
+  r.paragraph("The low-poly mesh carries authored fallbacks (plaza_low_fallbacks.glb): " +
+              std::to_string(authored.unseen_faces) + " of " + std::to_string(authored.mesh.face_count()) +
+              " faces are seen by no probe and take a flat colour from the dense mesh.");
   r.figures(modes, 420);
   r.heading("Exact geometry against the low-poly stand-in");
   r.figures(exact, 420);

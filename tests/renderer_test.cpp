@@ -292,3 +292,35 @@ TEST(Renderer, StereoPairIsOverUnderWithEyesApart) {
   cam.ray(16.5, 42.5, or_, d);
   EXPECT_NEAR(glm::length(ol - or_), 0.064, 1e-9);
 }
+
+#include "projector/fallback_authoring.h"
+
+TEST(FallbackAuthoring, UnseenFacesGetTheDenseColourSeenOnesTheirProbe) {
+  // A closed box standing on a floor; one probe outside it (+X side).
+  meshprep::Mesh floor_ = testutil::make_grid(4, 8.0);
+  for (auto& p : floor_.positions) p -= glm::dvec3(4.0, 0.0, 4.0);
+  meshprep::Mesh simple = floor_;
+  simple.append(testutil::make_cube(glm::dvec3(-0.5, 0.0, -0.5), 1.0), glm::dmat4(1.0), 100);
+  // The dense mesh: the same shapes, coloured red.
+  meshprep::Mesh dense = simple;
+  dense.colors.assign(dense.vertex_count(), glm::vec4(0.8f, 0.1f, 0.1f, 1.0f));
+  const Layout l = layout_of({{3, 1.5, 0}, {-30, -5, 0}});  // the second probe is under the floor: sees nothing on top
+  const FallbackAuthoringResult r = author_fallbacks(simple, dense, l);
+  ASSERT_EQ(r.mesh.face_count(), simple.face_count());
+  ASSERT_EQ(r.mesh.colors.size(), 3 * simple.face_count());
+  EXPECT_GT(r.unseen_faces, 0u);  // the cube's bottom and -X side
+  EXPECT_EQ(r.colored_from_dense, simple.face_count());
+  int seen_by_0 = 0, unseen = 0;
+  for (std::size_t f = 0; f < r.mesh.face_count(); ++f) {
+    const glm::vec4 c = r.mesh.colors[r.mesh.faces[f].x];
+    EXPECT_NEAR(c.r, 0.8f, 1e-4f);
+    if (std::abs(c.a - 1.0f / 255.0f) < 1e-6f) ++seen_by_0;
+    if (c.a == 1.0f) ++unseen;
+  }
+  EXPECT_GT(seen_by_0, 0);
+  EXPECT_EQ(static_cast<std::size_t>(unseen), r.unseen_faces);
+  // The cube's +X side (faces 10, 11 of make_cube, after the floor's 32) sees probe 0.
+  EXPECT_NEAR(r.mesh.colors[r.mesh.faces[32 + 10].x].a, 1.0f / 255.0f, 1e-6f);
+  // Its -X side faces away from the probe and down at the other: unseen, flat.
+  EXPECT_EQ(r.mesh.colors[r.mesh.faces[32 + 8].x].a, 1.0f);
+}

@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert bake-depth bake-reference render silhouette score demo sample; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render silhouette score author-fallback demo sample; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -139,6 +139,10 @@ case "$case_name" in
     run 3 render "$DIR/s/plaza_low.glb" --layout "$DIR/missing.json" --probe a -o "$DIR/x.exr"
     same_as render_missing_image.txt "$DIR/stderr"
     [[ ! -e "$DIR/x.exr" ]] || fail "a failed render left an output"
+    run 0 author-fallback "$DIR/s/plaza_low.glb" --dense "$DIR/s/plaza_dense.glb" --layout "$DIR/s/plaza.json" -o "$DIR/fb.glb" -q
+    run 0 info --json "$DIR/fb.glb"
+    grep -q '"colors": true' "$DIR/stdout" || fail "author-fallback wrote no colours"
+    run 2 author-fallback "$DIR/s/plaza_low.glb" --dense "$DIR/s/plaza_dense.glb" --layout "$DIR/s/plaza.json" -o "$DIR/fb.stl"
     # Scores: the low mesh against the dense one, and against the probes.
     run 0 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/sil.json" \
       --width 64 --images "$DIR/sil" -q
