@@ -12,6 +12,7 @@ add_library(projector
   camera.cpp
   renderer.cpp
   image_metrics.cpp
+  flip.cpp
   silhouette.cpp
   score.cpp
   fallback_authoring.cpp

@@ -8,6 +8,7 @@
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/progress.h"
+#include "projector/flip.h"
 #include "projector/image_metrics.h"
 #include "projector/latlong.h"
 
@@ -46,6 +47,8 @@ ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, co
     s.ws_psnr_db = ws_psnr(res.image, truth, mask);
     s.ssim = ssim(res.image, truth, mask).mean;
     s.fallback_fraction = res.fallback_fraction;
+    const FlipResult fl = flip(truth, res.image, 0.0, mask);
+    s.flip = fl.mean;
     // Pooled over all probes for the mean WS-PSNR (the mean of dB values
     // would let one perfect probe hide the others).
     for (int y = 0; y < truth.height; ++y) {
@@ -64,6 +67,8 @@ ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, co
       write_image((std::filesystem::path(opt.images_dir) / (p.name + ".exr")).string(), res.image);
       write_image((std::filesystem::path(opt.images_dir) / (p.name + "_error.png")).string(),
                   heatmap(abs_error(res.image, truth), 0.0f, 0.25f, mask));
+      write_image((std::filesystem::path(opt.images_dir) / (p.name + "_flip.png")).string(),
+                  heatmap(fl.map, 0.0f, 1.0f, mask));
     }
     rep.probes.push_back(s);
     progress.advance();
@@ -75,6 +80,7 @@ ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, co
   for (const auto& s : rep.probes) {
     rep.mean.ssim += s.ssim / rep.probes.size();
     rep.mean.fallback_fraction += s.fallback_fraction / rep.probes.size();
+    rep.mean.flip += s.flip / rep.probes.size();
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

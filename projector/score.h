@@ -14,7 +14,7 @@ namespace projector {
 
 struct ScoreOptions {
   bool leave_one_out = false;
-  std::string images_dir;  ///< when set: <probe>.exr (the render) and <probe>_error.png (a heatmap)
+  std::string images_dir;  ///< when set: <probe>.exr (the render), <probe>_error.png and <probe>_flip.png (heatmaps)
   RenderOptions render;
 };
 
@@ -23,6 +23,7 @@ struct ProbeScore {
   double ws_psnr_db = 0;  ///< +inf when the render equals the image
   double ssim = 0;
   double fallback_fraction = 0;
+  double flip = 0;  ///< mean LDR-FLIP (0: equal .. 1), at the image's own pixels per degree
 };
 
 struct ScoreReport {

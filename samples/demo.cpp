@@ -232,12 +232,13 @@ DemoResult run_demo(const DemoOptions& opt) {
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 0; i < at_probe.probes.size(); ++i)
       rows.push_back({at_probe.probes[i].name, fmt(at_probe.probes[i].ws_psnr_db), fmt(at_probe.probes[i].ssim, 4),
-                      fmt(loo.probes[i].ws_psnr_db), fmt(loo.probes[i].ssim, 4),
-                      fmt(100 * loo.probes[i].fallback_fraction, 2)});
-    rows.push_back({"mean", fmt(at_probe.mean.ws_psnr_db), fmt(at_probe.mean.ssim, 4), fmt(loo.mean.ws_psnr_db),
-                    fmt(loo.mean.ssim, 4), fmt(100 * loo.mean.fallback_fraction, 2)});
-    r.table({"probe", "at-probe WS-PSNR (dB)", "at-probe SSIM", "leave-one-out WS-PSNR (dB)", "leave-one-out SSIM",
-             "leave-one-out fallback (%)"},
+                      fmt(at_probe.probes[i].flip, 4), fmt(loo.probes[i].ws_psnr_db), fmt(loo.probes[i].ssim, 4),
+                      fmt(loo.probes[i].flip, 4), fmt(100 * loo.probes[i].fallback_fraction, 2)});
+    rows.push_back({"mean", fmt(at_probe.mean.ws_psnr_db), fmt(at_probe.mean.ssim, 4), fmt(at_probe.mean.flip, 4),
+                    fmt(loo.mean.ws_psnr_db), fmt(loo.mean.ssim, 4), fmt(loo.mean.flip, 4),
+                    fmt(100 * loo.mean.fallback_fraction, 2)});
+    r.table({"probe", "at-probe WS-PSNR (dB)", "at-probe SSIM", "at-probe FLIP", "leave-one-out WS-PSNR (dB)",
+             "leave-one-out SSIM", "leave-one-out FLIP", "leave-one-out fallback (%)"},
             rows);
     r.paragraph(
         "At a probe, the error is the geometry's alone (the silhouettes of the low-poly mesh against the "

@@ -213,3 +213,35 @@ TEST(Score, AtProbeAgainstAConstantImageIsExactAndReportsRenders) {
   }
   EXPECT_NEAR(10 * std::log10(ws / se), loo.probes[0].ws_psnr_db, 0.1);
 }
+
+#include "projector/flip.h"
+
+TEST(ImageMetrics, FlipIsZeroForEqualImagesAndMatchesTheColourFormulaOnFlatOnes) {
+  Image a(64, 32, 3, 0.0f), b(64, 32, 3, 1.0f);
+  EXPECT_NEAR(flip(a, a).mean, 0.0, 1e-6);
+  // Flat black against flat white: no features, so the error is the
+  // redistributed colour term alone. HyAB of Hunt-adjusted L*a*b*: 100 (L
+  // only); the green-blue distance from their CIELAB values.
+  auto lab = [](double r, double g, double bl) {
+    const double X = 0.4124564 * r + 0.3575761 * g + 0.1804375 * bl, Y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * bl,
+                 Z = 0.0193339 * r + 0.1191920 * g + 0.9503041 * bl;
+    auto f = [](double t) {
+      return t > std::pow(6.0 / 29, 3) ? std::cbrt(t) : t / (3 * std::pow(6.0 / 29, 2)) + 4.0 / 29;
+    };
+    const double fx = f(X / 0.950428545), fy = f(Y), fz = f(Z / 1.088900371);
+    const double L = 116 * fy - 16;
+    return std::array<double, 3>{L, 0.01 * L * 500 * (fx - fy), 0.01 * L * 200 * (fy - fz)};
+  };
+  const auto g = lab(0, 1, 0), bl = lab(0, 0, 1);
+  const double cmax = std::pow(std::abs(g[0] - bl[0]) + std::hypot(g[1] - bl[1], g[2] - bl[2]), 0.7);
+  const double de = std::pow(100.0, 0.7);
+  const double expected = de < 0.4 * cmax ? 0.95 / (0.4 * cmax) * de : 0.95 + (de - 0.4 * cmax) / (0.6 * cmax) * 0.05;
+  EXPECT_NEAR(flip(a, b).mean, expected, 1e-3);
+  // A small grey step: more error where an edge appears than on flat ground.
+  Image c(64, 32, 3, 0.5f), d = c;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 32; x < 64; ++x) d.at(x, y)[0] = d.at(x, y)[1] = d.at(x, y)[2] = 0.6f;
+  const FlipResult r = flip(c, d, 20.0);  // 20 pixels per degree: a headset's
+  EXPECT_GT(r.map.at(32, 16)[0], r.map.at(48, 16)[0]);
+  EXPECT_NEAR(r.map.at(8, 16)[0], 0.0, 1e-6);
+}

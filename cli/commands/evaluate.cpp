@@ -108,7 +108,8 @@ Command add_score_command(CLI::App& app) {
               return nlohmann::json{{"name", p.name},
                                     {"ws_psnr_db", number(p.ws_psnr_db)},
                                     {"ssim", number(p.ssim)},
-                                    {"fallback_fraction", number(p.fallback_fraction)}};
+                                    {"fallback_fraction", number(p.fallback_fraction)},
+                                    {"flip", number(p.flip)}};
             };
             nlohmann::json probes = nlohmann::json::array();
             for (const auto& p : r.probes) probes.push_back(row(p));
@@ -118,8 +119,8 @@ Command add_score_command(CLI::App& app) {
                                            {"mean", row(r.mean)},
                                            {"seconds", r.seconds}};
             meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
-            std::printf("%zu probes%s: WS-PSNR %.2f dB, SSIM %.4f, fallback %.2f %%\n", r.probes.size(),
-                        o->s.leave_one_out ? " (leave-one-out)" : "", r.mean.ws_psnr_db, r.mean.ssim,
+            std::printf("%zu probes%s: WS-PSNR %.2f dB, SSIM %.4f, FLIP %.4f, fallback %.2f %%\n", r.probes.size(),
+                        o->s.leave_one_out ? " (leave-one-out)" : "", r.mean.ws_psnr_db, r.mean.ssim, r.mean.flip,
                         100 * r.mean.fallback_fraction);
             const bool fail = (o->min_psnr >= 0 && !(r.mean.ws_psnr_db >= o->min_psnr)) ||
                               (o->min_ssim > -1 && !(r.mean.ssim >= o->min_ssim)) ||
