@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "projector/image_metrics.h"
 #include "projector/latlong.h"
 #include "projector/score.h"
@@ -244,4 +246,39 @@ TEST(ImageMetrics, FlipIsZeroForEqualImagesAndMatchesTheColourFormulaOnFlatOnes)
   const FlipResult r = flip(c, d, 20.0);  // 20 pixels per degree: a headset's
   EXPECT_GT(r.map.at(32, 16)[0], r.map.at(48, 16)[0]);
   EXPECT_NEAR(r.map.at(8, 16)[0], 0.0, 1e-6);
+}
+
+TEST(Silhouette, ABoxTurnedByAKnownAngleGivesTheExpectedChamfer) {
+  // A box reaching far above and below the viewer: its contour is two
+  // meridian segments, and turning it about the viewer's vertical axis by
+  // theta moves them by theta in longitude. The angular distance from a
+  // point at latitude lat to a meridian theta away is asin(cos(lat) sin(theta)).
+  const double theta = 3.0 * M_PI / 180;
+  auto box = [&](double turn) {
+    // 2 m wide and deep, 2e5 m tall, its near face 9 m away; turned about +Y.
+    const glm::dvec3 lo(-1.0, -1e5, -11.0);
+    meshprep::Mesh m = testutil::make_cube(lo, 1.0);
+    for (auto& p : m.positions) p = lo + (p - lo) * glm::dvec3(2.0, 2e5, 2.0);
+    meshprep::Mesh out;
+    out.append(m, glm::rotate(glm::dmat4(1.0), -turn, glm::dvec3(0, 1, 0)), 0);
+    return out;
+  };
+  const int W = 2048, H = W / 2;
+  const DepthView a = render_depth_view(RayScene(box(0.0)), glm::dvec3(0.0), W);
+  const DepthView b = render_depth_view(RayScene(box(theta)), glm::dvec3(0.0), W);
+  // The expected mean over A's contour pixels, row by row.
+  const std::vector<char> ca = contour_pixels(a);
+  double sum = 0;
+  int count = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (ca[std::size_t(y) * W + x]) {
+        const double lat = M_PI / 2 - M_PI * (y + 0.5) / H;
+        sum += std::asin(std::cos(lat) * std::sin(theta));
+        ++count;
+      }
+  ASSERT_GT(count, H);  // both edges, every row
+  const double expected = sum / count * 180 / M_PI;
+  const ViewpointSilhouette r = compare_depth_views(a, b, {});
+  EXPECT_NEAR(r.contour_chamfer_deg, expected, 360.0 / W) << "expected " << expected;
 }
