@@ -5,6 +5,7 @@ add_executable(panoprep
   commands/bake.cpp
   commands/render.cpp
   commands/evaluate.cpp
+  commands/decimate.cpp
   commands/author_fallback.cpp
   parse.cpp
   commands/generate_sample.cpp

@@ -35,6 +35,8 @@ Command add_render_command(CLI::App& app);
 Command add_silhouette_command(CLI::App& app);
 Command add_score_command(CLI::App& app);
 Command add_author_fallback_command(CLI::App& app);
+Command add_clean_command(CLI::App& app);
+Command add_decimate_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_generate_sample_command(CLI::App& app);
 

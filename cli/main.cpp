@@ -29,11 +29,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", "panoprep 0.1.0");
   add_verbosity_flags(&app);
-  const std::vector<Command> commands = {
-      add_info_command(app),           add_convert_command(app),         add_bake_depth_command(app),
-      add_bake_reference_command(app), add_render_command(app),          add_silhouette_command(app),
-      add_score_command(app),          add_author_fallback_command(app), add_generate_sample_command(app),
-      add_demo_command(app)};
+  const std::vector<Command> commands = {add_info_command(app),
+                                         add_convert_command(app),
+                                         add_clean_command(app),
+                                         add_decimate_command(app),
+                                         add_bake_depth_command(app),
+                                         add_bake_reference_command(app),
+                                         add_render_command(app),
+                                         add_silhouette_command(app),
+                                         add_score_command(app),
+                                         add_author_fallback_command(app),
+                                         add_generate_sample_command(app),
+                                         add_demo_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,8 @@
 add_library(meshprep
   mesh.cpp
   stats.cpp
+  clean.cpp
+  decimate.cpp
   io/mesh_io.cpp
   io/gltf_read.cpp
   io/gltf_write.cpp

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "meshprep/clean.h"
+#include "meshprep/decimate.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/stats.h"
 #include "meshprep/util/file.h"
@@ -71,7 +73,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     timings.push_back({what, fmt(since(t))});
   };
 
-  meshprep::log::info("[1/6] sample scene");
+  meshprep::log::info("[1/7] sample scene");
   SampleOptions so;
   so.detail = opt.detail;
   SampleFiles files;
@@ -87,7 +89,21 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::log::info("  dense: " + std::to_string(ds.faces) +
                       " faces; low-poly stand-in: " + std::to_string(ss.faces) + " faces");
 
-  meshprep::log::info("[2/6] reference 360 images of the dense mesh (the offline renders' stand-in)");
+  meshprep::log::info("[2/7] decimation of the dense mesh to 1 %, judged from the viewing region");
+  meshprep::Mesh decimated = dense;
+  meshprep::DecimateResult dec;
+  timed("clean + decimate: dense to 1 % of its faces", [&] {
+    meshprep::clean(decimated);
+    meshprep::DecimateOptions d;
+    d.target_faces = ds.faces / 100;
+    for (const auto& p : layout.probes) d.viewing.points.push_back(p.position);
+    for (const auto& v : layout.views) d.viewing.points.push_back(v);
+    for (const auto& v : layout.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
+    dec = meshprep::decimate(decimated, d);
+  });
+  meshprep::write_mesh(decimated, (out / "plaza_decimated.glb").string());
+
+  meshprep::log::info("[3/7] reference 360 images of the dense mesh (the offline renders' stand-in)");
   projector::BakeReferenceOptions ref;
   ref.width = opt.preview_width;
   projector::Layout with_color;
@@ -95,14 +111,14 @@ DemoResult run_demo(const DemoOptions& opt) {
             std::to_string(ref.width) + " px",
         [&] { with_color = projector::bake_references(dense, layout, (out / "reference").string(), ref); });
 
-  meshprep::log::info("[3/6] depth maps of the low-poly mesh");
+  meshprep::log::info("[4/7] depth maps of the low-poly mesh");
   projector::BakeDepthOptions bd;
   bd.res = 2048;
   projector::Layout with_depth;
   timed("bake-depth: " + std::to_string(layout.probes.size()) + " lat-long f32 maps of 2048 px",
         [&] { with_depth = projector::bake_depth_maps(simple, with_color, (out / "depth").string(), bd); });
 
-  meshprep::log::info("[4/6] multiprobe renders in every view mode");
+  meshprep::log::info("[5/7] multiprobe renders in every view mode");
   std::vector<std::pair<std::string, std::string>> overview, refs, modes, exact;
   {
     const projector::RayScene scene(dense), scene_low(simple);
@@ -112,7 +128,13 @@ DemoResult run_demo(const DemoOptions& opt) {
                            projector::rgb_only(projector::render_shaded(scene, mats, cam)));
     projector::write_image((out / "images/overview_low.png").string(),
                            projector::rgb_only(projector::render_shaded(scene_low, mats_low, cam)));
+    const projector::RayScene scene_dec(decimated);
+    const projector::MaterialSampler mats_dec(decimated);
+    projector::write_image((out / "images/overview_decimated.png").string(),
+                           projector::rgb_only(projector::render_shaded(scene_dec, mats_dec, cam)));
     overview = {{"images/overview.png", "dense (" + std::to_string(ds.faces) + " faces)"},
+                {"images/overview_decimated.png", "panoprep decimate to 1 % (" + std::to_string(dec.output_faces) +
+                                                      " faces, " + fmt(dec.seconds, 1) + " s)"},
                 {"images/overview_low.png", "low-poly stand-in (" + std::to_string(ss.faces) + " faces)"}};
   }
   for (const auto& p : with_color.probes) {
@@ -166,8 +188,8 @@ DemoResult run_demo(const DemoOptions& opt) {
     exact.emplace_back("images/view0_reference.png", "view 0, reference render of the dense mesh");
   });
 
-  meshprep::log::info("[5/6] scores: silhouette against the dense mesh, images against the probes");
-  projector::SilhouetteReport sil;
+  meshprep::log::info("[6/7] scores: silhouette against the dense mesh, images against the probes");
+  projector::SilhouetteReport sil, sil_dec;
   projector::ScoreReport at_probe, loo;
   timed("silhouette: low-poly against dense, " + std::to_string(layout.probes.size() + layout.views.size()) +
             " viewpoints",
@@ -175,6 +197,8 @@ DemoResult run_demo(const DemoOptions& opt) {
           projector::SilhouetteOptions so2;
           so2.images_dir = (out / "images/silhouette").string();
           sil = projector::silhouette(dense, simple, layout, so2);
+          so2.images_dir = (out / "images/silhouette_decimated").string();
+          sil_dec = projector::silhouette(dense, decimated, layout, so2);
         });
   timed("score: low-poly at every probe, then leave-one-out", [&] {
     projector::ScoreOptions sc;
@@ -185,7 +209,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     loo = projector::score(simple, files.layout, with_depth, sc);
   });
 
-  meshprep::log::info("[6/6] report");
+  meshprep::log::info("[7/7] report");
   HtmlReport r("panoprep demo: the sample plaza");
   r.paragraph("Sample " + std::string(files.generated ? "generated now" : "reused from an earlier run") + " in " +
               fs::path(files.dense).parent_path().string() + ". Layout: " + std::to_string(layout.probes.size()) +
@@ -208,6 +232,20 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.figures(modes, 420);
   r.heading("Exact geometry against the low-poly stand-in");
   r.figures(exact, 420);
+  r.heading("Decimation");
+  r.table({"mesh", "faces", "coverage error (%)", "wrong surface (%)", "contour chamfer (deg)"},
+          {{"panoprep decimate (1 %)", std::to_string(dec.output_faces), fmt(100 * sil_dec.mean.coverage_error, 3),
+            fmt(100 * sil_dec.mean.wrong_surface, 3), fmt(sil_dec.mean.contour_chamfer_deg, 3)},
+           {"low-poly stand-in", std::to_string(ss.faces), fmt(100 * sil.mean.coverage_error, 3),
+            fmt(100 * sil.mean.wrong_surface, 3), fmt(sil.mean.contour_chamfer_deg, 3)}});
+  r.paragraph(
+      "Silhouette error against the dense mesh, mean over the probes and walk views. The decimator judged its "
+      "error as the angle the surface moves seen from the probes, the views and the walk volume; it stopped "
+      "with '" +
+      dec.stop_reason + "', largest collapse error " + fmt(dec.max_error_deg, 3) + " deg.");
+  r.figures({{"images/silhouette_decimated/view0_diff.png", "decimated, view 0: difference"},
+             {"images/silhouette_decimated/view0_contours.png", "decimated, view 0: contours"}},
+            420);
   r.heading("Silhouette of the low-poly mesh against the dense one");
   {
     std::vector<std::vector<std::string>> rows;

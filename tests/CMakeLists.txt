@@ -17,13 +17,14 @@ add_executable(panoprep_tests
   depth_map_test.cpp
   renderer_test.cpp
   metrics_test.cpp
+  decimate_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(panoprep_tests PRIVATE PANOPREP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(panoprep_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 foreach(case info_json info_text info_missing_file info_malformed info_unknown_extension usage_errors help quiet convert
-             bake_and_render
+             bake_and_render clean_and_decimate
              sample_and_demo)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:panoprep>
                                     ${PROJECT_SOURCE_DIR} ${case})

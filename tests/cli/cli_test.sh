@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert bake-depth bake-reference render silhouette score author-fallback demo sample; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -160,6 +160,22 @@ case "$case_name" in
     run 3 score "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/score3.json"
     grep -q "plaza.json: no probe has a colour image" "$DIR/stderr" || fail "score without images: $(cat "$DIR/stderr")"
     ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
+    ;;
+  clean_and_decimate)
+    run 0 sample "$DIR/s" --detail 0.05 -q
+    run 0 clean "$DIR/s/plaza_dense.glb" -o "$DIR/clean.glb" --report "$DIR/clean.json" -q
+    grep -q '"welded_vertices"' "$DIR/clean.json" || fail "clean report"
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/d.glb" --faces 500 --layout "$DIR/s/plaza.json" --report "$DIR/d.json" -q
+    for k in input_faces output_faces max_error_deg seconds; do grep -q "\"$k\"" "$DIR/d.json" || fail "decimate report lacks $k"; done
+    run 0 info --json "$DIR/d.glb"
+    faces=$(grep -o '"faces": [0-9]*' "$DIR/stdout" | grep -o '[0-9]*')
+    [[ $faces -le 500 ]] || fail "decimate --faces 500 gave $faces faces"
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02 -q
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/e.glb" --max-error-deg 0.05 -q
+    run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb"
+    run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --faces 10 --ratio 0.5
+    run 3 decimate "$DIR/missing.glb" -o "$DIR/x.glb" --faces 10
+    [[ ! -e "$DIR/x.glb" ]] || fail "a failed decimate left an output"
     ;;
   sample_and_demo)
     run 0 sample "$DIR/s" --detail 0.02

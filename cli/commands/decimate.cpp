@@ -1,0 +1,108 @@
+// panoprep clean IN -o OUT, panoprep decimate IN -o OUT (--faces N | --ratio R | --max-error-deg E)
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "meshprep/clean.h"
+#include "meshprep/decimate.h"
+#include "meshprep/error.h"
+#include "meshprep/io/mesh_io.h"
+#include "meshprep/util/file.h"
+#include "meshprep/util/log.h"
+#include "projector/layout.h"
+
+namespace panoprep::cli {
+
+namespace {
+nlohmann::json clean_json(const meshprep::CleanReport& c) {
+  return {{"input_vertices", c.input_vertices},   {"input_faces", c.input_faces},
+          {"welded_vertices", c.welded_vertices}, {"degenerate_faces", c.degenerate_faces},
+          {"duplicate_faces", c.duplicate_faces}, {"unreferenced_vertices", c.unreferenced_vertices},
+          {"output_vertices", c.output_vertices}, {"output_faces", c.output_faces}};
+}
+}  // namespace
+
+Command add_clean_command(CLI::App& app) {
+  struct Opts {
+    std::string in, out, report;
+    meshprep::CleanOptions c;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("clean", "Welds vertices, removes degenerate and duplicate faces");
+  sub->add_option("IN", o->in, "Input mesh")->required();
+  sub->add_option("-o,--output", o->out, "Output mesh")->required();
+  sub->add_option("--weld-tolerance", o->c.weld_tolerance, "x the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.1));
+  sub->add_option("--report", o->report, "JSON report");
+  add_verbosity_flags(sub);
+  return {sub, [o]() {
+            meshprep::Mesh m = meshprep::read_mesh(o->in);
+            const meshprep::CleanReport r = meshprep::clean(m, o->c);
+            if (m.face_count() == 0) throw meshprep::InputError(o->in, "no faces are left after cleaning");
+            meshprep::write_mesh(m, o->out);
+            if (!o->report.empty()) meshprep::write_file_atomic(o->report, clean_json(r).dump(2) + "\n");
+            std::printf("%s: %zu -> %zu faces (welded %zu vertices; removed %zu degenerate, %zu duplicate faces)\n",
+                        o->out.c_str(), r.input_faces, r.output_faces, r.welded_vertices, r.degenerate_faces,
+                        r.duplicate_faces);
+            return kOk;
+          }};
+}
+
+Command add_decimate_command(CLI::App& app) {
+  struct Opts {
+    std::string in, out, layout, report;
+    std::size_t faces = 0;
+    double ratio = 0, max_error = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub =
+      app.add_subcommand("decimate", "Silhouette-preserving reduction, error judged from the viewing region");
+  sub->add_option("IN", o->in, "Input mesh")->required();
+  sub->add_option("-o,--output", o->out, "Output mesh")->required();
+  auto* f = sub->add_option("--faces", o->faces, "At most this many faces")
+                ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  auto* r = sub->add_option("--ratio", o->ratio, "Keep this fraction of the faces")->check(CLI::Range(0.0, 1.0));
+  auto* e = sub->add_option("--max-error-deg", o->max_error, "Stop before a collapse above this angular error")
+                ->check(CLI::Range(0.0, 180.0));
+  f->excludes(r);
+  sub->add_option("--layout", o->layout, "Probe layout: its probes, views and walk volumes are the viewing region");
+  sub->add_option("--report", o->report, "JSON report");
+  add_verbosity_flags(sub);
+  (void)e;
+  return {sub, [o]() {
+            if (o->faces == 0 && o->ratio <= 0 && o->max_error <= 0)
+              throw UsageError("give --faces N, --ratio R or --max-error-deg E");
+            meshprep::DecimateOptions d;
+            if (!o->layout.empty()) {
+              const projector::Layout l = projector::read_layout(o->layout);
+              for (const auto& p : l.probes) d.viewing.points.push_back(p.position);
+              for (const auto& v : l.views) d.viewing.points.push_back(v);
+              for (const auto& v : l.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
+            }
+            meshprep::Mesh m = meshprep::read_mesh(o->in);
+            const meshprep::CleanReport c = meshprep::clean(m);
+            const std::size_t input = c.input_faces;
+            if (o->faces > 0) d.target_faces = o->faces;
+            if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
+            d.max_error_deg = o->max_error;
+            const meshprep::DecimateResult r = meshprep::decimate(m, d);
+            meshprep::write_mesh(m, o->out);
+            if (d.target_faces > 0 && r.output_faces > d.target_faces)
+              meshprep::log::warn("stopped at " + std::to_string(r.output_faces) + " faces, above the target " +
+                                  std::to_string(d.target_faces) + ": " + r.stop_reason);
+            if (!o->report.empty()) {
+              const nlohmann::json j = {{"input_faces", input},           {"output_faces", r.output_faces},
+                                        {"target_faces", d.target_faces}, {"max_error_deg", r.max_error_deg},
+                                        {"collapses", r.collapses},       {"stop_reason", r.stop_reason},
+                                        {"seconds", r.seconds},           {"clean", clean_json(c)}};
+              meshprep::write_file_atomic(o->report, j.dump(2) + "\n");
+            }
+            std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s\n", o->out.c_str(), input,
+                        r.output_faces, r.max_error_deg, r.stop_reason.c_str(), r.seconds);
+            return kOk;
+          }};
+}
+
+}  // namespace panoprep::cli

@@ -1,0 +1,58 @@
+// Silhouette-preserving decimation by edge collapse, with the error measured
+// as the angle the surface moves as seen from where a viewer can be.
+//
+// Quadrics (Garland & Heckbert 1997) of each face's plane are weighted by
+// area / D^2, D the distance from the face to the nearest viewpoint (or
+// viewing volume), so that a collapse's quadric error is the area-weighted
+// sum of squared angular displacements (radians^2); its error in degrees is
+// the RMS angle over the area the collapse affects. Open borders add
+// perpendicular constraint planes (`border_weight`), so silhouettes of thin
+// pieces hold. A collapse is refused when it would make the mesh
+// non-manifold (link condition), duplicate a face, flip a face (normal
+// turning by more than `max_normal_turn_deg`) or make a degenerate one.
+//
+// Returns what it achieved: faces, the largest error of the collapses made,
+// and why it stopped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meshprep/mesh.h"
+
+namespace meshprep {
+
+/// Where a viewer can be: points and boxes.
+struct ViewingRegion {
+  std::vector<glm::dvec3> points;
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> boxes;  ///< min, max
+  /// Distance from `p` to the nearest point or box (0 inside a box).
+  double distance(const glm::dvec3& p) const;
+  bool empty() const { return points.empty() && boxes.empty(); }
+  /// 26 viewpoints around `b` (corners, edge and face centres of the box
+  /// grown to twice its size): "seen from all around".
+  static ViewingRegion around(const Box3& b);
+};
+
+struct DecimateOptions {
+  std::size_t target_faces = 0;       ///< stop at or below this many faces (0: no face target)
+  double max_error_deg = 0;           ///< stop before a collapse above this error (0: no error limit)
+  ViewingRegion viewing;              ///< empty: ViewingRegion::around(the mesh's bounds)
+  double min_view_distance = 0.25;    ///< metres: D is never taken below this
+  double border_weight = 4.0;         ///< of the perpendicular planes along open borders
+  double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
+};
+
+struct DecimateResult {
+  std::size_t input_faces = 0, output_faces = 0;
+  double max_error_deg = 0;  ///< the largest error of the collapses made
+  std::size_t collapses = 0;
+  std::string stop_reason;  ///< "target faces reached", "error limit reached", "no valid collapse left"
+  double seconds = 0;
+};
+
+/// Decimates `mesh` in place (positions and faces; vertex attributes follow
+/// the kept vertices, face sources and materials the kept faces).
+DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt);
+
+}  // namespace meshprep

@@ -1,0 +1,192 @@
+// Cleaning and decimation on meshes with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "meshprep/clean.h"
+#include "meshprep/decimate.h"
+#include "meshprep/stats.h"
+#include "test_util.h"
+
+using namespace meshprep;
+
+namespace {
+
+/// A cube whose sides are n x n grids, each side its own vertices (as exports are).
+Mesh tessellated_cube(int n) {
+  Mesh m;
+  auto side = [&](glm::dvec3 o, glm::dvec3 a, glm::dvec3 b) {
+    const auto v0 = static_cast<std::uint32_t>(m.positions.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.positions.push_back(o + a * (double(i) / n) + b * (double(j) / n));
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t p = v0 + j * (n + 1) + i, q = p + 1, r = p + n + 2, s = p + n + 1;
+        m.faces.emplace_back(p, q, r);
+        m.faces.emplace_back(p, r, s);
+        m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
+        m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
+      }
+  };
+  const glm::dvec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1), O(0.0);
+  side(O, Y, X), side(Z, X, Y), side(O, Z, Y), side(X, Y, Z), side(O, X, Z), side(Y, Z, X);
+  return m;
+}
+
+Mesh sphere(int nu, int nv, double r) {
+  Mesh m;
+  m.positions.push_back({0, r, 0});
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
+      m.positions.push_back(r * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+    }
+  m.positions.push_back({0, -r, 0});
+  auto at = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * nu + (i % nu)); };
+  for (int i = 0; i < nu; ++i) m.faces.emplace_back(0, at(1, i + 1), at(1, i));
+  for (int j = 1; j < nv - 1; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
+      m.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
+    }
+  const auto last = static_cast<std::uint32_t>(m.positions.size() - 1);
+  for (int i = 0; i < nu; ++i) m.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
+  m.face_source.resize(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) m.face_source[f] = static_cast<std::uint32_t>(f);
+  return m;
+}
+
+double signed_volume(const Mesh& m) {
+  double v = 0;
+  for (const auto& f : m.faces) v += glm::dot(m.positions[f.x], glm::cross(m.positions[f.y], m.positions[f.z])) / 6.0;
+  return v;
+}
+
+}  // namespace
+
+TEST(Clean, WeldsSeamsAndDropsDegenerateAndDuplicateFaces) {
+  Mesh m = tessellated_cube(2);
+  m.faces.push_back(m.faces[0]);  // a duplicate
+  m.face_source.push_back(999);
+  m.faces.emplace_back(0, 0, 1);  // degenerate
+  m.face_source.push_back(1000);
+  m.positions.emplace_back(5, 5, 5);  // unreferenced
+  const CleanReport r = clean(m);
+  EXPECT_EQ(r.duplicate_faces, 1u);
+  EXPECT_EQ(r.degenerate_faces, 1u);
+  EXPECT_EQ(r.unreferenced_vertices, 1u);
+  EXPECT_EQ(m.vertex_count(), 26u);  // 6 * 9 - seams: a 3x3x3 lattice's surface
+  const MeshStats s = compute_stats(m);
+  EXPECT_EQ(s.as_indexed.border_edges, 0u);
+  EXPECT_EQ(s.as_indexed.components, 1u);
+}
+
+TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
+  Mesh m = tessellated_cube(8);
+  clean(m);
+  DecimateOptions o;
+  o.target_faces = 12;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_EQ(r.output_faces, 12u) << r.stop_reason;
+  EXPECT_LT(r.max_error_deg, 1e-4);  // zero, up to rounding
+  EXPECT_NEAR(signed_volume(m), 1.0, 1e-9);
+  const MeshStats s = compute_stats(m);
+  EXPECT_EQ(s.as_indexed.border_edges, 0u);
+  EXPECT_EQ(s.as_indexed.non_manifold_edges, 0u);
+  for (const auto& p : m.positions)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0) << "a corner moved: (" << p.x << ", " << p.y << ", " << p.z << ")";
+}
+
+TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
+  for (std::size_t target : {2000u, 500u, 120u, 40u, 12u}) {
+    Mesh m = sphere(64, 32, 1.0);
+    DecimateOptions o;
+    o.target_faces = target;
+    const DecimateResult r = decimate(m, o);
+    EXPECT_LE(m.face_count(), target) << r.stop_reason;
+    EXPECT_EQ(r.output_faces, m.face_count());
+    const MeshStats s = compute_stats(m);
+    EXPECT_EQ(s.as_indexed.border_edges, 0u) << target;
+    EXPECT_EQ(s.as_indexed.non_manifold_edges, 0u) << target;
+    EXPECT_EQ(s.as_indexed.components, 1u) << target;
+    EXPECT_EQ(s.degenerate_faces, 0u) << target;
+    EXPECT_GT(signed_volume(m), 0.0) << "inside out at " << target;
+  }
+}
+
+TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {
+  Mesh m = sphere(64, 32, 1.0);
+  DecimateOptions o;
+  o.max_error_deg = 0.5;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_EQ(r.stop_reason, "error limit reached");
+  EXPECT_LE(r.max_error_deg, 0.5);
+  EXPECT_LT(m.face_count(), 64u * 31u * 2u);
+  EXPECT_GT(m.face_count(), 12u);
+}
+
+TEST(Decimate, ThinGeometryNearTheViewerSurvivesWhileFarFlatGroundCollapses) {
+  // 400 m of flat ground in 80,000 triangles, and a 2 cm railing bar 2 m
+  // from the viewer, as a tessellated thin box.
+  Mesh ground = testutil::make_grid(200, 400.0);
+  for (auto& p : ground.positions) p -= glm::dvec3(200.0, 0.0, 200.0);
+  const std::size_t ground_faces = ground.face_count();
+  Mesh bar = tessellated_cube(10);
+  for (auto& p : bar.positions) p = glm::dvec3(-0.5, 1.0, -2.0) + p * glm::dvec3(1.0, 0.02, 0.02);
+  Mesh m = ground;
+  m.append(bar, glm::dmat4(1.0), static_cast<std::uint32_t>(ground_faces));
+  clean(m);
+  DecimateOptions o;
+  o.target_faces = m.face_count() / 100;
+  o.viewing.points = {{0.0, 1.7, 0.0}};
+  decimate(m, o);
+  EXPECT_LE(m.face_count(), o.target_faces);
+  std::size_t bar_faces = 0;
+  Box3 bar_box;
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    if (m.face_source[f] >= ground_faces) {
+      ++bar_faces;
+      for (int k = 0; k < 3; ++k) bar_box.extend(m.positions[m.faces[f][k]]);
+    }
+  EXPECT_GE(bar_faces, 12u) << "the bar must stay a closed box";
+  EXPECT_NEAR(bar_box.min.x, -0.5, 1e-3);
+  EXPECT_NEAR(bar_box.max.x, 0.5, 1e-3);
+  EXPECT_NEAR(bar_box.max.y - bar_box.min.y, 0.02, 1e-3);
+  EXPECT_LE(m.face_count() - bar_faces, ground_faces / 100);
+}
+
+TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
+  std::uint64_t s = 12345;
+  auto rnd = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return double(s >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 40; ++trial) {
+    // A noisy height field (must stay facing up) plus a soup of random
+    // triangles over shared points (non-manifold, degenerate, anything).
+    const int n = 8 + trial % 13;
+    Mesh m = testutil::make_grid(n, 10.0);
+    for (auto& p : m.positions) p.y = 0.3 * rnd();
+    const std::size_t field_faces = m.face_count();
+    const std::uint32_t base = static_cast<std::uint32_t>(m.vertex_count());
+    for (int i = 0; i < 20; ++i) m.positions.push_back({20 + 3 * rnd(), 3 * rnd(), 3 * rnd()});
+    for (int i = 0; i < 60; ++i) {
+      m.faces.emplace_back(base + std::uint32_t(rnd() * 20), base + std::uint32_t(rnd() * 20),
+                           base + std::uint32_t(rnd() * 20));
+      m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
+    }
+    clean(m);
+    DecimateOptions o;
+    o.target_faces = 1 + static_cast<std::size_t>(rnd() * m.face_count());
+    if (trial % 3 == 0) o.max_error_deg = 0.01 + rnd();
+    ASSERT_NO_THROW(decimate(m, o));
+    ASSERT_NO_THROW(m.validate());
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      if (m.face_source[f] >= field_faces) continue;
+      const glm::uvec3 t = m.faces[f];
+      const glm::dvec3 nrm = glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]);
+      ASSERT_GT(nrm.y, 0.0) << "trial " << trial << ": a face of the height field flipped";
+    }
+  }
+}
