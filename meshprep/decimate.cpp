@@ -62,10 +62,12 @@ struct Quadric {
   }
 };
 
+constexpr std::uint32_t kRemovePiece = 0xffffffffu;
+
 struct Candidate {
   double cost;         ///< for ordering (error plus a tie-break)
-  double error;        ///< the quadric error alone
-  std::uint32_t u, v;  ///< collapse u into v
+  double error;        ///< the quadric error alone (a piece: its area x its angular size^2)
+  std::uint32_t u, v;  ///< collapse u into v; u == kRemovePiece: remove piece v
   std::uint32_t ver_u, ver_v;
   glm::dvec3 target;
   bool operator<(const Candidate& o) const { return cost > o.cost; }  // min-heap
@@ -98,6 +100,7 @@ class Decimator {
           const std::uint32_t w = m_.faces[f][k];
           if (w > v) push(v, w);  // each edge once from its lower end (both directions are tried inside)
         }
+    if (opt_.remove_pieces) push_pieces();
     r.stop_reason = "no valid collapse left";
     while (!heap_.empty()) {
       if (opt_.target_faces > 0 && alive_faces_ <= opt_.target_faces) {
@@ -106,6 +109,18 @@ class Decimator {
       }
       const Candidate c = heap_.top();
       heap_.pop();
+      if (c.u == kRemovePiece) {
+        if (piece_faces_[c.v] == 0) continue;
+        const double err = piece_area_[c.v] > 0 ? std::sqrt(c.error / piece_area_[c.v]) * kRadToDeg : 0.0;
+        if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
+          r.stop_reason = "error limit reached";
+          break;
+        }
+        remove_piece(c.v);
+        r.max_error_deg = std::max(r.max_error_deg, err);
+        ++r.pieces_removed;
+        continue;
+      }
       if (!vert_alive_[c.u] || !vert_alive_[c.v] || version_[c.u] != c.ver_u || version_[c.v] != c.ver_v) continue;
       const double err = error_deg(c.error, c.u, c.v);
       if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
@@ -168,6 +183,70 @@ class Decimator {
       }
       i = j;
     }
+  }
+
+  /// Connected pieces (by shared vertices), each a candidate for removal at
+  /// the cost of its whole area moving by the angle it subtends from the
+  /// nearest viewing place: pieces too small to be seen at the error reached
+  /// vanish before larger ones are distorted (real scenes are thousands of
+  /// pieces that no topology-keeping collapse takes below a few faces).
+  void push_pieces() {
+    const std::size_t nv = m_.vertex_count();
+    std::vector<std::uint32_t> parent(nv);
+    for (std::uint32_t i = 0; i < nv; ++i) parent[i] = i;
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& f : m_.faces) {
+      const std::uint32_t a = find(f.x), b = find(f.y), c = find(f.z);
+      parent[b] = a;
+      parent[find(c)] = find(a);
+    }
+    piece_of_.assign(nv, 0);
+    std::vector<std::uint32_t> id(nv, 0xffffffffu);
+    std::uint32_t n = 0;
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      if (vf_[v].empty()) continue;
+      const std::uint32_t r = find(v);
+      if (id[r] == 0xffffffffu) id[r] = n++;
+      piece_of_[v] = id[r];
+    }
+    piece_faces_.assign(n, 0);
+    piece_area_.assign(n, 0.0);
+    piece_vertices_.assign(n, {});
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (!vf_[v].empty()) piece_vertices_[piece_of_[v]].push_back(v);
+    std::vector<Box3> box(n);
+    for (std::size_t f = 0; f < m_.face_count(); ++f) {
+      const glm::uvec3 t = m_.faces[f];
+      const std::uint32_t p = piece_of_[t.x];
+      ++piece_faces_[p];
+      piece_area_[p] +=
+          0.5 * glm::length(glm::cross(m_.positions[t.y] - m_.positions[t.x], m_.positions[t.z] - m_.positions[t.x]));
+      for (int k = 0; k < 3; ++k) box[p].extend(m_.positions[t[k]]);
+    }
+    for (std::uint32_t p = 0; p < n; ++p) {
+      const double radius = 0.5 * box[p].diagonal();
+      const double D = std::max(viewing_.distance(box[p].center()) - radius, opt_.min_view_distance);
+      const double angle = std::atan(radius / D);
+      const double err = piece_area_[p] * angle * angle;
+      heap_.push({err, err, kRemovePiece, p, 0, 0, glm::dvec3(0.0)});
+    }
+  }
+
+  void remove_piece(std::uint32_t p) {
+    for (std::uint32_t v : piece_vertices_[p]) {
+      if (!vert_alive_[v]) continue;
+      for (std::uint32_t f : vf_[v])
+        if (face_alive_[f]) {
+          face_alive_[f] = 0;
+          --alive_faces_;
+        }
+      vf_[v].clear();
+      vert_alive_[v] = 0;
+    }
+    piece_faces_[p] = 0;
   }
 
   double error_deg(double cost, std::uint32_t u, std::uint32_t v) const {
@@ -355,6 +434,9 @@ class Decimator {
   std::vector<std::uint32_t> s_nu_, s_nv_, s_opp_;
   std::vector<glm::uvec3> s_after_;
   double tie_scale_ = 0;
+  std::vector<std::uint32_t> piece_of_, piece_faces_;
+  std::vector<double> piece_area_;
+  std::vector<std::vector<std::uint32_t>> piece_vertices_;
   std::size_t alive_faces_ = 0;
 };
 

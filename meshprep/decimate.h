@@ -41,13 +41,17 @@ struct DecimateOptions {
   double min_view_distance = 0.25;    ///< metres: D is never taken below this
   double border_weight = 4.0;         ///< of the perpendicular planes along open borders
   double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
+  /// Whole connected pieces may vanish, at the cost of their area moving by
+  /// the angle they subtend from the nearest viewing place.
+  bool remove_pieces = true;
 };
 
 struct DecimateResult {
   std::size_t input_faces = 0, output_faces = 0;
   double max_error_deg = 0;  ///< the largest error of the collapses made
   std::size_t collapses = 0;
-  std::string stop_reason;  ///< "target faces reached", "error limit reached", "no valid collapse left"
+  std::size_t pieces_removed = 0;  ///< connected pieces removed whole
+  std::string stop_reason;         ///< "target faces reached", "error limit reached", "no valid collapse left"
   double seconds = 0;
 };
 

@@ -190,3 +190,28 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
     }
   }
 }
+
+TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
+  // A near sphere and 30 small far pebbles (closed, so no collapse takes
+  // them below 4 faces): at a budget below what the pebbles alone need,
+  // pebbles go whole and the near sphere keeps its shape.
+  Mesh m = sphere(32, 16, 1.0);
+  const std::size_t near_faces = m.face_count();
+  for (int i = 0; i < 30; ++i) {
+    Mesh p = sphere(8, 4, 0.05);
+    glm::dmat4 xf(1.0);
+    xf[3] = glm::dvec4(60.0 + i, 0.0, 0.0, 1.0);
+    m.append(p, xf, static_cast<std::uint32_t>(m.face_count()));
+  }
+  DecimateOptions o;
+  o.viewing.points = {{0.0, 0.0, 3.0}};
+  o.target_faces = 200;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_LE(m.face_count(), 200u);
+  EXPECT_GT(r.pieces_removed, 0u);
+  std::size_t near_left = 0;
+  for (auto s : m.face_source) near_left += s < near_faces;
+  EXPECT_GE(near_left, 150u) << "the near sphere should keep most of the budget";
+  const MeshStats st = compute_stats(m);
+  EXPECT_EQ(st.as_indexed.border_edges, 0u);
+}

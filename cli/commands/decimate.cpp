@@ -95,7 +95,8 @@ Command add_decimate_command(CLI::App& app) {
             if (!o->report.empty()) {
               const nlohmann::json j = {{"input_faces", input},           {"output_faces", r.output_faces},
                                         {"target_faces", d.target_faces}, {"max_error_deg", r.max_error_deg},
-                                        {"collapses", r.collapses},       {"stop_reason", r.stop_reason},
+                                        {"collapses", r.collapses},
+                                        {"pieces_removed", r.pieces_removed},       {"stop_reason", r.stop_reason},
                                         {"seconds", r.seconds},           {"clean", clean_json(c)}};
               meshprep::write_file_atomic(o->report, j.dump(2) + "\n");
             }

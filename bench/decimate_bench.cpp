@@ -1,0 +1,119 @@
+// Decimation on the sample plaza, side by side with meshoptimizer's
+// simplifiers at the same face count, scored by the silhouette metrics from
+// the walk views and sampled walk positions (between probes), not only from
+// the probes. One line a case.
+//   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
+#include <meshoptimizer.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "meshprep/clean.h"
+#include "meshprep/decimate.h"
+#include "projector/silhouette.h"
+#include "samples/sample_scene.h"
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Peak resident memory so far, MB (VmHWM).
+double peak_mb() {
+  FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0;
+  char line[256];
+  double kb = 0;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmHWM: %lf kB", &kb) == 1) break;
+  std::fclose(f);
+  return kb / 1024.0;
+}
+
+meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsigned>& idx) {
+  meshprep::Mesh m;
+  m.positions = welded.positions;
+  for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+    m.faces.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+    m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
+  }
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  samples::SampleOptions so;
+  so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
+  const int walk = argc > 2 ? std::atoi(argv[2]) : 8;
+  const samples::SampleScene scene = samples::build_sample_scene(so);
+  meshprep::Mesh welded = scene.mesh;
+  meshprep::clean(welded);  // every peer gets the same welded input
+  const std::size_t nf = welded.face_count();
+  std::vector<float> pos(welded.vertex_count() * 3);
+  for (std::size_t i = 0; i < welded.vertex_count(); ++i)
+    for (int k = 0; k < 3; ++k) pos[3 * i + k] = static_cast<float>(welded.positions[i][k]);
+  std::vector<unsigned> idx;
+  for (const auto& f : welded.faces) idx.insert(idx.end(), {f.x, f.y, f.z});
+  std::printf("input: %zu faces (welded), %zu vertices; silhouette from %zu views + %d walk samples\n", nf,
+              welded.vertex_count(), scene.layout.views.size(), walk);
+
+  // Score from the viewpoints between probes only.
+  projector::Layout views_only = scene.layout;
+  views_only.probes.clear();
+  projector::SilhouetteOptions sopt;
+  sopt.width = 1024;
+  sopt.walk_samples = walk;
+  auto score = [&](const char* name, const meshprep::Mesh& m, double seconds) {
+    const projector::SilhouetteReport r = projector::silhouette(scene.mesh, m, views_only, sopt);
+    std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.4f  wrong-surface %.4f  chamfer %.4f deg\n", name,
+                m.face_count(), seconds, peak_mb(), r.mean.coverage_error, r.mean.wrong_surface,
+                r.mean.contour_chamfer_deg);
+  };
+  for (const double fraction : {0.02, 0.01, 0.002}) {
+    const std::size_t target = static_cast<std::size_t>(fraction * nf);
+    std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
+    {
+      meshprep::Mesh m = welded;
+      meshprep::DecimateOptions d;
+      d.target_faces = target;
+      for (const auto& p : scene.layout.probes) d.viewing.points.push_back(p.position);
+      for (const auto& v : scene.layout.views) d.viewing.points.push_back(v);
+      for (const auto& v : scene.layout.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
+      const auto t = Clock::now();
+      meshprep::decimate(m, d);
+      score("panoprep decimate (layout)", m, since(t));
+    }
+    {
+      meshprep::Mesh m = welded;
+      meshprep::DecimateOptions d;
+      d.target_faces = target;
+      const auto t = Clock::now();
+      meshprep::decimate(m, d);
+      score("panoprep decimate (no layout)", m, since(t));
+    }
+    {
+      std::vector<unsigned> out(idx.size());
+      float err = 0;
+      const auto t = Clock::now();
+      // target_error 1: as far as the face count asks (relative to the extent).
+      const std::size_t n = meshopt_simplify(out.data(), idx.data(), idx.size(), pos.data(), welded.vertex_count(), 12,
+                                             target * 3, 1.0f, 0, &err);
+      const double s = since(t);
+      out.resize(n);
+      score("meshopt_simplify", with_indices(welded, out), s);
+    }
+    {
+      std::vector<unsigned> out(idx.size());
+      const auto t = Clock::now();
+      const std::size_t n = meshopt_simplifySloppy(out.data(), idx.data(), idx.size(), pos.data(),
+                                                   welded.vertex_count(), 12, target * 3, 1.0f, nullptr);
+      const double s = since(t);
+      out.resize(n);
+      score("meshopt_simplifySloppy", with_indices(welded, out), s);
+    }
+  }
+  return 0;
+}
