@@ -16,6 +16,7 @@ add_library(projector
   silhouette.cpp
   score.cpp
   fallback_authoring.cpp
+  cull.cpp
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree panoprep_oiio TBB::tbb)

@@ -215,3 +215,43 @@ TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
   const MeshStats st = compute_stats(m);
   EXPECT_EQ(st.as_indexed.border_edges, 0u);
 }
+
+#include "projector/cull.h"
+
+TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
+  // The viewing region is in front (z > 0) of wall A at z = -2; wall B at
+  // z = -4 is behind A and smaller, so nobody in the region sees it. A
+  // small tile in front of A must stay though image rays may miss it.
+  auto wall = [](double z, double half, int n) {
+    Mesh w = testutil::make_grid(n, 2 * half);
+    for (auto& p : w.positions) p = glm::dvec3(p.x - half, p.z - half + 1.5, z);
+    return w;
+  };
+  Mesh m = wall(-2.0, 30.0, 20);
+  const std::size_t a_faces = m.face_count();
+  m.append(wall(-4.0, 10.0, 10), glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));
+  const std::size_t b_faces = m.face_count() - a_faces;
+  m.append(wall(-1.5, 0.004, 1), glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));  // an 8 mm tile
+  projector::Layout l;
+  projector::Probe p;
+  p.name = "p";
+  p.position = {0, 1.7, 5};
+  l.probes.push_back(p);
+  projector::Volume v;
+  v.min = {-3, 1.2, 2};
+  v.max = {3, 2.0, 8};
+  l.walk_volumes = {v};
+  projector::CullOptions o;
+  o.ring = 0;
+  o.image_width = 256;  // coarse on purpose: the tile falls between image rays
+  const projector::CullReport r = projector::cull_invisible(m, l, o);
+  EXPECT_EQ(r.removed_faces, b_faces);
+  std::size_t a_left = 0, tile_left = 0;
+  for (auto s : m.face_source) {
+    a_left += s < a_faces;
+    tile_left += s >= a_faces + b_faces;
+  }
+  EXPECT_EQ(a_left, a_faces);
+  EXPECT_EQ(tile_left, 2u);
+  EXPECT_GT(r.found_by_face_rays, 0u);
+}

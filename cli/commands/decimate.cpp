@@ -10,6 +10,7 @@
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
+#include "projector/cull.h"
 #include "projector/layout.h"
 
 namespace panoprep::cli {
@@ -55,6 +56,8 @@ Command add_decimate_command(CLI::App& app) {
     std::string in, out, layout, report;
     std::size_t faces = 0;
     double ratio = 0, max_error = 0;
+    bool cull = false;
+    projector::CullOptions cull_opt;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub =
@@ -69,14 +72,22 @@ Command add_decimate_command(CLI::App& app) {
   f->excludes(r);
   sub->add_option("--layout", o->layout, "Probe layout: its probes, views and walk volumes are the viewing region");
   sub->add_option("--report", o->report, "JSON report");
+  sub->add_flag("--cull", o->cull, "With a layout, first remove the faces no viewer can see");
+  sub->add_option("--cull-ring", o->cull_opt.ring, "Faces kept around the visible ones")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 16));
+  sub->add_option("--cull-samples", o->cull_opt.walk_samples, "Viewpoints sampled in the viewing region for culling")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4096));
   add_verbosity_flags(sub);
   (void)e;
   return {sub, [o]() {
             if (o->faces == 0 && o->ratio <= 0 && o->max_error <= 0)
               throw UsageError("give --faces N, --ratio R or --max-error-deg E");
             meshprep::DecimateOptions d;
+            projector::Layout l;
             if (!o->layout.empty()) {
-              const projector::Layout l = projector::read_layout(o->layout);
+              l = projector::read_layout(o->layout);
               for (const auto& p : l.probes) d.viewing.points.push_back(p.position);
               for (const auto& v : l.views) d.viewing.points.push_back(v);
               for (const auto& v : l.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
@@ -84,6 +95,10 @@ Command add_decimate_command(CLI::App& app) {
             meshprep::Mesh m = meshprep::read_mesh(o->in);
             const meshprep::CleanReport c = meshprep::clean(m);
             const std::size_t input = c.input_faces;
+            projector::CullReport cr;
+            if (o->cull && o->layout.empty()) throw UsageError("--cull needs --layout");
+            const bool cull = o->cull;
+            if (cull) cr = projector::cull_invisible(m, l, o->cull_opt);
             if (o->faces > 0) d.target_faces = o->faces;
             if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
             d.max_error_deg = o->max_error;
@@ -93,11 +108,15 @@ Command add_decimate_command(CLI::App& app) {
               meshprep::log::warn("stopped at " + std::to_string(r.output_faces) + " faces, above the target " +
                                   std::to_string(d.target_faces) + ": " + r.stop_reason);
             if (!o->report.empty()) {
-              const nlohmann::json j = {{"input_faces", input},           {"output_faces", r.output_faces},
-                                        {"target_faces", d.target_faces}, {"max_error_deg", r.max_error_deg},
-                                        {"collapses", r.collapses},
-                                        {"pieces_removed", r.pieces_removed},       {"stop_reason", r.stop_reason},
-                                        {"seconds", r.seconds},           {"clean", clean_json(c)}};
+              nlohmann::json j = {{"input_faces", input},           {"output_faces", r.output_faces},
+                                  {"target_faces", d.target_faces}, {"max_error_deg", r.max_error_deg},
+                                  {"collapses", r.collapses},       {"pieces_removed", r.pieces_removed},
+                                  {"stop_reason", r.stop_reason},   {"seconds", r.seconds},
+                                  {"clean", clean_json(c)}};
+              if (cull)
+                j["cull"] = {{"viewpoints", cr.viewpoints},           {"removed_faces", cr.removed_faces},
+                             {"found_by_images", cr.found_by_images}, {"found_by_face_rays", cr.found_by_face_rays},
+                             {"kept_by_ring", cr.kept_by_ring},       {"seconds", cr.seconds}};
               meshprep::write_file_atomic(o->report, j.dump(2) + "\n");
             }
             std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s\n", o->out.c_str(), input,

@@ -171,6 +171,10 @@ case "$case_name" in
     faces=$(grep -o '"faces": [0-9]*' "$DIR/stdout" | grep -o '[0-9]*')
     [[ $faces -le 500 ]] || fail "decimate --faces 500 gave $faces faces"
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02 -q
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull \
+      --cull-samples 4 --report "$DIR/c.json" -q
+    grep -q '"removed_faces"' "$DIR/c.json" || fail "decimate --cull report lacks the cull block"
+    run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --ratio 0.02 --cull
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/e.glb" --max-error-deg 0.05 -q
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb"
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --faces 10 --ratio 0.5

@@ -1,0 +1,111 @@
+#include "projector/cull.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+
+#include "projector/latlong.h"
+#include "projector/ray_scene.h"
+
+namespace projector {
+
+CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CullReport rep;
+  rep.input_faces = m.face_count();
+  const RayScene scene(m);
+  std::vector<glm::dvec3> vps;
+  for (const auto& p : layout.probes) vps.push_back(p.position);
+  for (const auto& v : layout.views) vps.push_back(v);
+  const std::vector<Volume> region = layout.viewing_region();
+  std::uint64_t s = opt.seed * 0x9E3779B97F4A7C15ull + 3;
+  auto uniform = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return double(s >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (int i = 0; i < opt.walk_samples && !region.empty(); ++i) {
+    const Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
+    vps.push_back(v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform()));
+  }
+  rep.viewpoints = vps.size();
+  const std::size_t nf = m.face_count();
+  std::vector<std::atomic<char>> seen(nf);
+  for (auto& x : seen) x.store(0, std::memory_order_relaxed);
+  // Pass 1: ray images.
+  const int W = opt.image_width, H = W / 2;
+  for (const glm::dvec3& vp : vps)
+    tbb::parallel_for(0, H, [&](int y) {
+      for (int x = 0; x < W; ++x) {
+        const Hit h = scene.intersect(vp, latlong_direction(x + 0.5, y + 0.5, W, H));
+        if (h.hit()) seen[h.face].store(1, std::memory_order_relaxed);
+      }
+    });
+  for (auto& x : seen) rep.found_by_images += x.load();
+  // Pass 2: direct rays to the faces the images missed.
+  std::atomic<std::size_t> by_rays{0};
+  tbb::parallel_for(std::size_t(0), nf, [&](std::size_t f) {
+    if (seen[f].load(std::memory_order_relaxed)) return;
+    const glm::uvec3 t = m.faces[f];
+    const glm::dvec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
+    const glm::dvec3 ctr = (a + b + c) / 3.0;
+    const glm::dvec3 pts[4] = {ctr, a + 0.1 * (ctr - a), b + 0.1 * (ctr - b), c + 0.1 * (ctr - c)};
+    // The nearest viewpoints first.
+    std::vector<std::pair<double, int>> order;
+    order.reserve(vps.size());
+    for (std::size_t i = 0; i < vps.size(); ++i) order.emplace_back(glm::length(vps[i] - ctr), int(i));
+    const std::size_t k = std::min<std::size_t>(order.size(), std::max(1, opt.face_test_viewpoints));
+    std::partial_sort(order.begin(), order.begin() + k, order.end());
+    for (std::size_t i = 0; i < k; ++i) {
+      const glm::dvec3 vp = vps[order[i].second];
+      for (const glm::dvec3& p : pts) {
+        const glm::dvec3 d = p - vp;
+        const double dist = glm::length(d);
+        if (!(dist > 0)) continue;
+        // Whatever the ray hits first must be this face (or nothing before it).
+        const Hit h = scene.intersect(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 + 1e-5) + 1e-4));
+        if (h.hit() && (h.face == f || h.t >= dist * (1.0 - 1e-5) - 1e-4)) {
+          seen[f].store(1, std::memory_order_relaxed);
+          ++by_rays;
+          return;
+        }
+      }
+    }
+  });
+  rep.found_by_face_rays = by_rays.load();
+  // Keep a ring around what is seen (by shared vertices).
+  std::vector<char> keep(nf);
+  for (std::size_t f = 0; f < nf; ++f) keep[f] = seen[f].load();
+  for (int r = 0; r < opt.ring; ++r) {
+    std::vector<char> vert(m.vertex_count(), 0);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (keep[f])
+        for (int k = 0; k < 3; ++k) vert[m.faces[f][k]] = 1;
+    for (std::size_t f = 0; f < nf; ++f)
+      if (!keep[f] && (vert[m.faces[f].x] || vert[m.faces[f].y] || vert[m.faces[f].z])) {
+        keep[f] = 2;
+        ++rep.kept_by_ring;
+      }
+  }
+  meshprep::Mesh out;
+  out.positions = m.positions;
+  out.normals = m.normals;
+  out.uv0 = m.uv0;
+  out.colors = m.colors;
+  out.materials = m.materials;
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!keep[f]) {
+      ++rep.removed_faces;
+      continue;
+    }
+    out.faces.push_back(m.faces[f]);
+    out.face_source.push_back(m.face_source[f]);
+    if (m.has_face_materials()) out.face_material.push_back(m.face_material[f]);
+  }
+  m = std::move(out);  // unreferenced vertices go in the next clean or decimate
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace projector
