@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "projector/image_metrics.h"
 #include "projector/latlong.h"
 #include "projector/reference.h"
 #include "projector/renderer.h"
@@ -24,21 +25,7 @@ namespace {
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-double ws_psnr(const Image& a, const Image& b) {
-  double se = 0, wsum = 0;
-  for (int y = 0; y < a.height; ++y) {
-    const double w = latlong_row_weight(y, a.height);
-    for (int x = 0; x < a.width; ++x) {
-      if (a.at(x, y)[3] <= 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double e = std::clamp(a.at(x, y)[c], 0.f, 1.f) - std::clamp(b.at(x, y)[c], 0.f, 1.f);
-        se += w * e * e;
-      }
-      wsum += 3 * w;
-    }
-  }
-  return se > 0 ? 10 * std::log10(wsum / se) : INFINITY;
-}
+double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a, b, coverage_mask(a)); }
 
 /// Bare Embree: one primary ray a pixel of the same camera, nothing else.
 double bare_rays_seconds(const RayScene& scene, const Camera& cam, std::size_t* hits) {
@@ -156,7 +143,7 @@ int main(int argc, char** argv) {
       std::string per;
       for (std::size_t i = 0; i < layout.views.size(); ++i) {
         cam.position = layout.views[i];
-        const double q = ws_psnr(r.render(cam, v.o).image, view_refs[i]);
+        const double q = hit_ws_psnr(r.render(cam, v.o).image, view_refs[i]);
         sum += q;
         char b[32];
         std::snprintf(b, sizeof b, " %.2f", q);
@@ -166,7 +153,7 @@ int main(int argc, char** argv) {
       if (scene_mesh == &dense && !v.o.nearest_probe)
         for (std::size_t k = 0; k < layout.probes.size(); k += 2) {
           cam.position = layout.probes[k].position;
-          at_probe = std::min(at_probe, ws_psnr(r.render(cam, v.o).image, probe_truth[k]));
+          at_probe = std::min(at_probe, hit_ws_psnr(r.render(cam, v.o).image, probe_truth[k]));
         }
       std::printf("quality %-5s %-28s mean WS-PSNR %.2f dB (views:%s)%s\n", name, v.label, sum / layout.views.size(),
                   per.c_str(),
@@ -186,7 +173,7 @@ int main(int argc, char** argv) {
             float* p = ref.at(x, y);
             p[0] = c.x, p[1] = c.y, p[2] = c.z, p[3] = 1;
           }
-        worst = std::min(worst, ws_psnr(res.image, ref));
+        worst = std::min(worst, hit_ws_psnr(res.image, ref));
       }
       std::printf("quality dense at-probe (exact geometry)        worst WS-PSNR %.2f dB over %zu probes\n", worst,
                   layout.probes.size());

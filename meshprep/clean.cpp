@@ -7,6 +7,7 @@
 #include <ostream>
 #include <unordered_map>
 
+#include "meshprep/stats.h"
 #include "meshprep/util/check.h"
 
 namespace meshprep {
@@ -26,18 +27,7 @@ std::vector<std::uint32_t> weld_map(const std::vector<glm::dvec3>& pos, double t
   const std::size_t n = pos.size();
   std::vector<std::uint32_t> rep(n);
   std::iota(rep.begin(), rep.end(), 0u);
-  if (tol <= 0) {
-    struct H {
-      std::size_t operator()(const glm::dvec3& p) const {
-        auto h = [](double d) { return std::hash<double>()(d == 0.0 ? 0.0 : d); };
-        return h(p.x) * 73856093u ^ h(p.y) * 19349663u ^ h(p.z) * 83492791u;
-      }
-    };
-    std::unordered_map<glm::dvec3, std::uint32_t, H> first;
-    first.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) rep[i] = first.emplace(pos[i], std::uint32_t(i)).first->second;
-    return rep;
-  }
+  if (tol <= 0) return exact_position_weld(pos);
   struct CellHash {
     std::size_t operator()(const std::array<std::int64_t, 3>& c) const {
       return std::size_t(c[0] * 73856093ll ^ c[1] * 19349663ll ^ c[2] * 83492791ll);

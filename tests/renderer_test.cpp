@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "projector/image_metrics.h"
 #include "projector/latlong.h"
 #include "projector/renderer.h"
 #include "test_util.h"
@@ -59,22 +60,8 @@ Layout layout_of(std::initializer_list<glm::dvec3> positions) {
   return l;
 }
 
-/// WS-PSNR of the hit pixels of `a` against `b` (cos-latitude weights).
-double ws_psnr(const Image& a, const Image& b) {
-  double se = 0, wsum = 0;
-  for (int y = 0; y < a.height; ++y) {
-    const double w = latlong_row_weight(y, a.height);
-    for (int x = 0; x < a.width; ++x) {
-      if (a.at(x, y)[3] <= 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double e = std::clamp(a.at(x, y)[c], 0.f, 1.f) - std::clamp(b.at(x, y)[c], 0.f, 1.f);
-        se += w * e * e;
-      }
-      wsum += 3 * w;
-    }
-  }
-  return se > 0 ? 10 * std::log10(wsum / se) : INFINITY;
-}
+/// WS-PSNR of the hit pixels of `a` against `b`.
+double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a, b, coverage_mask(a)); }
 
 }  // namespace
 
@@ -94,7 +81,7 @@ TEST(Renderer, ProbeInsideATexturedBoxRendersItsImageBack) {
     const RenderResult res = r.render(cam, o);
     EXPECT_EQ(res.hit_pixels, res.pixels);
     EXPECT_EQ(res.fallback_fraction, 0.0);
-    EXPECT_GE(ws_psnr(res.image, img), 40.0);
+    EXPECT_GE(hit_ws_psnr(res.image, img), 40.0);
     // No cracks at the seam (first and last columns) or the poles (rows 0, H-1).
     for (int y : {0, 1, 64, 126, 127})
       for (int x : {0, 1, 128, 254, 255}) {
