@@ -11,6 +11,7 @@
 
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
+#include "projector/layout.h"
 #include "projector/silhouette.h"
 #include "samples/sample_scene.h"
 
@@ -79,9 +80,7 @@ int main(int argc, char** argv) {
       meshprep::Mesh m = welded;
       meshprep::DecimateOptions d;
       d.target_faces = target;
-      for (const auto& p : scene.layout.probes) d.viewing.points.push_back(p.position);
-      for (const auto& v : scene.layout.views) d.viewing.points.push_back(v);
-      for (const auto& v : scene.layout.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
+      d.viewing = projector::to_viewing_region(scene.layout);
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));

@@ -35,6 +35,14 @@ std::vector<Volume> Layout::viewing_region() const {
   return {v};
 }
 
+meshprep::ViewingRegion to_viewing_region(const Layout& l) {
+  meshprep::ViewingRegion r;
+  for (const auto& p : l.probes) r.points.push_back(p.position);
+  for (const auto& v : l.views) r.points.push_back(v);
+  for (const auto& v : l.viewing_region()) r.boxes.emplace_back(v.min, v.max);
+  return r;
+}
+
 namespace {
 
 class Parser {

@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "meshprep/decimate.h"
+
 namespace projector {
 
 /// An axis-aligned box with a weight (influence volume of a probe).
@@ -40,6 +42,10 @@ struct Layout {
   /// The walk volumes, or the probes' bounding box grown by 0.5 m (contract).
   std::vector<Volume> viewing_region() const;
 };
+
+/// Where a viewer can be, for decimation: the probes and views as points,
+/// the viewing region (walk volumes, or the probes' grown box) as boxes.
+meshprep::ViewingRegion to_viewing_region(const Layout& layout);
 
 /// Reads and checks a layout (unknown fields, missing names or positions,
 /// duplicate names, non-finite numbers and wrong types are InputErrors).

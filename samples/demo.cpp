@@ -96,9 +96,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     meshprep::clean(decimated);
     meshprep::DecimateOptions d;
     d.target_faces = ds.faces / 100;
-    for (const auto& p : layout.probes) d.viewing.points.push_back(p.position);
-    for (const auto& v : layout.views) d.viewing.points.push_back(v);
-    for (const auto& v : layout.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
+    d.viewing = projector::to_viewing_region(layout);
     dec = meshprep::decimate(decimated, d);
   });
   meshprep::write_mesh(decimated, (out / "plaza_decimated.glb").string());

@@ -88,9 +88,7 @@ Command add_decimate_command(CLI::App& app) {
             projector::Layout l;
             if (!o->layout.empty()) {
               l = projector::read_layout(o->layout);
-              for (const auto& p : l.probes) d.viewing.points.push_back(p.position);
-              for (const auto& v : l.views) d.viewing.points.push_back(v);
-              for (const auto& v : l.viewing_region()) d.viewing.boxes.emplace_back(v.min, v.max);
+              d.viewing = projector::to_viewing_region(l);
             }
             meshprep::Mesh m = meshprep::read_mesh(o->in);
             const meshprep::CleanReport c = meshprep::clean(m);
