@@ -3,6 +3,9 @@
 // views (between probes) against the reference renders, side by side with the
 // naive choice "nearest visible probe, bilinear lookup". One line a case.
 //   build/bin/panoprep_bench_render [WIDTH=2048]
+// Environment: PANOPREP_RAY_VARIANTS=1 adds exact-ray visibility variants,
+// PANOPREP_SWEEP_WEIGHTS=1 a sweep of the score weights, PANOPREP_SPEED_ONLY=1
+// skips the quality cases (for profiling the pixel loop).
 #include <tbb/parallel_for.h>
 
 #include <chrono>
@@ -97,7 +100,7 @@ int main(int argc, char** argv) {
     cam.position = layout.views[1];
     double bare = 1e30, ours = 1e30;
     std::size_t hits = 0, px = std::size_t(cam.width) * cam.image_height();
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < (std::getenv("PANOPREP_SPEED_ONLY") ? 20 : 3); ++i) {
       bare = std::min(bare, bare_rays_seconds(r.scene(), cam, &hits));
       ours = std::min(ours, r.render(cam, opt).seconds_render);
     }
@@ -105,6 +108,7 @@ int main(int argc, char** argv) {
                 cam.image_height(), bare, px / bare / 1e6, 100.0 * hits / px);
     std::printf("speed %-5s multiprobe depth, 9 probes %d x %d: %.3f s  %.2f Mpx/s  = %.0f %% of bare rays\n", name,
                 cam.width, cam.image_height(), ours, px / ours / 1e6, 100.0 * bare / ours);
+    if (std::getenv("PANOPREP_SPEED_ONLY")) continue;  // for profiling the pixel loop
     // Quality at the walk views.
     struct Variant {
       const char* label;

@@ -2,6 +2,7 @@
 // bounds (checked in tests/fast_math_test.cpp).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -27,7 +28,7 @@ inline float fast_atan2(float y, float x) {
 
 /// acos to 7e-5 rad (Abramowitz & Stegun 4.4.45).
 inline float fast_acos(float x) {
-  x = std::fmin(std::fmax(x, -1.0f), 1.0f);
+  x = std::min(std::max(x, -1.0f), 1.0f);  // not fmin: it is a call, and stops vectorisation
   const float ax = std::abs(x);
   const float r = std::sqrt(1.0f - ax) * (1.5707288f + ax * (-0.2121144f + ax * (0.0742610f - 0.0187293f * ax)));
   return x >= 0 ? r : kPiF - r;

@@ -146,12 +146,14 @@ void MultiProbeRenderer::init(const RenderOptions&) {
   global_probe_ = layout_.global_probe.empty() ? -1 : layout_.find(layout_.global_probe);
   // Per-pixel work is in float, relative to the scene's origin (kept in
   // double), so far-from-origin scenes lose nothing.
-  px_.clear(), py_.clear(), pz_.clear(), log_weight_.clear(), exact_angle_.clear();
+  probes_ = ProbeSoA{};
+  has_volumes_.clear();
   for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
     const glm::vec3 rel(layout_.probes[k].position - scene_->origin());
-    px_.push_back(rel.x), py_.push_back(rel.y), pz_.push_back(rel.z);
-    log_weight_.push_back(static_cast<float>(std::log(std::max(layout_.probes[k].weight, 1e-6))));
-    exact_angle_.push_back(0.5f * kPiF / std::max(colors_[k].height(), 1));
+    probes_.x.push_back(rel.x), probes_.y.push_back(rel.y), probes_.z.push_back(rel.z);
+    probes_.log_weight.push_back(static_cast<float>(std::log(std::max(layout_.probes[k].weight, 1e-6))));
+    probes_.exact_angle.push_back(0.5f * kPiF / std::max(colors_[k].height(), 1));
+    has_volumes_.push_back(!layout_.probes[k].volumes.empty());
   }
 }
 
@@ -170,7 +172,8 @@ struct MultiProbeRenderer::Sample {
 };
 
 MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, const glm::dvec3& dir,
-                                                     const RenderOptions& opt, const std::vector<char>& active) const {
+                                                     const RenderOptions& opt, const std::vector<char>& active,
+                                                     const std::vector<char>& usable_in) const {
   Sample s;
   const Hit h = scene_->intersect(origin, dir);
   if (!h.hit()) {
@@ -204,8 +207,8 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
   const glm::vec3 pf(p - scene_->origin());
   const float log_view_footprint = fast_log(view_footprint);
   const int np = static_cast<int>(layout_.probes.size());
-  // Pass 1, branch-free over all probes (the compiler vectorises it):
-  // distance, direction, incidence and cost.
+  // Pass 1, branch-free over all probes (vectorised): distance, direction,
+  // incidence and cost.
   float sdist[kStack], scos[kStack], scost[kStack], sdx[kStack], sdy[kStack], sdz[kStack];
   thread_local std::vector<float> spill_f;
   float *dist_a = sdist, *cos_a = scos, *cost_a = scost, *dx_a = sdx, *dy_a = sdy, *dz_a = sdz;
@@ -214,31 +217,8 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
     dist_a = spill_f.data(), cos_a = dist_a + np, cost_a = cos_a + np, dx_a = cost_a + np, dy_a = dx_a + np,
     dz_a = dy_a + np;
   }
-  {
-    const float wr = float(w.resolution), wc = float(w.closer), wa = float(w.angle), wi = float(w.incidence);
-    const float* px = px_.data();
-    const float* py = py_.data();
-    const float* pz = pz_.data();
-    const float* lw = log_weight_.data();
-    const float* exact = exact_angle_.data();
-    for (int k = 0; k < np; ++k) {
-      const float vx = pf.x - px[k], vy = pf.y - py[k], vz = pf.z - pz[k];
-      const float dist = std::sqrt(vx * vx + vy * vy + vz * vz);
-      const float inv = 1.0f / std::max(dist, 1e-20f);
-      const float dx = vx * inv, dy = vy * inv, dz = vz * inv;
-      const float ci = -(n.x * dx + n.y * dy + n.z * dz);
-      const float angle = fast_acos(vdir.x * dx + vdir.y * dy + vdir.z * dz);
-      const float lr = fast_log(dist / std::max(ci, 0.05f)) - log_view_footprint;
-      float cost = (lr > 0 ? wr : wc) * lr + wa * angle + wi * (1.0f - ci) - lw[k];
-      // A probe whose ray is within half a texel of the viewer's sees what
-      // the viewer sees: it wins, so a render at a probe gives its image back.
-      cost = angle < exact[k] ? -1e30f : cost;
-      dist_a[k] = dist, cos_a[k] = ci, cost_a[k] = cost, dx_a[k] = dx, dy_a[k] = dy, dz_a[k] = dz;
-    }
-  }
-  // Pass 2: the probes that can take part, with influence volumes if any;
-  // (cost, probe) pairs, sorted (insertion: few probes; ties keep the lower
-  // probe index).
+  score_probes(probes_, pf, n, vdir, log_view_footprint, w, ProbeScores{dist_a, cos_a, cost_a, dx_a, dy_a, dz_a});
+  // Pass 2: the probes that can take part, with influence volumes if any.
   struct Key {
     float cost;
     int k;
@@ -251,31 +231,31 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
     keys = spill_k.data();
   }
   int ncand = 0;
+  const char* usable = count_all ? active.data() : usable_in.data();
   for (int k = 0; k < np; ++k) {
-    if (!active[k] || (colors_[k].empty() && !count_all)) continue;
-    if (!(dist_a[k] > 1e-6f) || cos_a[k] <= 0.0f) continue;  // at the point, or seeing its other side
+    if (!usable[k] || !(dist_a[k] > 1e-6f) || cos_a[k] <= 0.0f) continue;  // at the point, or its other side
     float cost = opt.nearest_probe ? dist_a[k] : cost_a[k];
-    const Probe& pr = layout_.probes[k];
-    if (!opt.nearest_probe && !pr.volumes.empty() && cost > -1e29f) {
+    if (has_volumes_[k] && !opt.nearest_probe && cost > -1e29f) {
       double influence = 0.0;
-      for (const Volume& vol : pr.volumes)
+      for (const Volume& vol : layout_.probes[k].volumes)
         if (vol.contains(p)) influence = std::max(influence, vol.weight);
       if (influence <= 0.0) influence = w.outside_volume;
       cost -= static_cast<float>(std::log(std::max(influence, 1e-6)));
     }
-    if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();
-    int j = ncand++;
-    while (j > 0 && keys[j - 1].cost > cost) {
-      keys[j] = keys[j - 1];
-      --j;
-    }
-    keys[j] = {cost, k};
+    if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();  // counted, never chosen
+    keys[ncand++] = {cost, k};
   }
+  // Visibility in order of cost, by selection (usually the first or second
+  // is visible, so a full sort would be wasted); ties keep the lower index.
   const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
   Cand best[8];
   int nbest = 0, visible = 0;
   for (int ci = 0; ci < ncand; ++ci) {
     if (nbest >= want && !count_all) break;
+    int m = ci;
+    for (int j = ci + 1; j < ncand; ++j)
+      if (keys[j].cost < keys[m].cost || (keys[j].cost == keys[m].cost && keys[j].k < keys[m].k)) m = j;
+    std::swap(keys[ci], keys[m]);
     const int k = keys[ci].k;
     Cand c;
     c.cost = keys[ci].cost;
@@ -392,6 +372,9 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
   std::vector<char> active(layout_.probes.size(), 1);
   for (std::size_t k = 0; k < layout_.probes.size(); ++k)
     if (std::find(opt.exclude.begin(), opt.exclude.end(), layout_.probes[k].name) != opt.exclude.end()) active[k] = 0;
+  // Probes that can colour a point: active, with an image.
+  std::vector<char> usable(active);
+  for (std::size_t k = 0; k < usable.size(); ++k) usable[k] = active[k] && !colors_[k].empty();
   if (opt.visibility == Visibility::Depth)
     for (std::size_t k = 0; k < active.size(); ++k)
       if (active[k] && depths_[k].distance.empty())
@@ -407,7 +390,7 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
         for (int sx = 0; sx < spp; ++sx) {
           glm::dvec3 o, d;
           cam.ray(x + (sx + 0.5) / spp, y + (sy + 0.5) / spp, o, d);
-          const Sample s = shade(o, d, opt, active);
+          const Sample s = shade(o, d, opt, active, usable);
           // Categorical views keep the sample nearest the centre.
           if ((sx == spp / 2 && sy == spp / 2)) first = s;
           acc += s.color * s.alpha;

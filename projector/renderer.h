@@ -6,16 +6,10 @@
 // over 255 picks that probe; otherwise RGB is a flat colour), the layout's
 // fallback colour.
 //
-// Score: a log-cost per visible probe, lowest wins:
-//   cost = resolution x ln(r) if r > 1, closer x ln(r) if r <= 1
-//        + angle x (angle between the viewer's ray and the probe's, radians)
-//        + incidence x (1 - cos incidence at the probe)
-//        - ln(weight x influence),
-//   r = probe footprint / viewer footprint, footprint = distance / max(cos
-//   incidence, 0.05); influence is the largest weight of the probe's volumes
-//   that contain the point (1 without volumes; `outside_volume` when it has
-//   some but none contains it). A probe whose ray is within half a texel of
-//   the viewer's wins outright (a render at a probe gives its image back).
+// Score (probe_score.h): a log-cost per visible probe, lowest wins, minus
+//   ln(influence): the largest weight of the probe's volumes that contain
+//   the point (1 without volumes; `outside_volume` when it has some but none
+//   contains it).
 //   Blending weights fall linearly with the cost above the best, reaching
 //   zero at the next-best candidate (the unstructured-lumigraph threshold).
 //
@@ -35,6 +29,7 @@
 #include "projector/image.h"
 #include "projector/layout.h"
 #include "projector/probe_image.h"
+#include "projector/probe_score.h"
 #include "projector/ray_scene.h"
 
 namespace projector {
@@ -48,15 +43,6 @@ enum class Fallback : std::uint8_t { None = 0, GlobalProbe, VertexProbe, VertexC
 const char* to_string(ViewMode m);
 const char* to_string(Fallback f);
 bool parse_view_mode(const std::string& s, ViewMode& out);
-
-struct ScoreWeights {
-  // Defaults chosen by bench/render_bench (PANOPREP_SWEEP_WEIGHTS=1) on the sample.
-  double angle = 0.1;       ///< per radian between the viewer's and the probe's ray
-  double resolution = 1.0;  ///< per e-fold of footprint ratio, for a coarser probe than the viewer
-  double closer = 0.25;     ///< per e-fold of footprint ratio, for a sharper one (a gain)
-  double incidence = 0.0;   ///< for a grazing probe (cos = 0); the footprint already counts incidence
-  double outside_volume = 0.25;
-};
 
 struct RenderOptions {
   ViewMode mode = ViewMode::Shaded;
@@ -110,7 +96,7 @@ class MultiProbeRenderer {
  private:
   struct Sample;
   Sample shade(const glm::dvec3& origin, const glm::dvec3& dir, const RenderOptions& opt,
-               const std::vector<char>& active) const;
+               const std::vector<char>& active, const std::vector<char>& usable) const;
   void init(const RenderOptions& opt);
 
   const meshprep::Mesh& mesh_;
@@ -119,8 +105,8 @@ class MultiProbeRenderer {
   std::vector<ProbeImage> colors_;
   std::vector<DepthMap> depths_;
   int global_probe_ = -1;
-  // Probe positions relative to the scene origin, structure of arrays.
-  std::vector<float> px_, py_, pz_, log_weight_, exact_angle_;
+  ProbeSoA probes_;                ///< positions relative to the scene origin
+  std::vector<char> has_volumes_;  ///< per probe
   double seconds_setup_ = 0;
 };
 

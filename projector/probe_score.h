@@ -1,0 +1,51 @@
+// The score of every probe for one surface point: a log-cost, lowest wins.
+//   cost = resolution x ln(r) if r > 1, closer x ln(r) if r <= 1
+//        + angle x (angle between the viewer's ray and the probe's, radians)
+//        + incidence x (1 - cos incidence at the probe)
+//        - ln(weight),
+//   r = probe footprint / viewer footprint, footprint = distance / max(cos
+//   incidence, 0.05). A probe whose ray is within half a texel of the
+//   viewer's gets -1e30 (it sees what the viewer sees, so a render at a probe
+//   gives its image back). Influence volumes and visibility are the caller's.
+//
+// The loop over probes is branch-free and vectorises (probe_score.cpp is
+// compiled with -fno-trapping-math so that GCC if-converts the selects).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace projector {
+
+struct ScoreWeights {
+  // Defaults chosen by bench/render_bench (PANOPREP_SWEEP_WEIGHTS=1) on the sample.
+  double angle = 0.1;       ///< per radian between the viewer's and the probe's ray
+  double resolution = 1.0;  ///< per e-fold of footprint ratio, for a coarser probe than the viewer
+  double closer = 0.25;     ///< per e-fold of footprint ratio, for a sharper one (a gain)
+  double incidence = 0.0;   ///< for a grazing probe (cos = 0); the footprint already counts incidence
+  double outside_volume = 0.25;
+};
+
+/// Probe positions (relative to the scene's origin, in float) and constants,
+/// as a structure of arrays.
+struct ProbeSoA {
+  std::vector<float> x, y, z;
+  std::vector<float> log_weight;   ///< ln(probe weight)
+  std::vector<float> exact_angle;  ///< half a texel of the probe's image, radians
+  std::size_t size() const { return x.size(); }
+};
+
+/// Per probe outputs, each an array of ProbeSoA::size() floats.
+struct ProbeScores {
+  float *dist, *cos_inc, *cost, *dx, *dy, *dz;  ///< distance, cos incidence (<= 0: back side), cost, unit dir
+};
+
+/// Scores every probe for the point `point` (scene-relative) with unit normal
+/// `normal` facing the viewer, seen along unit `view_dir` with ln of the
+/// viewer's footprint `log_view_footprint`.
+void score_probes(const ProbeSoA& probes, const glm::vec3& point, const glm::vec3& normal, const glm::vec3& view_dir,
+                  float log_view_footprint, const ScoreWeights& w, const ProbeScores& out);
+
+}  // namespace projector
