@@ -37,15 +37,23 @@ struct ProbeSoA {
   std::size_t size() const { return x.size(); }
 };
 
-/// Per probe outputs, each an array of ProbeSoA::size() floats.
+/// A batch of surface points (scene-relative), each with its unit normal
+/// facing the viewer, the viewer's unit ray direction and ln of the viewer's
+/// footprint (distance / max(cos view, 0.05)); arrays of n floats.
+struct PointBatch {
+  int n;
+  const float *x, *y, *z, *nx, *ny, *nz, *vx, *vy, *vz, *log_footprint;
+};
+
+/// Outputs, probe-major: probe k, point i at [k * stride + i].
 struct ProbeScores {
   float *dist, *cos_inc, *cost, *dx, *dy, *dz;  ///< distance, cos incidence (<= 0: back side), cost, unit dir
 };
 
-/// Scores every probe for the point `point` (scene-relative) with unit normal
-/// `normal` facing the viewer, seen along unit `view_dir` with ln of the
-/// viewer's footprint `log_view_footprint`.
-void score_probes(const ProbeSoA& probes, const glm::vec3& point, const glm::vec3& normal, const glm::vec3& view_dir,
-                  float log_view_footprint, const ScoreWeights& w, const ProbeScores& out);
+/// Scores every probe for every point of the batch. The loop runs over the
+/// points for one probe at a time, so all vector lanes are busy whatever the
+/// number of probes.
+void score_probes(const ProbeSoA& probes, const PointBatch& points, const ScoreWeights& w, const ProbeScores& out,
+                  int stride);
 
 }  // namespace projector

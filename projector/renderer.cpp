@@ -171,11 +171,57 @@ struct MultiProbeRenderer::Sample {
   Fallback fallback = Fallback::Miss;
 };
 
-MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, const glm::dvec3& dir,
-                                                     const RenderOptions& opt, const std::vector<char>& active,
-                                                     const std::vector<char>& usable_in) const {
+// Scratch for a batch of rays: hit points in a structure of arrays, scored
+// against every probe in one vectorised pass (probe-major: k * kMax + i).
+struct MultiProbeRenderer::Batch {
+  static constexpr int kMax = 64;
+  int n = 0;
+  glm::dvec3 origin[kMax], dir[kMax];
+  Hit hit[kMax];
+  float qx[kMax], qy[kMax], qz[kMax], nx[kMax], ny[kMax], nz[kMax], vx[kMax], vy[kMax], vz[kMax];
+  float log_fp[kMax], cos_view[kMax];
+  std::unique_ptr<float[]> scores;  ///< 6 arrays of np x kMax: dist, cos, cost, dx, dy, dz (not zeroed)
+  explicit Batch(int np) : scores(new float[6 * std::size_t(np) * kMax]) {}
+  Sample out[kMax];
+};
+
+void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const std::vector<char>& active,
+                                     const std::vector<char>& usable) const {
+  const int np = static_cast<int>(layout_.probes.size());
+  const std::size_t plane = std::size_t(np) * Batch::kMax;
+  for (int i = 0; i < b.n; ++i) {
+    const Hit& h = b.hit[i] = scene_->intersect(b.origin[i], b.dir[i]);
+    if (!h.hit()) {
+      b.qx[i] = b.qy[i] = b.qz[i] = 0.0f, b.nx[i] = b.ny[i] = b.nz[i] = 0.0f;
+      b.vx[i] = b.vy[i] = b.vz[i] = 0.0f, b.log_fp[i] = 0.0f, b.cos_view[i] = 1.0f;
+      continue;
+    }
+    const glm::vec3 vdir(b.dir[i]);
+    glm::vec3 n = h.normal;
+    if (glm::dot(n, vdir) > 0) n = -n;  // the side the viewer sees
+    const float cos_view = std::max(-glm::dot(n, vdir), 0.05f);
+    // Relative to the scene's origin (kept in double), so far-from-origin
+    // scenes lose nothing in float.
+    const glm::vec3 q(b.origin[i] - scene_->origin() + b.dir[i] * double(h.t));
+    b.qx[i] = q.x, b.qy[i] = q.y, b.qz[i] = q.z, b.nx[i] = n.x, b.ny[i] = n.y, b.nz[i] = n.z;
+    b.vx[i] = vdir.x, b.vy[i] = vdir.y, b.vz[i] = vdir.z;
+    b.cos_view[i] = cos_view;
+    b.log_fp[i] = fast_log(h.t / cos_view);
+  }
+  float* sc = b.scores.get();
+  score_probes(probes_, PointBatch{b.n, b.qx, b.qy, b.qz, b.nx, b.ny, b.nz, b.vx, b.vy, b.vz, b.log_fp}, opt.score,
+               ProbeScores{sc, sc + plane, sc + 2 * plane, sc + 3 * plane, sc + 4 * plane, sc + 5 * plane},
+               Batch::kMax);
+  for (int i = 0; i < b.n; ++i) b.out[i] = finish(b, i, opt, active, usable);
+}
+
+MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, const RenderOptions& opt,
+                                                      const std::vector<char>& active,
+                                                      const std::vector<char>& usable_in) const {
   Sample s;
-  const Hit h = scene_->intersect(origin, dir);
+  const Hit& h = b.hit[i];
+  const glm::dvec3& origin = b.origin[i];
+  const glm::dvec3& dir = b.dir[i];
   if (!h.hit()) {
     // The environment (sky) along the ray, from the global probe, or black.
     if (opt.mode == ViewMode::Shaded && global_probe_ >= 0 && !colors_[global_probe_].empty())
@@ -184,14 +230,10 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
   }
   s.alpha = 1.0f;
   const glm::dvec3 p = origin + dir * double(h.t);
-  const glm::vec3 vdir(dir);
-  glm::vec3 n = h.normal;
-  if (glm::dot(n, vdir) > 0) n = -n;  // the side the viewer sees
-  const float cos_view = std::max(-glm::dot(n, vdir), 0.05f);
-  const float view_footprint = h.t / cos_view;
+  const float cos_view = b.cos_view[i];
 
-  // Score every probe facing the point first (cheap), then test visibility
-  // (the expensive part) in order of cost, stopping once enough are found.
+  // Every probe is scored (cheap, in shade_batch); visibility (the expensive
+  // part) is tested in order of cost, stopping once enough are found.
   struct Cand {
     float cost;
     int k;
@@ -204,20 +246,12 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
   constexpr int kStack = 64;
   const ScoreWeights& w = opt.score;
   const bool count_all = opt.mode == ViewMode::VisibleCount;
-  const glm::vec3 pf(p - scene_->origin());
-  const float log_view_footprint = fast_log(view_footprint);
   const int np = static_cast<int>(layout_.probes.size());
-  // Pass 1, branch-free over all probes (vectorised): distance, direction,
-  // incidence and cost.
-  float sdist[kStack], scos[kStack], scost[kStack], sdx[kStack], sdy[kStack], sdz[kStack];
-  thread_local std::vector<float> spill_f;
-  float *dist_a = sdist, *cos_a = scos, *cost_a = scost, *dx_a = sdx, *dy_a = sdy, *dz_a = sdz;
-  if (np > kStack) {
-    spill_f.resize(6 * std::size_t(np));
-    dist_a = spill_f.data(), cos_a = dist_a + np, cost_a = cos_a + np, dx_a = cost_a + np, dy_a = dx_a + np,
-    dz_a = dy_a + np;
-  }
-  score_probes(probes_, pf, n, vdir, log_view_footprint, w, ProbeScores{dist_a, cos_a, cost_a, dx_a, dy_a, dz_a});
+  const std::size_t plane = std::size_t(np) * Batch::kMax;
+  const float* dist_a = b.scores.get() + i;  // probe k at [k * kMax]
+  const float *cos_a = dist_a + plane, *cost_a = cos_a + plane, *dx_a = cost_a + plane, *dy_a = dx_a + plane,
+              *dz_a = dy_a + plane;
+  constexpr int S = Batch::kMax;
   // Pass 2: the probes that can take part, with influence volumes if any.
   struct Key {
     float cost;
@@ -233,8 +267,8 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
   int ncand = 0;
   const char* usable = count_all ? active.data() : usable_in.data();
   for (int k = 0; k < np; ++k) {
-    if (!usable[k] || !(dist_a[k] > 1e-6f) || cos_a[k] <= 0.0f) continue;  // at the point, or its other side
-    float cost = opt.nearest_probe ? dist_a[k] : cost_a[k];
+    if (!usable[k] || !(dist_a[k * S] > 1e-6f) || cos_a[k * S] <= 0.0f) continue;  // at the point, or its back
+    float cost = opt.nearest_probe ? dist_a[k * S] : cost_a[k * S];
     if (has_volumes_[k] && !opt.nearest_probe && cost > -1e29f) {
       double influence = 0.0;
       for (const Volume& vol : layout_.probes[k].volumes)
@@ -260,9 +294,9 @@ MultiProbeRenderer::Sample MultiProbeRenderer::shade(const glm::dvec3& origin, c
     Cand c;
     c.cost = keys[ci].cost;
     c.k = k;
-    c.dir = glm::vec3(dx_a[k], dy_a[k], dz_a[k]);
-    c.dist = dist_a[k];
-    c.cos_inc = cos_a[k];
+    c.dir = glm::vec3(dx_a[k * S], dy_a[k * S], dz_a[k * S]);
+    c.dist = dist_a[k * S];
+    c.cos_inc = cos_a[k * S];
     c.has_uv = false;
     bool vis;
     if (opt.visibility == Visibility::Depth) {
@@ -381,33 +415,52 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
         throw std::logic_error("probe " + layout_.probes[k].name + " has no depth map");
   const int spp = std::max(1, opt.spp);
   const auto t0 = Clock::now();
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
+  const int per_pixel = spp * spp;
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
+    Batch batch(static_cast<int>(layout_.probes.size()));  // ~10 KB on the stack, scores on the heap
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      // The row's samples in batches; sample j is pixel j / per_pixel.
+      const int total = W * per_pixel;
       glm::vec3 acc(0.0f), background(0.0f);
       float alpha = 0.0f;
       Sample first;
-      for (int sy = 0; sy < spp; ++sy)
-        for (int sx = 0; sx < spp; ++sx) {
-          glm::dvec3 o, d;
-          cam.ray(x + (sx + 0.5) / spp, y + (sy + 0.5) / spp, o, d);
-          const Sample s = shade(o, d, opt, active, usable);
+      // (x, sx, sy) of the next sample to trace and to gather, counted up
+      // (no divisions in the loop).
+      int tx = 0, tsx = 0, tsy = 0, gx = 0, gsx = 0, gsy = 0;
+      auto next = [spp](int& x, int& sx, int& sy) {
+        if (++sx == spp) {
+          sx = 0;
+          if (++sy == spp) sy = 0, ++x;
+        }
+      };
+      for (int j0 = 0; j0 < total; j0 += Batch::kMax) {
+        batch.n = std::min(Batch::kMax, total - j0);
+        for (int i = 0; i < batch.n; ++i, next(tx, tsx, tsy))
+          cam.ray(tx + (tsx + 0.5) / spp, y + (tsy + 0.5) / spp, batch.origin[i], batch.dir[i]);
+        shade_batch(batch, opt, active, usable);
+        for (int i = 0; i < batch.n; ++i, next(gx, gsx, gsy)) {
+          const int x = gx, sub = gsy * spp + gsx;
+          const Sample& s = batch.out[i];
           // Categorical views keep the sample nearest the centre.
-          if ((sx == spp / 2 && sy == spp / 2)) first = s;
+          if (gsx == spp / 2 && gsy == spp / 2) first = s;
           acc += s.color * s.alpha;
           background += s.color * (1.0f - s.alpha);
           alpha += s.alpha;
+          if (sub + 1 < per_pixel) continue;
+          float* px = r.image.at(x, y);
+          // Covered samples give the colour; uncovered ones (sky) only where no
+          // sample hit, so that the alpha channel alone carries coverage.
+          const glm::vec3 c = alpha > 0 ? acc / alpha : background / float(per_pixel);
+          px[0] = c.x;
+          px[1] = c.y;
+          px[2] = c.z;
+          px[3] = alpha / float(per_pixel);
+          r.probe[std::size_t(y) * W + x] = static_cast<std::int16_t>(first.probe);
+          r.fallback[std::size_t(y) * W + x] = first.fallback;
+          acc = background = glm::vec3(0.0f);
+          alpha = 0.0f;
         }
-      const float inv = 1.0f / float(spp * spp);
-      float* px = r.image.at(x, y);
-      // Covered samples give the colour; uncovered ones (sky) only where no
-      // sample hit, so that the alpha channel alone carries coverage.
-      const glm::vec3 c = alpha > 0 ? acc / alpha : background / float(spp * spp);
-      px[0] = c.x;
-      px[1] = c.y;
-      px[2] = c.z;
-      px[3] = alpha * inv;
-      r.probe[std::size_t(y) * W + x] = static_cast<std::int16_t>(first.probe);
-      r.fallback[std::size_t(y) * W + x] = first.fallback;
+      }
     }
   });
   r.seconds_render = since(t0);

@@ -95,8 +95,13 @@ class MultiProbeRenderer {
 
  private:
   struct Sample;
-  Sample shade(const glm::dvec3& origin, const glm::dvec3& dir, const RenderOptions& opt,
-               const std::vector<char>& active, const std::vector<char>& usable) const;
+  struct Batch;
+  /// Traces, scores and shades the batch's rays into its samples.
+  void shade_batch(Batch& b, const RenderOptions& opt, const std::vector<char>& active,
+                   const std::vector<char>& usable) const;
+  /// Visibility, choice of probe, colour and fallbacks for ray i of a scored batch.
+  Sample finish(const Batch& b, int i, const RenderOptions& opt, const std::vector<char>& active,
+                const std::vector<char>& usable) const;
   void init(const RenderOptions& opt);
 
   const meshprep::Mesh& mesh_;
