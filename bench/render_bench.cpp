@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
   const RayScene dense_scene(dense.mesh);
   const MaterialSampler mats(dense.mesh);
   ShadeOptions shade;
-  shade.spp = 1;
+  // Supersampled as the film's renders are (bake-reference's default).
+  shade.spp = 2;
   std::vector<ProbeImage> colors;
   std::vector<Image> probe_truth;
   Camera cam;
@@ -117,8 +118,12 @@ int main(int argc, char** argv) {
     RenderOptions naive = opt, best = opt, blend = opt;
     naive.nearest_probe = true;
     blend.blend_k = 3;
-    std::vector<Variant> variants = {
-        {"naive nearest visible probe", naive}, {"scored best probe", best}, {"scored blend of 3", blend}};
+    RenderOptions bilinear = best;
+    naive.filter = bilinear.filter = LookupFilter::Bilinear;
+    std::vector<Variant> variants = {{"naive nearest visible probe", naive},
+                                     {"scored best probe", best},
+                                     {"scored blend of 3", blend},
+                                     {"scored best probe, bilinear", bilinear}};
     static std::vector<std::string> labels;
     labels.reserve(64);
     if (std::getenv("PANOPREP_RAY_VARIANTS")) {
@@ -147,7 +152,8 @@ int main(int argc, char** argv) {
       std::string per;
       for (std::size_t i = 0; i < layout.views.size(); ++i) {
         cam.position = layout.views[i];
-        const double q = hit_ws_psnr(r.render(cam, v.o).image, view_refs[i]);
+        const Image img = r.render(cam, v.o).image;
+        const double q = hit_ws_psnr(img, view_refs[i]);
         sum += q;
         char b[32];
         std::snprintf(b, sizeof b, " %.2f", q);

@@ -353,33 +353,6 @@ float DepthMap::lookup_max2x2(const glm::vec3& d, float& angle) const {
   return std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
 }
 
-float DepthMap::lookup_max2x2_uv(const glm::vec2& uv, float& angle) const {
-  int x0, x1, y0, y1;
-  const float fx = uv.x * width - 0.5f, fy = uv.y * height - 0.5f;
-  x0 = static_cast<int>(std::floor(fx));
-  x1 = x0 + 1;
-  x0 = x0 < 0 ? x0 + width : (x0 >= width ? x0 - width : x0);  // wrap at the seam
-  x1 = x1 >= width ? x1 - width : x1;
-  angle = kPi / height;
-  y0 = std::clamp(static_cast<int>(std::floor(fy)), 0, height - 1);
-  y1 = std::min(y0 + 1, height - 1);
-  const float* r0 = &distance[std::size_t(y0) * width];
-  const float* r1 = &distance[std::size_t(y1) * width];
-  return std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
-}
-
-namespace {
-bool visible_given(const DepthMap& map, float stored, float angle, float dist, float cos_incidence,
-                   const DepthBias& b) {
-  if (!std::isfinite(stored)) return true;  // nothing stored: nothing in front
-  const float c = std::clamp(std::abs(cos_incidence), 1e-3f, 1.0f);
-  const float tan_inc = std::min(std::sqrt(1.0f - c * c) / c, b.max_slope_tan);
-  const float bias =
-      b.constant + b.slope * dist * angle * tan_inc + b.relative * encoding_relative_error(map, dist) * dist;
-  return dist <= stored + bias;
-}
-}  // namespace
-
 bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float cos_incidence, const DepthBias& b) {
   // The largest of the four texels around the lookup: on any smooth surface
   // the point's distance lies between those of the texel centres about it,
@@ -387,13 +360,7 @@ bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float 
   // behind occluder edges through).
   float angle;
   const float stored = map.lookup_max2x2(dir, angle);
-  return visible_given(map, stored, angle, dist, cos_incidence, b);
-}
-
-bool depth_visible_uv(const DepthMap& map, const glm::vec2& uv, float dist, float cos_incidence, const DepthBias& b) {
-  float angle;
-  const float stored = map.lookup_max2x2_uv(uv, angle);
-  return visible_given(map, stored, angle, dist, cos_incidence, b);
+  return detail::visible_given(map, stored, angle, dist, cos_incidence, b);
 }
 
 }  // namespace projector

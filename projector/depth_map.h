@@ -13,6 +13,8 @@
 //          rounding of each channel slip about half a step of the top byte
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iosfwd>
 #include <limits>
@@ -98,7 +100,41 @@ bool depth_visible(const DepthMap& map, const glm::vec3& dir, float dist, float 
                    const DepthBias& bias = {});
 /// The same for a lat-long map, given the direction's lat-long coordinates
 /// (shared with the colour lookup of the same probe).
-bool depth_visible_uv(const DepthMap& map, const glm::vec2& uv, float dist, float cos_incidence,
-                      const DepthBias& bias = {});
+inline bool depth_visible_uv(const DepthMap& map, const glm::vec2& uv, float dist, float cos_incidence,
+                             const DepthBias& bias = {});
+
+// Inline: the renderer calls these once or twice a pixel.
+inline float DepthMap::lookup_max2x2_uv(const glm::vec2& uv, float& angle) const {
+  const float fx = uv.x * width - 0.5f, fy = uv.y * height - 0.5f;
+  int x0 = static_cast<int>(std::floor(fx));
+  int x1 = x0 + 1;
+  x0 = x0 < 0 ? x0 + width : (x0 >= width ? x0 - width : x0);  // wrap at the seam
+  x1 = x1 >= width ? x1 - width : x1;
+  angle = 3.14159265358979f / height;
+  const int y0 = std::clamp(static_cast<int>(std::floor(fy)), 0, height - 1);
+  const int y1 = std::min(y0 + 1, height - 1);
+  const float* r0 = &distance[std::size_t(y0) * width];
+  const float* r1 = &distance[std::size_t(y1) * width];
+  return std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
+}
+
+namespace detail {
+inline bool visible_given(const DepthMap& map, float stored, float angle, float dist, float cos_incidence,
+                          const DepthBias& b) {
+  if (!(stored < DepthMap::kNone)) return true;  // nothing stored: nothing in front
+  const float c = std::clamp(std::abs(cos_incidence), 1e-3f, 1.0f);
+  const float tan_inc = std::min(std::sqrt(1.0f - c * c) / c, b.max_slope_tan);
+  const float rel = map.encoding == DepthEncoding::F32 ? 1e-6f : encoding_relative_error(map, dist);
+  const float bias = b.constant + b.slope * dist * angle * tan_inc + b.relative * rel * dist;
+  return dist <= stored + bias;
+}
+}  // namespace detail
+
+inline bool depth_visible_uv(const DepthMap& map, const glm::vec2& uv, float dist, float cos_incidence,
+                             const DepthBias& b) {
+  float angle;
+  const float stored = map.lookup_max2x2_uv(uv, angle);
+  return detail::visible_given(map, stored, angle, dist, cos_incidence, b);
+}
 
 }  // namespace projector

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
@@ -180,6 +181,7 @@ struct MultiProbeRenderer::Batch {
   Hit hit[kMax];
   float qx[kMax], qy[kMax], qz[kMax], nx[kMax], ny[kMax], nz[kMax], vx[kMax], vy[kMax], vz[kMax];
   float log_fp[kMax], cos_view[kMax];
+  float pixel_angle[kMax];          ///< side of the sample's footprint, radians
   std::unique_ptr<float[]> scores;  ///< 6 arrays of np x kMax: dist, cos, cost, dx, dy, dz (not zeroed)
   explicit Batch(int np) : scores(new float[6 * std::size_t(np) * kMax]) {}
   Sample out[kMax];
@@ -253,10 +255,22 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
               *dz_a = dy_a + plane;
   constexpr int S = Batch::kMax;
   // Pass 2: the probes that can take part, with influence volumes if any.
-  struct Key {
-    float cost;
-    int k;
+  // Keys order by (cost, probe index) as plain integers: the cost's bits made
+  // monotonic, above the index; the selection below is then branch-free.
+  auto make_key = [](float cost, int k) {
+    std::uint32_t b;
+    std::memcpy(&b, &cost, 4);
+    b = (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+    return (std::uint64_t(b) << 32) | std::uint32_t(k);
   };
+  auto key_cost = [](std::uint64_t key) {
+    std::uint32_t b = std::uint32_t(key >> 32);
+    b = (b & 0x80000000u) ? (b & 0x7FFFFFFFu) : ~b;
+    float c;
+    std::memcpy(&c, &b, 4);
+    return c;
+  };
+  using Key = std::uint64_t;
   Key skeys[kStack];
   thread_local std::vector<Key> spill_k;
   Key* keys = skeys;
@@ -277,7 +291,7 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
       cost -= static_cast<float>(std::log(std::max(influence, 1e-6)));
     }
     if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();  // counted, never chosen
-    keys[ncand++] = {cost, k};
+    keys[ncand++] = make_key(cost, k);
   }
   // Visibility in order of cost, by selection (usually the first or second
   // is visible, so a full sort would be wasted); ties keep the lower index.
@@ -287,12 +301,11 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
   for (int ci = 0; ci < ncand; ++ci) {
     if (nbest >= want && !count_all) break;
     int m = ci;
-    for (int j = ci + 1; j < ncand; ++j)
-      if (keys[j].cost < keys[m].cost || (keys[j].cost == keys[m].cost && keys[j].k < keys[m].k)) m = j;
+    for (int j = ci + 1; j < ncand; ++j) m = keys[j] < keys[m] ? j : m;
     std::swap(keys[ci], keys[m]);
-    const int k = keys[ci].k;
+    const int k = static_cast<int>(keys[ci] & 0xFFFFFFFFu);
     Cand c;
-    c.cost = keys[ci].cost;
+    c.cost = key_cost(keys[ci]);
     c.k = k;
     c.dir = glm::vec3(dx_a[k * S], dy_a[k * S], dz_a[k * S]);
     c.dist = dist_a[k * S];
@@ -318,8 +331,25 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
   }
 
   auto lookup = [&](const Cand& c) {
-    if (opt.nearest_lookup) return colors_[c.k].sample_nearest(c.dir);
-    return c.has_uv ? colors_[c.k].sample_uv(c.uv) : colors_[c.k].sample(c.dir);
+    const ProbeImage& im = colors_[c.k];
+    switch (opt.filter) {
+      case LookupFilter::Nearest:
+        return im.sample_nearest(c.dir);
+      case LookupFilter::Bilinear:
+        return c.has_uv ? im.sample_uv(c.uv) : im.sample(c.dir);
+      case LookupFilter::Footprint:
+        break;
+    }
+    // The side of the sample's footprint seen from the probe, in texels of
+    // the probe's image: the pixel's angle x distance / sqrt(cos view) on the
+    // surface, x sqrt(cos incidence) / distance from the probe, over a texel's
+    // side (pi / H) sqrt(cos latitude).
+    const float ph = float(im.height());
+    const float cos2_lat = std::max(c.dir.x * c.dir.x + c.dir.z * c.dir.z, 1.0f / (ph * ph));
+    const float ratio =
+        b.pixel_angle[i] * h.t * std::sqrt(std::max(c.cos_inc, 0.05f) / cos_view) / c.dist * (ph / kPiF);
+    const float lod = 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+    return im.sample_footprint(c.has_uv ? c.uv : fast_latlong_uv(c.dir), lod);
   };
   if (nbest > 0) {
     s.probe = best[0].k;
@@ -427,6 +457,9 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
       // (x, sx, sy) of the next sample to trace and to gather, counted up
       // (no divisions in the loop).
       int tx = 0, tsx = 0, tsy = 0, gx = 0, gsx = 0, gsy = 0;
+      // The pixel's angular size (equirect: the same along a row).
+      const float row_angle =
+          cam.type == Camera::Type::Equirect ? float(std::sqrt(cam.pixel_solid_angle(0, y)) / spp) : 0.0f;
       auto next = [spp](int& x, int& sx, int& sy) {
         if (++sx == spp) {
           sx = 0;
@@ -436,7 +469,8 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
       for (int j0 = 0; j0 < total; j0 += Batch::kMax) {
         batch.n = std::min(Batch::kMax, total - j0);
         for (int i = 0; i < batch.n; ++i, next(tx, tsx, tsy))
-          cam.ray(tx + (tsx + 0.5) / spp, y + (tsy + 0.5) / spp, batch.origin[i], batch.dir[i]);
+          cam.ray(tx + (tsx + 0.5) / spp, y + (tsy + 0.5) / spp, batch.origin[i], batch.dir[i]),
+              batch.pixel_angle[i] = row_angle > 0 ? row_angle : float(std::sqrt(cam.pixel_solid_angle(tx, y)) / spp);
         shade_batch(batch, opt, active, usable);
         for (int i = 0; i < batch.n; ++i, next(gx, gsx, gsy)) {
           const int x = gx, sub = gsy * spp + gsx;

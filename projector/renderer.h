@@ -47,10 +47,10 @@ bool parse_view_mode(const std::string& s, ViewMode& out);
 struct RenderOptions {
   ViewMode mode = ViewMode::Shaded;
   Visibility visibility = Visibility::Depth;
-  int spp = 1;                  ///< samples per pixel along each axis (spp x spp, stratified)
-  int blend_k = 1;              ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
-  bool nearest_lookup = false;  ///< nearest texel instead of bilinear (for comparisons)
-  bool nearest_probe = false;   ///< the naive choice: the nearest visible probe, no score (for comparisons)
+  int spp = 1;      ///< samples per pixel along each axis (spp x spp, stratified)
+  int blend_k = 1;  ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
+  LookupFilter filter = LookupFilter::Footprint;  ///< lookups in the chosen probes' images (probe_image.h)
+  bool nearest_probe = false;  ///< the naive choice: the nearest visible probe, no score (for comparisons)
   ScoreWeights score;
   DepthBias bias;
   std::vector<std::string> exclude;          ///< probes left out (leave-one-out)
