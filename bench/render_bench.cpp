@@ -189,8 +189,8 @@ int main(int argc, char** argv) {
                   layout.probes.size());
     }
   }
-  const double per_probe_8k = 8192.0 * 4096 * (3 * 2 + 4);
-  std::printf("memory: a probe of 8192 x 4096 holds %.0f MB (half RGB + f32 depth); 9 probes %.2f GB\n",
+  const double per_probe_8k = 8192.0 * 4096 * (3 * 2 * 4.0 / 3.0 + 4);
+  std::printf("memory: a probe of 8192 x 4096 holds %.0f MB (half RGB with mips + f32 depth); 9 probes %.2f GB\n",
               per_probe_8k / 1e6, 9 * per_probe_8k / 1e9);
   return 0;
 }

@@ -1,5 +1,5 @@
 // Float approximations for the renderer's per-pixel work, with their error
-// bounds (checked in tests/fast_math_test.cpp).
+// bounds (checked in tests/probe_image_test.cpp).
 #pragma once
 
 #include <algorithm>

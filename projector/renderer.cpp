@@ -280,10 +280,13 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
   }
   int ncand = 0;
   const char* usable = count_all ? active.data() : usable_in.data();
+  // Branch-free: a probe that cannot take part (unusable, at the point, or
+  // seeing its back) gets the largest key, after every candidate.
+  constexpr Key kOut = ~Key(0);
   for (int k = 0; k < np; ++k) {
-    if (!usable[k] || !(dist_a[k * S] > 1e-6f) || cos_a[k * S] <= 0.0f) continue;  // at the point, or its back
+    const bool part = usable[k] && dist_a[k * S] > 1e-6f && cos_a[k * S] > 0.0f;
     float cost = opt.nearest_probe ? dist_a[k * S] : cost_a[k * S];
-    if (has_volumes_[k] && !opt.nearest_probe && cost > -1e29f) {
+    if (has_volumes_[k] && part && !opt.nearest_probe && cost > -1e29f) {
       double influence = 0.0;
       for (const Volume& vol : layout_.probes[k].volumes)
         if (vol.contains(p)) influence = std::max(influence, vol.weight);
@@ -291,8 +294,9 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
       cost -= static_cast<float>(std::log(std::max(influence, 1e-6)));
     }
     if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();  // counted, never chosen
-    keys[ncand++] = make_key(cost, k);
+    keys[k] = part ? make_key(cost, k) : kOut;
   }
+  ncand = np;
   // Visibility in order of cost, by selection (usually the first or second
   // is visible, so a full sort would be wasted); ties keep the lower index.
   const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
@@ -302,6 +306,7 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
     if (nbest >= want && !count_all) break;
     int m = ci;
     for (int j = ci + 1; j < ncand; ++j) m = keys[j] < keys[m] ? j : m;
+    if (keys[m] == kOut) break;  // no candidate left
     std::swap(keys[ci], keys[m]);
     const int k = static_cast<int>(keys[ci] & 0xFFFFFFFFu);
     Cand c;

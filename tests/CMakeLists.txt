@@ -16,6 +16,7 @@ add_executable(panoprep_tests
   toolchain_test.cpp
   depth_map_test.cpp
   renderer_test.cpp
+  probe_image_test.cpp
   metrics_test.cpp
   decimate_test.cpp
 )

@@ -15,7 +15,7 @@ namespace panoprep::cli {
 Command add_render_command(CLI::App& app) {
   struct Opts {
     std::string mesh, layout, at, probe, out, camera = "equirect", mode = "shaded", visibility = "depth", exclude,
-                                              report, depth_kind = "latlong";
+                                              report, depth_kind = "latlong", filter = "footprint";
     int width = 2048, height = 0, depth_res = 2048;
     double fov = 90, yaw = 0, pitch = 0, ipd = 0;
     projector::RenderOptions r;
@@ -53,6 +53,11 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--blend", o->r.blend_k, "Blend the best K probes (1: the best alone)")
       ->capture_default_str()
       ->check(CLI::Range(1, 7));
+  sub->add_option("--filter", o->filter,
+                  "Probe image lookups: footprint (bicubic or mip-mapped to the pixel's footprint) | bilinear | "
+                  "nearest")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"footprint", "bilinear", "nearest"}));
   sub->add_option("--depth-res", o->depth_res, "Resolution of depth maps baked in memory")
       ->capture_default_str()
       ->check(CLI::Range(8, 32768));
@@ -71,6 +76,7 @@ Command add_render_command(CLI::App& app) {
             r.exclude = split_list(o->exclude);
             r.bake_res = o->depth_res;
             projector::parse_depth_kind(o->depth_kind, r.bake_kind);
+            projector::parse_lookup_filter(o->filter, r.filter);
             const projector::Layout layout = projector::read_layout(o->layout);
             for (const auto& name : r.exclude)
               if (layout.find(name) < 0) throw UsageError("--exclude: no probe is named '" + name + "'");
