@@ -9,6 +9,7 @@ target_compile_options(panoprep_bench_io PRIVATE -Wno-maybe-uninitialized)
 add_executable(panoprep_bench_render render_bench.cpp)
 target_link_libraries(panoprep_bench_render PRIVATE projector panoprep_samples)
 
-# Decimation against meshoptimizer, scored by the silhouette metrics.
-add_executable(panoprep_bench_decimate decimate_bench.cpp)
-target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer)
+# Decimation against meshoptimizer and CGAL's Lindstrom-Turk (in its own TU), scored by the silhouette metrics.
+add_executable(panoprep_bench_decimate decimate_bench.cpp cgal_peer.cpp)
+target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer
+                                                      CGAL::CGAL)

@@ -1,7 +1,8 @@
 // Decimation on the sample plaza, side by side with meshoptimizer's
 // simplifiers at the same face count, scored by the silhouette metrics from
 // the walk views and sampled walk positions (between probes), not only from
-// the probes. One line a case.
+// the probes. One line a case. CGAL's Lindstrom-Turk runs too unless
+// PANOPREP_NO_CGAL is set (it is the slow one).
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bench/cgal_peer.h"
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
 #include "projector/layout.h"
@@ -112,6 +114,11 @@ int main(int argc, char** argv) {
       const double s = since(t);
       out.resize(n);
       score("meshopt_simplifySloppy", with_indices(welded, out), s);
+    }
+    if (!std::getenv("PANOPREP_NO_CGAL")) {
+      const bench::PeerResult r = bench::cgal_lindstrom_turk(welded, target);
+      score("CGAL Lindstrom-Turk", r.mesh, r.seconds);
+      std::printf("  (CGAL: %s)\n", r.note.c_str());
     }
   }
   return 0;
