@@ -451,6 +451,7 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
   const int spp = std::max(1, opt.spp);
   const auto t0 = Clock::now();
   const int per_pixel = spp * spp;
+  const bool footprint = opt.filter == LookupFilter::Footprint;  // the only user of the pixels' angles
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     Batch batch(static_cast<int>(layout_.probes.size()));  // ~10 KB on the stack, scores on the heap
     for (int y = rows.begin(); y < rows.end(); ++y) {
@@ -475,7 +476,8 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
         batch.n = std::min(Batch::kMax, total - j0);
         for (int i = 0; i < batch.n; ++i, next(tx, tsx, tsy))
           cam.ray(tx + (tsx + 0.5) / spp, y + (tsy + 0.5) / spp, batch.origin[i], batch.dir[i]),
-              batch.pixel_angle[i] = row_angle > 0 ? row_angle : float(std::sqrt(cam.pixel_solid_angle(tx, y)) / spp);
+              batch.pixel_angle[i] =
+                  row_angle > 0 || !footprint ? row_angle : float(std::sqrt(cam.pixel_solid_angle(tx, y)) / spp);
         shade_batch(batch, opt, active, usable);
         for (int i = 0; i < batch.n; ++i, next(gx, gsx, gsy)) {
           const int x = gx, sub = gsy * spp + gsx;
