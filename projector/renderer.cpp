@@ -149,12 +149,14 @@ void MultiProbeRenderer::init(const RenderOptions&) {
   // double), so far-from-origin scenes lose nothing.
   probes_ = ProbeSoA{};
   has_volumes_.clear();
+  any_volumes_ = false;
   for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
     const glm::vec3 rel(layout_.probes[k].position - scene_->origin());
     probes_.x.push_back(rel.x), probes_.y.push_back(rel.y), probes_.z.push_back(rel.z);
     probes_.log_weight.push_back(static_cast<float>(std::log(std::max(layout_.probes[k].weight, 1e-6))));
     probes_.exact_angle.push_back(0.5f * kPiF / std::max(colors_[k].height(), 1));
     has_volumes_.push_back(!layout_.probes[k].volumes.empty());
+    any_volumes_ = any_volumes_ || has_volumes_.back();
   }
 }
 
@@ -170,6 +172,16 @@ struct MultiProbeRenderer::Sample {
   float alpha = 0.0f;
   int probe = -1;
   Fallback fallback = Fallback::Miss;
+};
+
+/// A probe that may colour a point: its cost and what it sees of the point.
+struct MultiProbeRenderer::Cand {
+  float cost;
+  int k;
+  glm::vec3 dir;
+  float dist, cos_inc;
+  glm::vec2 uv;  ///< lat-long coordinates of dir, once computed
+  bool has_uv;
 };
 
 // Scratch for a batch of rays: hit points in a structure of arrays, scored
@@ -214,7 +226,78 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
   score_probes(probes_, PointBatch{b.n, b.qx, b.qy, b.qz, b.nx, b.ny, b.nz, b.vx, b.vy, b.vz, b.log_fp}, opt.score,
                ProbeScores{sc, sc + plane, sc + 2 * plane, sc + 3 * plane, sc + 4 * plane, sc + 5 * plane},
                Batch::kMax);
-  for (int i = 0; i < b.n; ++i) b.out[i] = finish(b, i, opt, active, usable);
+  const bool fast = opt.mode == ViewMode::Shaded && opt.blend_k <= 1 && !opt.nearest_probe &&
+                    opt.visibility == Visibility::Depth && !any_volumes_;
+  if (!fast) {
+    for (int i = 0; i < b.n; ++i) b.out[i] = finish(b, i, opt, active, usable);
+    return;
+  }
+  // The common case without the general machinery: each ray's lowest-cost
+  // probe (probe-major, over the rays in vector lanes; ties keep the lower
+  // index, as finish() does), one depth test and one lookup. Rays it does
+  // not settle (a miss, no candidate, the best occluded, a cube map) go to
+  // finish(), which gives the same answer for the others.
+  float best_cost[Batch::kMax];
+  int best_k[Batch::kMax];
+  for (int i = 0; i < b.n; ++i) best_cost[i] = std::numeric_limits<float>::infinity(), best_k[i] = -1;
+  for (int k = 0; k < np; ++k) {
+    if (!usable[k]) continue;
+    const float* dist = sc + std::size_t(k) * Batch::kMax;
+    const float* cosi = dist + plane;
+    const float* cost = dist + 2 * plane;
+    for (int i = 0; i < b.n; ++i) {
+      const bool better = cosi[i] > 0.0f && dist[i] > 1e-6f && cost[i] < best_cost[i];
+      best_cost[i] = better ? cost[i] : best_cost[i];
+      best_k[i] = better ? k : best_k[i];
+    }
+  }
+  for (int i = 0; i < b.n; ++i) {
+    const int k = best_k[i];
+    if (!b.hit[i].hit() || k < 0 || depths_[k].kind != DepthKind::LatLong) {
+      b.out[i] = finish(b, i, opt, active, usable);
+      continue;
+    }
+    const std::size_t o = std::size_t(k) * Batch::kMax + i;
+    Cand c;
+    c.cost = best_cost[i];
+    c.k = k;
+    c.dist = sc[o];
+    c.cos_inc = sc[plane + o];
+    c.dir = glm::vec3(sc[3 * plane + o], sc[4 * plane + o], sc[5 * plane + o]);
+    c.uv = fast_latlong_uv(c.dir);
+    c.has_uv = true;
+    if (!depth_visible_uv(depths_[k], c.uv, c.dist, c.cos_inc, opt.bias)) {
+      b.out[i] = finish(b, i, opt, active, usable);
+      continue;
+    }
+    Sample& s = b.out[i];
+    s.alpha = 1.0f;
+    s.probe = k;
+    s.fallback = Fallback::None;
+    s.color = lookup_color(b, i, c, opt);
+  }
+}
+
+glm::vec3 MultiProbeRenderer::lookup_color(const Batch& b, int i, const Cand& c, const RenderOptions& opt) const {
+  const ProbeImage& im = colors_[c.k];
+  switch (opt.filter) {
+    case LookupFilter::Nearest:
+      return im.sample_nearest(c.dir);
+    case LookupFilter::Bilinear:
+      return c.has_uv ? im.sample_uv(c.uv) : im.sample(c.dir);
+    case LookupFilter::Footprint:
+      break;
+  }
+  // The side of the sample's footprint seen from the probe, in texels of
+  // the probe's image: the pixel's angle x distance / sqrt(cos view) on the
+  // surface, x sqrt(cos incidence) / distance from the probe, over a texel's
+  // side (pi / H) sqrt(cos latitude).
+  const float ph = float(im.height());
+  const float cos2_lat = std::max(c.dir.x * c.dir.x + c.dir.z * c.dir.z, 1.0f / (ph * ph));
+  const float ratio =
+      b.pixel_angle[i] * b.hit[i].t * std::sqrt(std::max(c.cos_inc, 0.05f) / b.cos_view[i]) / c.dist * (ph / kPiF);
+  const float lod = 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+  return im.sample_footprint(c.has_uv ? c.uv : fast_latlong_uv(c.dir), lod);
 }
 
 MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, const RenderOptions& opt,
@@ -236,14 +319,6 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
 
   // Every probe is scored (cheap, in shade_batch); visibility (the expensive
   // part) is tested in order of cost, stopping once enough are found.
-  struct Cand {
-    float cost;
-    int k;
-    glm::vec3 dir;
-    float dist, cos_inc;
-    glm::vec2 uv;  ///< lat-long coordinates of dir, once computed
-    bool has_uv;
-  };
   // Per-probe scratch lives on the stack; layouts beyond kStack probes spill.
   constexpr int kStack = 64;
   const ScoreWeights& w = opt.score;
@@ -335,27 +410,7 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
     if (nbest < want && std::isfinite(c.cost)) best[nbest++] = c;
   }
 
-  auto lookup = [&](const Cand& c) {
-    const ProbeImage& im = colors_[c.k];
-    switch (opt.filter) {
-      case LookupFilter::Nearest:
-        return im.sample_nearest(c.dir);
-      case LookupFilter::Bilinear:
-        return c.has_uv ? im.sample_uv(c.uv) : im.sample(c.dir);
-      case LookupFilter::Footprint:
-        break;
-    }
-    // The side of the sample's footprint seen from the probe, in texels of
-    // the probe's image: the pixel's angle x distance / sqrt(cos view) on the
-    // surface, x sqrt(cos incidence) / distance from the probe, over a texel's
-    // side (pi / H) sqrt(cos latitude).
-    const float ph = float(im.height());
-    const float cos2_lat = std::max(c.dir.x * c.dir.x + c.dir.z * c.dir.z, 1.0f / (ph * ph));
-    const float ratio =
-        b.pixel_angle[i] * h.t * std::sqrt(std::max(c.cos_inc, 0.05f) / cos_view) / c.dist * (ph / kPiF);
-    const float lod = 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
-    return im.sample_footprint(c.has_uv ? c.uv : fast_latlong_uv(c.dir), lod);
-  };
+  auto lookup = [&](const Cand& c) { return lookup_color(b, i, c, opt); };
   if (nbest > 0) {
     s.probe = best[0].k;
     s.fallback = Fallback::None;

@@ -95,7 +95,10 @@ class MultiProbeRenderer {
 
  private:
   struct Sample;
+  struct Cand;
   struct Batch;
+  /// Colour of candidate c for ray i of the batch, with the options' filter.
+  glm::vec3 lookup_color(const Batch& b, int i, const Cand& c, const RenderOptions& opt) const;
   /// Traces, scores and shades the batch's rays into its samples.
   void shade_batch(Batch& b, const RenderOptions& opt, const std::vector<char>& active,
                    const std::vector<char>& usable) const;
@@ -112,6 +115,7 @@ class MultiProbeRenderer {
   int global_probe_ = -1;
   ProbeSoA probes_;                ///< positions relative to the scene origin
   std::vector<char> has_volumes_;  ///< per probe
+  bool any_volumes_ = false;
   double seconds_setup_ = 0;
 };
 
