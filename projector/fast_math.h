@@ -17,12 +17,13 @@ constexpr float kPiF = 3.14159265358979f;
 inline float fast_atan2(float y, float x) {
   const float ax = std::abs(x), ay = std::abs(y);
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
-  if (mx == 0.0f) return 0.0f;
-  const float a = mn / mx, s = a * a;
+  // Branch-free (selects), so that loops over it vectorise; 0 / 0 at the
+  // origin is selected away.
+  const float a = mx > 0.0f ? mn / mx : 0.0f, s = a * a;
   float r = a * (0.99997726f +
                  s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
-  if (ay > ax) r = 0.5f * kPiF - r;
-  if (x < 0) r = kPiF - r;
+  r = ay > ax ? 0.5f * kPiF - r : r;
+  r = x < 0 ? kPiF - r : r;
   return y < 0 ? -r : r;
 }
 

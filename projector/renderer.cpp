@@ -150,6 +150,7 @@ void MultiProbeRenderer::init(const RenderOptions&) {
   probes_ = ProbeSoA{};
   has_volumes_.clear();
   any_volumes_ = false;
+  probe_height_.clear();
   for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
     const glm::vec3 rel(layout_.probes[k].position - scene_->origin());
     probes_.x.push_back(rel.x), probes_.y.push_back(rel.y), probes_.z.push_back(rel.z);
@@ -157,6 +158,7 @@ void MultiProbeRenderer::init(const RenderOptions&) {
     probes_.exact_angle.push_back(0.5f * kPiF / std::max(colors_[k].height(), 1));
     has_volumes_.push_back(!layout_.probes[k].volumes.empty());
     any_volumes_ = any_volumes_ || has_volumes_.back();
+    probe_height_.push_back(float(std::max(colors_[k].height(), 1)));
   }
 }
 
@@ -251,22 +253,38 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
       best_k[i] = better ? k : best_k[i];
     }
   }
+  // The winners' directions, then their lat-long coordinates and footprints
+  // in one loop that vectorises.
+  float dx[Batch::kMax], dy[Batch::kMax], dz[Batch::kMax], dd[Batch::kMax], dc[Batch::kMax], ph[Batch::kMax];
+  for (int i = 0; i < b.n; ++i) {
+    const int k = best_k[i];
+    const std::size_t o = std::size_t(std::max(k, 0)) * Batch::kMax + i;
+    const bool ok = k >= 0 && b.hit[i].hit();
+    dd[i] = ok ? sc[o] : 1.0f, dc[i] = ok ? sc[plane + o] : 1.0f;
+    dx[i] = ok ? sc[3 * plane + o] : 0.0f, dy[i] = ok ? sc[4 * plane + o] : 1.0f, dz[i] = ok ? sc[5 * plane + o] : 0.0f;
+    ph[i] = probe_height_[std::max(k, 0)];
+  }
+  float u[Batch::kMax], v[Batch::kMax], lod[Batch::kMax];
+  for (int i = 0; i < b.n; ++i) {
+    const float horiz2 = dx[i] * dx[i] + dz[i] * dz[i];
+    const float lon = fast_atan2(dx[i], -dz[i]), lat = fast_atan2(dy[i], std::sqrt(horiz2));
+    const float uu = (lon + kPiF) * (0.5f / kPiF);
+    u[i] = uu >= 1.0f ? uu - 1.0f : uu;
+    v[i] = (0.5f * kPiF - lat) * (1.0f / kPiF);
+    // As in lookup_color (the footprint's side in the probe's texels).
+    const float cos2_lat = std::max(horiz2, 1.0f / (ph[i] * ph[i]));
+    const float ratio =
+        b.pixel_angle[i] * b.hit[i].t * std::sqrt(std::max(dc[i], 0.05f) / b.cos_view[i]) / dd[i] * (ph[i] / kPiF);
+    lod[i] = 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+  }
   for (int i = 0; i < b.n; ++i) {
     const int k = best_k[i];
     if (!b.hit[i].hit() || k < 0 || depths_[k].kind != DepthKind::LatLong) {
       b.out[i] = finish(b, i, opt, active, usable);
       continue;
     }
-    const std::size_t o = std::size_t(k) * Batch::kMax + i;
-    Cand c;
-    c.cost = best_cost[i];
-    c.k = k;
-    c.dist = sc[o];
-    c.cos_inc = sc[plane + o];
-    c.dir = glm::vec3(sc[3 * plane + o], sc[4 * plane + o], sc[5 * plane + o]);
-    c.uv = fast_latlong_uv(c.dir);
-    c.has_uv = true;
-    if (!depth_visible_uv(depths_[k], c.uv, c.dist, c.cos_inc, opt.bias)) {
+    const glm::vec2 uv(u[i], v[i]);
+    if (!depth_visible_uv(depths_[k], uv, dd[i], dc[i], opt.bias)) {
       b.out[i] = finish(b, i, opt, active, usable);
       continue;
     }
@@ -274,7 +292,14 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
     s.alpha = 1.0f;
     s.probe = k;
     s.fallback = Fallback::None;
-    s.color = lookup_color(b, i, c, opt);
+    if (opt.filter == LookupFilter::Footprint) {
+      s.color = colors_[k].sample_footprint(uv, lod[i]);
+    } else {
+      Cand c;
+      c.cost = best_cost[i], c.k = k, c.dir = glm::vec3(dx[i], dy[i], dz[i]), c.dist = dd[i], c.cos_inc = dc[i];
+      c.uv = uv, c.has_uv = true;
+      s.color = lookup_color(b, i, c, opt);
+    }
   }
 }
 

@@ -116,6 +116,7 @@ class MultiProbeRenderer {
   ProbeSoA probes_;                ///< positions relative to the scene origin
   std::vector<char> has_volumes_;  ///< per probe
   bool any_volumes_ = false;
+  std::vector<float> probe_height_;  ///< per probe, its colour image's height in texels (>= 1)
   double seconds_setup_ = 0;
 };
 

@@ -110,8 +110,9 @@ namespace {
 meshprep::Mesh divided_plaza() {
   meshprep::Mesh g = testutil::make_grid(20, 20.0);
   for (auto& p : g.positions) p -= glm::dvec3(10.0, 0.0, 10.0);
-  g.append(testutil::make_cube(glm::dvec3(-0.1, 0.0, -10.0), 1.0),
-           glm::scale(glm::dmat4(1.0), glm::dvec3(0.2, 3.0, 20.0)), 1000);
+  // A unit cube scaled to 0.2 x 3 x 20 m, then moved to straddle x = 0.
+  g.append(testutil::make_cube(glm::dvec3(0.0), 1.0),
+           glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-0.1, 0.0, -10.0)), glm::dvec3(0.2, 3.0, 20.0)), 1000);
   return g;
 }
 }  // namespace
@@ -148,6 +149,39 @@ TEST(Renderer, APointSeenByOneProbeOnlyTakesItsColour) {
       EXPECT_GT(left, 1000);
       EXPECT_EQ(wrong, 0) << "visibility " << (vis == Visibility::Ray ? "ray" : "depth") << " " << to_string(enc);
     }
+}
+
+TEST(Renderer, FastPathChoosesWhatTheGeneralPathChooses) {
+  // Shaded best-probe renders take a fast path; the debug modes take the
+  // general one. Both must pick the same probe and fallback at every pixel,
+  // with probes that are occluded, behind the wall and at grazing angles.
+  const meshprep::Mesh m = divided_plaza();
+  Layout l = layout_of({{-3, 1.7, 0}, {3, 1.7, 0}, {-6, 0.5, 6}, {0.5, 4.0, -8}});
+  l.probes[2].weight = 2.0;
+  l.probes[1].weight = 50.0;  // the best cost almost everywhere, occluded behind the wall from the left
+  std::vector<ProbeImage> colors;
+  for (int k = 0; k < 4; ++k) colors.emplace_back(pattern_image(128));
+  RenderOptions o;
+  o.bake_res = 256;
+  const MultiProbeRenderer r(m, l, colors, {}, o);
+  for (const glm::dvec3 at : {glm::dvec3(-2, 1.6, -1), glm::dvec3(-5, 0.3, 3.0)}) {  // left of the wall
+    Camera cam;
+    cam.position = at;
+    cam.width = 256;
+    RenderOptions shaded = o, index = o;
+    index.mode = ViewMode::ProbeIndex;
+    const RenderResult a = r.render(cam, shaded), b = r.render(cam, index);
+    int differ = 0, chosen = 0;
+    for (std::size_t i = 0; i < a.probe.size(); ++i) {
+      differ += a.probe[i] != b.probe[i] || a.fallback[i] != b.fallback[i];
+      chosen += a.probe[i] >= 0;
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(chosen, 10000);
+    // The wall hides probe 1 from the left: the others take over there.
+    EXPECT_GT(a.probe_pixels[0] + a.probe_pixels[2] + a.probe_pixels[3], 1000);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(a.probe_pixels[k], b.probe_pixels[k]) << k;
+  }
 }
 
 TEST(Renderer, EachFallbackFiresWhereExpected) {
