@@ -102,6 +102,7 @@ class Decimator {
         }
     if (opt_.remove_pieces) push_pieces();
     r.stop_reason = "no valid collapse left";
+    bool kept_last_piece = false;
     while (!heap_.empty()) {
       if (opt_.target_faces > 0 && alive_faces_ <= opt_.target_faces) {
         r.stop_reason = "target faces reached";
@@ -111,6 +112,12 @@ class Decimator {
       heap_.pop();
       if (c.u == kRemovePiece) {
         if (piece_faces_[c.v] == 0) continue;
+        // Never the last piece: an empty mesh is no answer to any budget, so
+        // the result stays above the target instead, and says why.
+        if (piece_faces_[c.v] >= alive_faces_) {
+          kept_last_piece = true;
+          continue;
+        }
         const double err = piece_area_[c.v] > 0 ? std::sqrt(c.error / piece_area_[c.v]) * kRadToDeg : 0.0;
         if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
           r.stop_reason = "error limit reached";
@@ -132,7 +139,10 @@ class Decimator {
       r.max_error_deg = std::max(r.max_error_deg, err);
       ++r.collapses;
     }
-    if (opt_.target_faces > 0 && alive_faces_ <= opt_.target_faces) r.stop_reason = "target faces reached";
+    if (opt_.target_faces > 0 && alive_faces_ <= opt_.target_faces)
+      r.stop_reason = "target faces reached";
+    else if (kept_last_piece && r.stop_reason == "no valid collapse left")
+      r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
     compact();
     r.output_faces = m_.face_count();
     return r;
@@ -366,6 +376,7 @@ class Decimator {
       if (t.x == v || t.y == v || t.z == v) {
         face_alive_[f] = 0;
         --alive_faces_;
+        if (!piece_faces_.empty()) --piece_faces_[piece_of_[u]];  // a collapse stays inside its piece
         for (int k = 0; k < 3; ++k) {
           if (t[k] == u) continue;
           auto& l = vf_[t[k]];

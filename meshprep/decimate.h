@@ -51,7 +51,9 @@ struct DecimateResult {
   double max_error_deg = 0;  ///< the largest error of the collapses made
   std::size_t collapses = 0;
   std::size_t pieces_removed = 0;  ///< connected pieces removed whole
-  std::string stop_reason;         ///< "target faces reached", "error limit reached", "no valid collapse left"
+  /// "target faces reached", "error limit reached", "no valid collapse left" (with ", and removing the last
+  /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
+  std::string stop_reason;
   double seconds = 0;
 };
 

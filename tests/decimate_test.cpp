@@ -115,6 +115,30 @@ TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
   }
 }
 
+TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
+  // A closed sphere cannot go below a tetrahedron; a budget of 2 faces is
+  // met only by deleting everything, which is no answer: the result stays
+  // above the budget, closed, and the report says why.
+  Mesh m = sphere(16, 8, 1.0);
+  DecimateOptions o;
+  o.target_faces = 2;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_GE(m.face_count(), 4u);
+  EXPECT_EQ(r.output_faces, m.face_count());
+  EXPECT_NE(r.stop_reason.find("last piece"), std::string::npos) << r.stop_reason;
+  EXPECT_EQ(compute_stats(m).as_indexed.border_edges, 0u);
+  // With a second, far piece, that one goes and the near one stays.
+  Mesh two = sphere(16, 8, 1.0);
+  glm::dmat4 far(1.0);
+  far[3] = glm::dvec4(80.0, 0.0, 0.0, 1.0);
+  two.append(sphere(16, 8, 1.0), far, static_cast<std::uint32_t>(two.face_count()));
+  o.viewing.points = {{0.0, 0.0, 3.0}};
+  const DecimateResult r2 = decimate(two, o);
+  EXPECT_GE(two.face_count(), 4u);
+  EXPECT_GE(r2.pieces_removed, 1u) << r2.stop_reason;
+  for (const auto& p : two.positions) EXPECT_LT(p.x, 40.0) << "the far sphere should be the one removed";
+}
+
 TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {
   Mesh m = sphere(64, 32, 1.0);
   DecimateOptions o;
