@@ -48,6 +48,7 @@ meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsi
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as each case ends, even into a file
   samples::SampleOptions so;
   so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
   const int walk = argc > 2 ? std::atoi(argv[2]) : 8;

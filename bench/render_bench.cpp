@@ -51,6 +51,7 @@ double bare_rays_seconds(const RayScene& scene, const Camera& cam, std::size_t* 
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as each case ends, even into a file
   const int width = argc > 1 ? std::atoi(argv[1]) : 2048;
   const samples::SampleScene dense = samples::build_sample_scene();
   samples::SampleOptions lo;
