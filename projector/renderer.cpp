@@ -18,6 +18,19 @@ constexpr float kPi = 3.14159265358979f;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+/// log2 of the side of a sample's footprint seen from a probe, in texels of
+/// the probe's image: the pixel's angle x the viewer's distance t /
+/// sqrt(cos view) on the surface, x sqrt(cos incidence) / the probe's
+/// distance, over a texel's side (pi / H) sqrt(cos latitude); `horiz2` is
+/// dx^2 + dz^2 of the probe's unit direction (cos^2 latitude). Inline: the
+/// fast path's loop over rays vectorises with it.
+inline float footprint_lod(float pixel_angle, float t, float cos_view, float dist, float cos_inc, float horiz2,
+                           float probe_height) {
+  const float cos2_lat = std::max(horiz2, 1.0f / (probe_height * probe_height));
+  const float ratio = pixel_angle * t * std::sqrt(std::max(cos_inc, 0.05f) / cos_view) / dist * (probe_height / kPiF);
+  return 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+}
+
 glm::vec3 ramp(float t) {
   // A perceptually ordered ramp (dark blue -> teal -> yellow), viridis-like.
   t = std::clamp(t, 0.0f, 1.0f);
@@ -271,11 +284,7 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
     const float uu = (lon + kPiF) * (0.5f / kPiF);
     u[i] = uu >= 1.0f ? uu - 1.0f : uu;
     v[i] = (0.5f * kPiF - lat) * (1.0f / kPiF);
-    // As in lookup_color (the footprint's side in the probe's texels).
-    const float cos2_lat = std::max(horiz2, 1.0f / (ph[i] * ph[i]));
-    const float ratio =
-        b.pixel_angle[i] * b.hit[i].t * std::sqrt(std::max(dc[i], 0.05f) / b.cos_view[i]) / dd[i] * (ph[i] / kPiF);
-    lod[i] = 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+    lod[i] = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], dd[i], dc[i], horiz2, ph[i]);
   }
   for (int i = 0; i < b.n; ++i) {
     const int k = best_k[i];
@@ -313,15 +322,8 @@ glm::vec3 MultiProbeRenderer::lookup_color(const Batch& b, int i, const Cand& c,
     case LookupFilter::Footprint:
       break;
   }
-  // The side of the sample's footprint seen from the probe, in texels of
-  // the probe's image: the pixel's angle x distance / sqrt(cos view) on the
-  // surface, x sqrt(cos incidence) / distance from the probe, over a texel's
-  // side (pi / H) sqrt(cos latitude).
-  const float ph = float(im.height());
-  const float cos2_lat = std::max(c.dir.x * c.dir.x + c.dir.z * c.dir.z, 1.0f / (ph * ph));
-  const float ratio =
-      b.pixel_angle[i] * b.hit[i].t * std::sqrt(std::max(c.cos_inc, 0.05f) / b.cos_view[i]) / c.dist * (ph / kPiF);
-  const float lod = 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+  const float lod = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], c.dist, c.cos_inc,
+                                  c.dir.x * c.dir.x + c.dir.z * c.dir.z, float(im.height()));
   return im.sample_footprint(c.has_uv ? c.uv : fast_latlong_uv(c.dir), lod);
 }
 
@@ -378,7 +380,6 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
     spill_k.resize(np);
     keys = spill_k.data();
   }
-  int ncand = 0;
   const char* usable = count_all ? active.data() : usable_in.data();
   // Branch-free: a probe that cannot take part (unusable, at the point, or
   // seeing its back) gets the largest key, after every candidate.
@@ -396,7 +397,7 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
     if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();  // counted, never chosen
     keys[k] = part ? make_key(cost, k) : kOut;
   }
-  ncand = np;
+  const int ncand = np;  // non-candidates hold kOut and sort last
   // Visibility in order of cost, by selection (usually the first or second
   // is visible, so a full sort would be wasted); ties keep the lower index.
   const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
