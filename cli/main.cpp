@@ -1,6 +1,9 @@
 // panoprep: prepares film-density environments for spherical multi-projection.
+#include <malloc.h>
+
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "cli/command.h"
 #include "meshprep/error.h"
@@ -23,6 +26,11 @@ void print_warnings(const std::vector<std::string>& warnings) {
 
 int main(int argc, char** argv) {
   using namespace panoprep::cli;
+  // Large arrays come from the heap and stay mapped when freed: glibc's
+  // default gives each one fresh pages from mmap, and the page faults were
+  // a third of the time of `clean` on a 1.4 M-face scene in a VM.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   CLI::App app{
       "panoprep: prepares film-density 3D environments for spherical multi-projection in VR,\n"
       "and previews and scores the result."};

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <numeric>
 #include <ostream>
-#include <unordered_map>
 
 #include "meshprep/stats.h"
 #include "meshprep/util/check.h"
@@ -21,43 +20,77 @@ std::ostream& operator<<(std::ostream& os, const CleanReport& r) {
 
 namespace {
 
-/// Union of vertices closer than `tol`, through a grid of cell size `tol`:
-/// each vertex is compared with the vertices of its 27 neighbouring cells.
+constexpr std::uint32_t kEmpty = 0xffffffffu;
+
+/// Vertices closer than `tol` to an earlier representative join the
+/// lowest-indexed such representative. Representatives sit in a hash grid
+/// (open addressing) of cells 32 tol wide: the tol-ball around a point meets
+/// at most two a axis, and mostly one (1.2 lookups a vertex on average; each
+/// is a cache miss in a large table, which is what this costs).
 std::vector<std::uint32_t> weld_map(const std::vector<glm::dvec3>& pos, double tol) {
+  if (tol <= 0) return exact_position_weld(pos);
   const std::size_t n = pos.size();
   std::vector<std::uint32_t> rep(n);
-  std::iota(rep.begin(), rep.end(), 0u);
-  if (tol <= 0) return exact_position_weld(pos);
-  struct CellHash {
-    std::size_t operator()(const std::array<std::int64_t, 3>& c) const {
-      return std::size_t(c[0] * 73856093ll ^ c[1] * 19349663ll ^ c[2] * 83492791ll);
+  if (n == 0) return rep;
+  Box3 box;
+  for (const auto& p : pos) box.extend(p);
+  // Cells counted from the box's corner in 32 bits; cells grow (still
+  // correct: the ball then meets at most two a axis) if the box holds more.
+  const double cs = std::max(32 * tol, std::max({box.size().x, box.size().y, box.size().z}) / double(1 << 30));
+  const glm::dvec3 origin = box.min - glm::dvec3(2 * cs);
+  struct Slot {
+    std::int32_t x = 0, y = 0, z = 0;
+    std::uint32_t head = kEmpty, tail = kEmpty;  ///< representatives in the cell, in index order
+  };
+  std::size_t cap = 16;
+  while (cap < 2 * n) cap *= 2;
+  std::vector<Slot> table(cap);
+  std::vector<std::uint32_t> next(n, kEmpty);
+  const double tol2 = tol * tol;
+  auto slot = [&](std::int32_t x, std::int32_t y, std::int32_t z) -> Slot& {
+    // splitmix64's finaliser over the packed cell: grids of vertices make
+    // regular cell patterns that a plain xor of products clusters.
+    std::uint64_t h = (std::uint64_t(std::uint32_t(x)) * 0x9E3779B97F4A7C15ull) ^
+                      (std::uint64_t(std::uint32_t(y)) << 21) ^ (std::uint64_t(std::uint32_t(z)) << 42) ^
+                      std::uint64_t(std::uint32_t(z));
+    h ^= h >> 30, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 27, h *= 0x94D049BB133111EBull, h ^= h >> 31;
+    for (std::size_t i = h & (cap - 1);; i = (i + 1) & (cap - 1)) {
+      Slot& s = table[i];
+      if (s.head == kEmpty || (s.x == x && s.y == y && s.z == z)) return s;
     }
   };
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>, CellHash> grid;
-  grid.reserve(n);
-  auto cell = [&](const glm::dvec3& p) {
-    return std::array<std::int64_t, 3>{std::int64_t(std::floor(p.x / tol)), std::int64_t(std::floor(p.y / tol)),
-                                       std::int64_t(std::floor(p.z / tol))};
-  };
-  const double tol2 = tol * tol;
+
   for (std::size_t i = 0; i < n; ++i) {
-    const auto c = cell(pos[i]);
-    std::uint32_t found = std::uint32_t(i);
-    for (int dx = -1; dx <= 1 && found == i; ++dx)
-      for (int dy = -1; dy <= 1 && found == i; ++dy)
-        for (int dz = -1; dz <= 1 && found == i; ++dz) {
-          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == grid.end()) continue;
-          for (std::uint32_t j : it->second) {
-            const glm::dvec3 d = pos[j] - pos[i];
-            if (glm::dot(d, d) <= tol2) {
-              found = j;
-              break;
-            }
+    const glm::dvec3 p = pos[i];
+    std::uint32_t found = kEmpty;
+    glm::ivec3 lo, hi, own;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::int32_t(std::floor((p[k] - tol - origin[k]) / cs));
+      hi[k] = std::int32_t(std::floor((p[k] + tol - origin[k]) / cs));
+      own[k] = std::int32_t(std::floor((p[k] - origin[k]) / cs));
+    }
+    for (std::int32_t x = lo[0]; x <= hi[0]; ++x)
+      for (std::int32_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int32_t z = lo[2]; z <= hi[2]; ++z) {
+          const Slot& s = slot(x, y, z);
+          for (std::uint32_t j = s.head; j != kEmpty && j < found; j = next[j]) {
+            const glm::dvec3 d = pos[j] - p;
+            if (glm::dot(d, d) <= tol2) found = j;
           }
         }
-    rep[i] = found;
-    if (found == i) grid[c].push_back(std::uint32_t(i));  // only representatives are searched
+    if (found != kEmpty) {
+      rep[i] = found;
+      continue;
+    }
+    rep[i] = std::uint32_t(i);  // a new representative, in the cell of its own position
+    Slot& s = slot(own.x, own.y, own.z);
+    if (s.head == kEmpty) {
+      s.x = own.x, s.y = own.y, s.z = own.z;
+      s.head = std::uint32_t(i);
+    } else {
+      next[s.tail] = std::uint32_t(i);
+    }
+    s.tail = std::uint32_t(i);
   }
   return rep;
 }
@@ -72,37 +105,52 @@ CleanReport clean(Mesh& m, const CleanOptions& opt) {
   const std::vector<std::uint32_t> rep = weld_map(m.positions, tol);
   for (std::size_t i = 0; i < rep.size(); ++i) r.welded_vertices += rep[i] != i;
 
+  // Faces after the weld, then duplicates found among the faces that share
+  // their smallest vertex (a bucket per vertex: no hashing of triples).
+  const std::size_t nf = m.face_count(), nv = m.vertex_count();
+  std::vector<glm::uvec3> key(nf);
+  std::vector<char> keep(nf, 1);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const glm::uvec3 g(rep[m.faces[f].x], rep[m.faces[f].y], rep[m.faces[f].z]);
+    key[f] = g;
+    if (opt.remove_degenerate) {
+      const glm::dvec3 a = m.positions[g.x];
+      if (g.x == g.y || g.y == g.z || g.x == g.z ||
+          glm::cross(m.positions[g.y] - a, m.positions[g.z] - a) == glm::dvec3(0.0)) {
+        ++r.degenerate_faces;
+        keep[f] = 0;
+      }
+    }
+  }
+  if (opt.remove_duplicates) {
+    std::vector<std::uint32_t> start(nv + 1, 0), bucket(nf);
+    std::vector<glm::uvec3> sorted(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      glm::uvec3 k = key[f];
+      std::sort(&k.x, &k.x + 3);
+      sorted[f] = k;
+      if (keep[f]) ++start[k.x + 1];
+    }
+    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (keep[f]) bucket[fill[sorted[f].x]++] = std::uint32_t(f);  // in face order within a bucket
+    for (std::size_t v = 0; v < nv; ++v)
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+        for (std::uint32_t j = start[v]; j < i; ++j)
+          if (keep[bucket[j]] && sorted[bucket[j]] == sorted[bucket[i]]) {
+            ++r.duplicate_faces;  // the first of equal faces is kept
+            keep[bucket[i]] = 0;
+            break;
+          }
+  }
   std::vector<glm::uvec3> faces;
   std::vector<std::uint32_t> mats, srcs;
-  faces.reserve(m.face_count());
-  struct FaceHash {
-    std::size_t operator()(const glm::uvec3& f) const {
-      return std::size_t(f.x) * 73856093u ^ std::size_t(f.y) * 19349663u ^ std::size_t(f.z) * 83492791u;
-    }
-  };
-  std::unordered_map<glm::uvec3, std::uint32_t, FaceHash> seen;
-  for (std::size_t f = 0; f < m.face_count(); ++f) {
-    const glm::uvec3 g(rep[m.faces[f].x], rep[m.faces[f].y], rep[m.faces[f].z]);
-    if (opt.remove_degenerate) {
-      if (g.x == g.y || g.y == g.z || g.x == g.z) {
-        ++r.degenerate_faces;
-        continue;
-      }
-      const glm::dvec3 a = m.positions[g.x];
-      if (glm::cross(m.positions[g.y] - a, m.positions[g.z] - a) == glm::dvec3(0.0)) {
-        ++r.degenerate_faces;
-        continue;
-      }
-    }
-    if (opt.remove_duplicates) {
-      glm::uvec3 key = g;
-      std::sort(&key.x, &key.x + 3);
-      if (!seen.emplace(key, std::uint32_t(f)).second) {
-        ++r.duplicate_faces;
-        continue;
-      }
-    }
-    faces.push_back(g);
+  faces.reserve(nf);
+  srcs.reserve(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!keep[f]) continue;
+    faces.push_back(key[f]);
     if (m.has_face_materials()) mats.push_back(m.face_material[f]);
     srcs.push_back(m.face_source[f]);
   }
@@ -110,6 +158,10 @@ CleanReport clean(Mesh& m, const CleanOptions& opt) {
   std::vector<std::uint32_t> remap(m.vertex_count(), kNoMaterial);
   std::uint32_t next = 0;
   Mesh out;
+  out.positions.reserve(nv);
+  if (m.has_normals()) out.normals.reserve(nv);
+  if (m.has_uv0()) out.uv0.reserve(nv);
+  if (m.has_colors()) out.colors.reserve(nv);
   for (auto& f : faces)
     for (int k = 0; k < 3; ++k) {
       std::uint32_t& v = remap[f[k]];

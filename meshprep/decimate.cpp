@@ -1,11 +1,17 @@
 #include "meshprep/decimate.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <queue>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
+#include "meshprep/quadric.h"
 #include "meshprep/util/check.h"
+#include "meshprep/util/radix_sort.h"
 
 namespace meshprep {
 
@@ -30,116 +36,150 @@ ViewingRegion ViewingRegion::around(const Box3& b) {
 namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
-
-/// Symmetric 4x4 quadric (10 coefficients) plus the area it covers.
-struct Quadric {
-  double a2 = 0, ab = 0, ac = 0, ad = 0, b2 = 0, bc = 0, bd = 0, c2 = 0, cd = 0, d2 = 0, area = 0;
-  static Quadric plane(const glm::dvec3& n, double d, double w) {
-    Quadric q;
-    q.a2 = w * n.x * n.x, q.ab = w * n.x * n.y, q.ac = w * n.x * n.z, q.ad = w * n.x * d;
-    q.b2 = w * n.y * n.y, q.bc = w * n.y * n.z, q.bd = w * n.y * d;
-    q.c2 = w * n.z * n.z, q.cd = w * n.z * d, q.d2 = w * d * d;
-    return q;
-  }
-  Quadric& operator+=(const Quadric& o) {
-    a2 += o.a2, ab += o.ab, ac += o.ac, ad += o.ad, b2 += o.b2, bc += o.bc, bd += o.bd, c2 += o.c2, cd += o.cd,
-        d2 += o.d2, area += o.area;
-    return *this;
-  }
-  double eval(const glm::dvec3& p) const {
-    const double x = p.x, y = p.y, z = p.z;
-    return a2 * x * x + 2 * ab * x * y + 2 * ac * x * z + 2 * ad * x + b2 * y * y + 2 * bc * y * z + 2 * bd * y +
-           c2 * z * z + 2 * cd * z + d2;
-  }
-  /// The minimiser, when the system is well conditioned.
-  bool optimum(glm::dvec3& out) const {
-    const glm::dmat3 A(a2, ab, ac, ab, b2, bc, ac, bc, c2);
-    const double det = glm::determinant(A);
-    const double scale = std::abs(a2 * b2 * c2) + 1e-300;
-    if (std::abs(det) < 1e-9 * scale) return false;
-    out = -(glm::inverse(A) * glm::dvec3(ad, bd, cd));
-    return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
-  }
-};
-
 constexpr std::uint32_t kRemovePiece = 0xffffffffu;
+constexpr std::uint32_t kNone = 0xffffffffu;
+/// A pass stops taking collapses above this many times the cost at which it
+/// would have met its goal (once a tenth of the goal is done), so that a
+/// pass does not reach far past the error order a one-at-a-time decimator
+/// would keep (meshoptimizer uses the same bound).
+constexpr double kPassErrorBound = 1.5;
+constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
+constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 
-struct Candidate {
+/// Where an edge's collapse puts the survivor, and what it costs.
+struct Placement {
   double cost;         ///< for ordering (error plus a tie-break)
-  double error;        ///< the quadric error alone (a piece: its area x its angular size^2)
-  std::uint32_t u, v;  ///< collapse u into v; u == kRemovePiece: remove piece v
-  std::uint32_t ver_u, ver_v;
+  double error;        ///< the quadric error alone
+  std::uint32_t u, v;  ///< collapse u into v
   glm::dvec3 target;
-  bool operator<(const Candidate& o) const { return cost > o.cost; }  // min-heap
 };
 
+/// An edge (a, b) or a piece in a pass's ranking: 16 bytes, as there are
+/// millions; the placement is computed again for the few taken.
+struct Candidate {
+  std::uint32_t key;   ///< sort_key of the cost (error plus a tie-break)
+  float error_deg;     ///< the RMS angle over the area it moves
+  std::uint32_t a, b;  ///< the edge as evaluate() takes it; a == kRemovePiece: remove piece b
+};
+
+/// Collapses in passes (as meshoptimizer does): each pass ranks every edge
+/// by its quadric error, then takes collapses in that order as long as
+/// neither end took part in a collapse of the pass already. The pass works
+/// on the vertex-to-face adjacency built at its start: faces keep their
+/// index when a collapse moves them from u to v, so the lists stay complete
+/// for every vertex but the (locked) survivors, and dead faces are skipped.
+/// Checks read the faces' and positions' current state. The adjacency is
+/// rebuilt between passes.
 class Decimator {
  public:
   Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
     const std::size_t nv = m.vertex_count(), nf = m.face_count();
-    vf_.resize(nv);
-    for (std::uint32_t f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) vf_[m.faces[f][k]].push_back(f);
     face_alive_.assign(nf, 1);
     vert_alive_.assign(nv, 1);
-    version_.assign(nv, 0);
-    alive_faces_ = nf;
+    live_.resize(nf);
+    for (std::uint32_t f = 0; f < nf; ++f) live_[f] = f;
     viewing_ = opt.viewing.empty() ? ViewingRegion::around(m.bounds()) : opt.viewing;
     cos_flip_ = std::cos(opt.max_normal_turn_deg / kRadToDeg);
     const double diag = std::max(m.bounds().diagonal(), 1e-9);
     tie_scale_ = 1e-14 / (diag * diag);
     build_quadrics();
+    if (opt_.remove_pieces) find_pieces();
+    // Each face keeps its index through collapses: the input face's normal
+    // is what "flipped" is judged against, so turns cannot add up to a fold.
+    n0_.resize(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const glm::uvec3 t = m.faces[f];
+      const glm::dvec3 n = glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]);
+      const double l = glm::length(n);
+      n0_[f] = l > 0 ? glm::vec3(n / l) : glm::vec3(0.0f);
+    }
   }
 
   DecimateResult run() {
     DecimateResult r;
-    r.input_faces = alive_faces_;
-    for (std::uint32_t v = 0; v < m_.vertex_count(); ++v)
-      for (std::uint32_t f : vf_[v])
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t w = m_.faces[f][k];
-          if (w > v) push(v, w);  // each edge once from its lower end (both directions are tried inside)
-        }
-    if (opt_.remove_pieces) push_pieces();
+    r.input_faces = live_.size();
     r.stop_reason = "no valid collapse left";
     bool kept_last_piece = false;
-    while (!heap_.empty()) {
-      if (opt_.target_faces > 0 && alive_faces_ <= opt_.target_faces) {
-        r.stop_reason = "target faces reached";
-        break;
-      }
-      const Candidate c = heap_.top();
-      heap_.pop();
-      if (c.u == kRemovePiece) {
-        if (piece_faces_[c.v] == 0) continue;
-        // Never the last piece: an empty mesh is no answer to any budget, so
-        // the result stays above the target instead, and says why.
-        if (piece_faces_[c.v] >= alive_faces_) {
-          kept_last_piece = true;
+    locked_.assign(m_.vertex_count(), 0);
+    mark_.assign(m_.vertex_count(), 0);
+    while (true) {
+      if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
+      const auto t0 = std::chrono::steady_clock::now();
+      build_adjacency();
+      const auto t1 = std::chrono::steady_clock::now();
+      gather_candidates();
+      const auto t2 = std::chrono::steady_clock::now();
+      if (cands_.empty()) break;
+      radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
+
+      const std::size_t alive_before = live_.size();
+      const std::size_t goal = opt_.target_faces > 0 ? alive_before - opt_.target_faces : alive_before;
+      const std::size_t edge_goal = goal / 2;  // an interior collapse removes two faces
+      const std::uint32_t key_goal = opt_.target_faces > 0 && edge_goal < cands_.size()
+                                         ? sort_key(kPassErrorBound * key_cost(cands_[edge_goal].key))
+                                         : 0xffffffffu;
+      std::fill(locked_.begin(), locked_.end(), 0);
+      bool over_limit = false;
+      std::size_t done = 0;  // collapses and removals in this pass
+      std::size_t tried = 0, scanned = 0;
+      for (const Candidate& c : cands_) {
+        if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) break;
+        ++scanned;
+        if (c.key > key_goal && alive_before - alive_ > goal / 10) break;
+        if (c.a == kRemovePiece) {
+          const std::uint32_t piece = c.b;
+          if (piece_faces_[piece] == 0) continue;
+          // Never the last piece: an empty mesh is no answer to any budget,
+          // so the result stays above the target instead, and says why.
+          if (piece_faces_[piece] >= alive_) {
+            kept_last_piece = true;
+            continue;
+          }
+          const double err = c.error_deg;
+          if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
+            over_limit = true;
+            continue;
+          }
+          if (piece_locked(piece)) continue;  // a collapse in it this pass: next pass
+          remove_piece(piece);
+          r.max_error_deg = std::max(r.max_error_deg, err);
+          ++r.pieces_removed, ++done;
           continue;
         }
-        const double err = piece_area_[c.v] > 0 ? std::sqrt(c.error / piece_area_[c.v]) * kRadToDeg : 0.0;
+        if (locked_[c.a] || locked_[c.b]) continue;
+        const double err = c.error_deg;
         if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
-          r.stop_reason = "error limit reached";
-          break;
+          over_limit = true;
+          continue;
         }
-        remove_piece(c.v);
+        const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
+        ++tried;
+        if (!valid(pl.u, pl.v, pl.target)) continue;
+        locked_[c.a] = locked_[c.b] = 1;
+        collapse(pl.u, pl.v, pl.target);
         r.max_error_deg = std::max(r.max_error_deg, err);
-        ++r.pieces_removed;
-        continue;
+        ++r.collapses, ++done;
       }
-      if (!vert_alive_[c.u] || !vert_alive_[c.v] || version_[c.u] != c.ver_u || version_[c.v] != c.ver_v) continue;
-      const double err = error_deg(c.error, c.u, c.v);
-      if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
-        r.stop_reason = "error limit reached";
+      live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
+                  live_.end());
+      PANOPREP_DCHECK(live_.size() == alive_);
+      check_faces();
+      if (trace_) {
+        const auto t3 = std::chrono::steady_clock::now();
+        auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+        std::fprintf(stderr,
+                     "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done; adjacency %.1f ms, "
+                     "candidates %.1f ms, rest %.1f ms\n",
+                     r.passes, alive_before, alive_, cands_.size(), scanned, tried, done, ms(t0, t1), ms(t1, t2),
+                     ms(t2, t3));
+      }
+      if (done == 0) {
+        if (over_limit) r.stop_reason = "error limit reached";
         break;
       }
-      if (!valid(c.u, c.v, c.target)) continue;
-      collapse(c.u, c.v, c.target);
-      r.max_error_deg = std::max(r.max_error_deg, err);
-      ++r.collapses;
+      ++r.passes;
     }
-    if (opt_.target_faces > 0 && alive_faces_ <= opt_.target_faces)
+    if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces)
       r.stop_reason = "target faces reached";
     else if (kept_last_piece && r.stop_reason == "no valid collapse left")
       r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
@@ -152,6 +192,7 @@ class Decimator {
   void build_quadrics() {
     q_.assign(m_.vertex_count(), Quadric{});
     const std::size_t nf = m_.face_count();
+    alive_ = nf;
     // Edges with one face are open borders: they get perpendicular planes.
     std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
     edges.reserve(3 * nf);
@@ -200,7 +241,7 @@ class Decimator {
   /// nearest viewing place: pieces too small to be seen at the error reached
   /// vanish before larger ones are distorted (real scenes are thousands of
   /// pieces that no topology-keeping collapse takes below a few faces).
-  void push_pieces() {
+  void find_pieces() {
     const std::size_t nv = m_.vertex_count();
     std::vector<std::uint32_t> parent(nv);
     for (std::uint32_t i = 0; i < nv; ++i) parent[i] = i;
@@ -208,25 +249,33 @@ class Decimator {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
       return x;
     };
+    std::vector<char> used(nv, 0);
     for (const auto& f : m_.faces) {
-      const std::uint32_t a = find(f.x), b = find(f.y), c = find(f.z);
+      const std::uint32_t a = find(f.x), b = find(f.y);
       parent[b] = a;
-      parent[find(c)] = find(a);
+      parent[find(f.z)] = find(a);
+      used[f.x] = used[f.y] = used[f.z] = 1;
     }
-    piece_of_.assign(nv, 0);
-    std::vector<std::uint32_t> id(nv, 0xffffffffu);
+    piece_of_.assign(nv, kNone);
+    std::vector<std::uint32_t> id(nv, kNone);
     std::uint32_t n = 0;
     for (std::uint32_t v = 0; v < nv; ++v) {
-      if (vf_[v].empty()) continue;
+      if (!used[v]) continue;
       const std::uint32_t r = find(v);
-      if (id[r] == 0xffffffffu) id[r] = n++;
+      if (id[r] == kNone) id[r] = n++;
       piece_of_[v] = id[r];
     }
+    // Vertices of each piece, grouped (CSR).
+    piece_start_.assign(n + 1, 0);
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (piece_of_[v] != kNone) ++piece_start_[piece_of_[v] + 1];
+    for (std::uint32_t p = 0; p < n; ++p) piece_start_[p + 1] += piece_start_[p];
+    piece_vertices_.resize(piece_start_[n]);
+    std::vector<std::uint32_t> fill(piece_start_.begin(), piece_start_.end() - 1);
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (piece_of_[v] != kNone) piece_vertices_[fill[piece_of_[v]]++] = v;
     piece_faces_.assign(n, 0);
     piece_area_.assign(n, 0.0);
-    piece_vertices_.assign(n, {});
-    for (std::uint32_t v = 0; v < nv; ++v)
-      if (!vf_[v].empty()) piece_vertices_[piece_of_[v]].push_back(v);
     std::vector<Box3> box(n);
     for (std::size_t f = 0; f < m_.face_count(); ++f) {
       const glm::uvec3 t = m_.faces[f];
@@ -236,27 +285,92 @@ class Decimator {
           0.5 * glm::length(glm::cross(m_.positions[t.y] - m_.positions[t.x], m_.positions[t.z] - m_.positions[t.x]));
       for (int k = 0; k < 3; ++k) box[p].extend(m_.positions[t[k]]);
     }
+    piece_cost_.resize(n);
     for (std::uint32_t p = 0; p < n; ++p) {
       const double radius = 0.5 * box[p].diagonal();
       const double D = std::max(viewing_.distance(box[p].center()) - radius, opt_.min_view_distance);
       const double angle = std::atan(radius / D);
-      const double err = piece_area_[p] * angle * angle;
-      heap_.push({err, err, kRemovePiece, p, 0, 0, glm::dvec3(0.0)});
+      piece_cost_[p] = piece_area_[p] * angle * angle;
     }
   }
 
+  bool piece_locked(std::uint32_t p) const {
+    for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i)
+      if (locked_[piece_vertices_[i]]) return true;
+    return false;
+  }
+
   void remove_piece(std::uint32_t p) {
-    for (std::uint32_t v : piece_vertices_[p]) {
-      if (!vert_alive_[v]) continue;
-      for (std::uint32_t f : vf_[v])
-        if (face_alive_[f]) {
-          face_alive_[f] = 0;
-          --alive_faces_;
+    // The adjacency is this pass's: it lists every live face of the piece at
+    // some vertex of it, dead or alive (no collapse in the piece this pass).
+    for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i) {
+      const std::uint32_t v = piece_vertices_[i];
+      for (std::uint32_t j = adj_start_[v]; j < adj_start_[v + 1]; ++j)
+        if (face_alive_[adj_[j]]) {
+          face_alive_[adj_[j]] = 0;
+          --alive_;
         }
-      vf_[v].clear();
       vert_alive_[v] = 0;
+      locked_[v] = 1;
     }
     piece_faces_[p] = 0;
+  }
+
+  /// Vertex-to-face adjacency of the live faces (CSR).
+  void build_adjacency() {
+    const std::size_t nv = m_.vertex_count();
+    adj_start_.assign(nv + 1, 0);
+    for (const std::uint32_t f : live_)
+      for (int k = 0; k < 3; ++k) ++adj_start_[m_.faces[f][k] + 1];
+    for (std::size_t v = 0; v < nv; ++v) adj_start_[v + 1] += adj_start_[v];
+    adj_.resize(adj_start_[nv]);
+    fill_.assign(adj_start_.begin(), adj_start_.end() - 1);
+    for (const std::uint32_t f : live_)
+      for (int k = 0; k < 3; ++k) adj_[fill_[m_.faces[f][k]]++] = f;
+  }
+
+  /// Every edge's best collapse, and every live piece's removal.
+  void gather_candidates() {
+    const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+    const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
+    auto& per_block = per_block_;  // kept between passes: no page faults for fresh memory each pass
+    per_block.resize(blocks);
+    for (auto& v : per_block) v.clear();
+    tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+      std::vector<std::uint32_t> ring;
+      auto& out = per_block[b];
+      const std::uint32_t end = std::min(nv, (b + 1) * kBlock);
+      for (std::uint32_t a = b * kBlock; a < end; ++a) {
+        ring.clear();
+        for (std::uint32_t j = adj_start_[a]; j < adj_start_[a + 1]; ++j)
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t w = m_.faces[adj_[j]][k];
+            if (w > a) ring.push_back(w);  // each edge once, from its lower end
+          }
+        std::sort(ring.begin(), ring.end());
+        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        for (const std::uint32_t w : ring) {
+          const Placement p = evaluate(a, w);
+          out.push_back({sort_key(p.cost), float(error_deg(p.error, a, w)), a, w});
+        }
+      }
+    });
+    std::size_t total = 0;
+    for (const auto& v : per_block) total += v.size();
+    cands_.clear();
+    cands_.reserve(total + piece_faces_.size());
+    for (auto& v : per_block) cands_.insert(cands_.end(), v.begin(), v.end());
+    for (std::uint32_t p = 0; p < piece_faces_.size(); ++p)
+      if (piece_faces_[p] > 0)
+        cands_.push_back({sort_key(piece_cost_[p]),
+                          float(piece_area_[p] > 0 ? std::sqrt(piece_cost_[p] / piece_area_[p]) * kRadToDeg : 0.0),
+                          kRemovePiece, p});
+  }
+
+  static double key_cost(std::uint32_t key) {
+    float f;
+    std::memcpy(&f, &key, sizeof f);
+    return f;
   }
 
   double error_deg(double cost, std::uint32_t u, std::uint32_t v) const {
@@ -264,19 +378,17 @@ class Decimator {
     return area > 0 ? std::sqrt(std::max(cost, 0.0) / area) * kRadToDeg : 0.0;
   }
 
-  void push(std::uint32_t a, std::uint32_t b) {
+  Placement evaluate(std::uint32_t a, std::uint32_t b) const {
     Quadric q = q_[a];
     q += q_[b];
-    glm::dvec3 best_p;
+    glm::dvec3 best_p(0.0);
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t from = a, to = b;
-    // Optimal placement first, then either end (the ends keep the collapse
-    // a half-edge one when the optimum is ill-conditioned or invalid).
     // The ends first (a half-edge collapse keeps positions exact where the
     // optimum is no better: corners stay corners), then the midpoint and the
-    // quadric's optimum when they are clearly better.
-    // Differences below `noise` (1e-6 rad RMS over the area) are rounding:
-    // they must not move a vertex off an exact position.
+    // quadric's optimum when they are clearly better. Differences below
+    // `noise` (1e-6 rad RMS over the area) are rounding: they must not move
+    // a vertex off an exact position.
     const double noise = 1e-12 * q.area;
     const glm::dvec3 candidates[3] = {m_.positions[b], m_.positions[a], 0.5 * (m_.positions[a] + m_.positions[b])};
     for (int i = 0; i < 3; ++i) {
@@ -297,125 +409,128 @@ class Decimator {
     // Flat regions cost nothing: prefer short edges there, so that they
     // coarsen evenly instead of growing fans around a few vertices.
     const glm::dvec3 e = m_.positions[a] - m_.positions[b];
-    heap_.push({std::max(best, 0.0) + tie_scale_ * glm::dot(e, e), std::max(best, 0.0), from, to, version_[from],
-                version_[to], best_p});
+    return {std::max(best, 0.0) + tie_scale_ * glm::dot(e, e), std::max(best, 0.0), from, to, best_p};
   }
 
+  /// The link condition (the collapse keeps the mesh a manifold, and makes
+  /// no duplicate face), no vertex of more than kMaxValence faces, no face
+  /// flipped, turned too far from its input face, or made degenerate.
   bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
-    // Link condition: the common neighbours of u and v are exactly the
-    // third vertices of the faces on edge (u, v).
-    auto& nu = s_nu_;
-    auto& nv = s_nv_;
-    auto& opposite = s_opp_;
-    nu.clear(), nv.clear(), opposite.clear();
-    if (vf_[u].size() + vf_[v].size() > kMaxValence) return false;  // keep fans from growing without bound
-    for (std::uint32_t f : vf_[u]) {
-      const glm::uvec3 t = m_.faces[f];
-      bool has_v = false;
+    const std::uint32_t* fu = adj_.data() + adj_start_[u];
+    const std::uint32_t* fu_end = adj_.data() + adj_start_[u + 1];
+    const std::uint32_t* fv = adj_.data() + adj_start_[v];
+    const std::uint32_t* fv_end = adj_.data() + adj_start_[v + 1];
+    if (epoch_ >= 0xfffffff0u) std::fill(mark_.begin(), mark_.end(), 0u), epoch_ = 0;
+    const std::uint32_t seen = ++epoch_, common_seen = ++epoch_;
+    // Vertices: the common neighbours of u and v are exactly the third
+    // vertices of the faces on edge (u, v) (one on a border, two inside).
+    std::size_t valence = 0;
+    std::uint32_t opposite[2];
+    int n_opposite = 0;
+    for (const std::uint32_t* f = fu; f != fu_end; ++f) {
+      if (!face_alive_[*f]) continue;
+      ++valence;
+      const glm::uvec3 t = m_.faces[*f];
+      const bool has_v = t.x == v || t.y == v || t.z == v;
       for (int k = 0; k < 3; ++k) {
-        if (t[k] != u) nu.push_back(t[k]);
-        has_v = has_v || t[k] == v;
+        const std::uint32_t w = t[k];
+        if (w == u || w == v) continue;
+        mark_[w] = seen;
+        if (has_v) {
+          if (n_opposite == 2) return false;  // three faces on the edge: non-manifold
+          opposite[n_opposite++] = w;
+        }
       }
-      if (has_v)
-        for (int k = 0; k < 3; ++k)
-          if (t[k] != u && t[k] != v) opposite.push_back(t[k]);
     }
-    if (opposite.empty()) return false;  // not an edge any more
-    for (std::uint32_t f : vf_[v])
-      for (int k = 0; k < 3; ++k)
-        if (m_.faces[f][k] != v) nv.push_back(m_.faces[f][k]);
-    std::sort(nu.begin(), nu.end());
-    nu.erase(std::unique(nu.begin(), nu.end()), nu.end());
-    std::sort(nv.begin(), nv.end());
-    nv.erase(std::unique(nv.begin(), nv.end()), nv.end());
-    std::sort(opposite.begin(), opposite.end());
-    if (std::adjacent_find(opposite.begin(), opposite.end()) != opposite.end()) return false;  // non-manifold edge
+    if (n_opposite == 0) return false;                                // not an edge
+    if (n_opposite == 2 && opposite[0] == opposite[1]) return false;  // a doubled face on the edge
     std::size_t common = 0;
-    for (std::size_t i = 0, j = 0; i < nu.size() && j < nv.size();) {
-      if (nu[i] < nv[j])
-        ++i;
-      else if (nv[j] < nu[i])
-        ++j;
-      else {
-        if (nu[i] != v && nu[i] != u) ++common;
-        ++i, ++j;
+    for (const std::uint32_t* f = fv; f != fv_end; ++f) {
+      if (!face_alive_[*f]) continue;
+      ++valence;
+      const glm::uvec3 t = m_.faces[*f];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t w = t[k];
+        if (w != u && w != v && mark_[w] == seen) mark_[w] = common_seen, ++common;
       }
     }
-    if (common != opposite.size()) return false;
-    // No flipped or degenerate faces, no duplicated face around v.
-    auto& after = s_after_;
-    after.clear();
+    if (valence > kMaxValence) return false;  // keep fans bounded
+    if (common != std::size_t(n_opposite)) return false;
+    // Edges: with opposites x and y, faces (u, x, y) and (v, x, y) both
+    // there would collapse onto one face (a tetrahedron's worth).
+    if (n_opposite == 2) {
+      auto has_face = [&](const std::uint32_t* b, const std::uint32_t* e, std::uint32_t w) {
+        for (const std::uint32_t* f = b; f != e; ++f) {
+          if (!face_alive_[*f]) continue;
+          const glm::uvec3 t = m_.faces[*f];
+          auto in = [&](std::uint32_t x) { return t.x == x || t.y == x || t.z == x; };
+          if (in(w) && in(opposite[0]) && in(opposite[1])) return true;
+        }
+        return false;
+      };
+      if (has_face(fu, fu_end, u) && has_face(fv, fv_end, v)) return false;
+    }
+    // Faces that stay: no flip, no degenerate one.
     for (const std::uint32_t w : {u, v})
-      for (std::uint32_t f : vf_[w]) {
-        glm::uvec3 t = m_.faces[f];
+      for (const std::uint32_t* f = w == u ? fu : fv; f != (w == u ? fu_end : fv_end); ++f) {
+        if (!face_alive_[*f]) continue;
+        const glm::uvec3 t = m_.faces[*f];
         const bool has_u = t.x == u || t.y == u || t.z == u, has_v = t.x == v || t.y == v || t.z == v;
-        if (has_u && has_v) continue;   // removed by the collapse
-        if (w == v && has_u) continue;  // seen from u already
+        if (has_u && has_v) continue;  // removed by the collapse
         const glm::dvec3 a0 = m_.positions[t.x], b0 = m_.positions[t.y], c0 = m_.positions[t.z];
         const glm::dvec3 n0 = glm::cross(b0 - a0, c0 - a0);
-        for (int k = 0; k < 3; ++k)
-          if (t[k] == u) t[k] = v;
-        auto pos = [&](std::uint32_t i) { return i == v ? p : m_.positions[i]; };
+        auto pos = [&](std::uint32_t i) { return i == u || i == v ? p : m_.positions[i]; };
         const glm::dvec3 n1 = glm::cross(pos(t.y) - pos(t.x), pos(t.z) - pos(t.x));
         const double l0 = glm::length(n0), l1 = glm::length(n1);
         if (!(l1 > 1e-12 * (l0 + 1e-300)) || !(l1 > 0)) return false;        // degenerate
         if (l0 > 0 && glm::dot(n0, n1) < cos_flip_ * l0 * l1) return false;  // flipped
-        glm::uvec3 key = t;
-        std::sort(&key.x, &key.x + 3);
-        after.push_back(key);
+        const glm::dvec3 nin(n0_[*f]);
+        if (nin != glm::dvec3(0.0) && glm::dot(nin, n1) < cos_flip_ * l1) return false;  // turned from the input face
       }
-    std::sort(after.begin(), after.end(), [](const glm::uvec3& a, const glm::uvec3& b) {
-      return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
-    });
-    return std::adjacent_find(after.begin(), after.end()) == after.end();
+    return true;
   }
 
+  /// Faces around u move to v (keeping their index); the one or two on the
+  /// edge die.
   void collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
-    for (std::uint32_t f : vf_[u]) {
+    for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1]; ++j) {
+      const std::uint32_t f = adj_[j];
+      if (!face_alive_[f]) continue;
       glm::uvec3& t = m_.faces[f];
       if (t.x == v || t.y == v || t.z == v) {
         face_alive_[f] = 0;
-        --alive_faces_;
+        --alive_;
         if (!piece_faces_.empty()) --piece_faces_[piece_of_[u]];  // a collapse stays inside its piece
-        for (int k = 0; k < 3; ++k) {
-          if (t[k] == u) continue;
-          auto& l = vf_[t[k]];
-          l.erase(std::remove(l.begin(), l.end(), f), l.end());
-        }
       } else {
         for (int k = 0; k < 3; ++k)
           if (t[k] == u) t[k] = v;
-        vf_[v].push_back(f);
       }
     }
-    vf_[u].clear();
     vert_alive_[u] = 0;
     m_.positions[v] = p;
     q_[v] += q_[u];
-    ++version_[v];
-    // Edges around v changed cost: queue them again.
-    std::vector<std::uint32_t> ring;
-    for (std::uint32_t f : vf_[v])
-      for (int k = 0; k < 3; ++k)
-        if (m_.faces[f][k] != v) ring.push_back(m_.faces[f][k]);
-    std::sort(ring.begin(), ring.end());
-    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-    // Only edges at v changed cost (others keep their quadrics and ends);
-    // their old entries are stale by v's version. Validity of the others is
-    // checked again when they come up.
-    for (std::uint32_t w : ring) push(v, w);
+  }
+
+  /// Debug builds: every live face has three distinct live vertices.
+  void check_faces() const {
+#ifndef NDEBUG
+    for (const std::uint32_t f : live_) {
+      const glm::uvec3 t = m_.faces[f];
+      PANOPREP_CHECK(t.x != t.y && t.y != t.z && t.x != t.z);
+      PANOPREP_CHECK(vert_alive_[t.x] && vert_alive_[t.y] && vert_alive_[t.z]);
+    }
+#endif
   }
 
   void compact() {
-    std::vector<std::uint32_t> remap(m_.vertex_count(), 0xffffffffu);
+    std::vector<std::uint32_t> remap(m_.vertex_count(), kNone);
     Mesh out;
     out.materials = std::move(m_.materials);
-    for (std::size_t f = 0; f < m_.face_count(); ++f) {
-      if (!face_alive_[f]) continue;
+    for (const std::uint32_t f : live_) {
       glm::uvec3 t = m_.faces[f];
       for (int k = 0; k < 3; ++k) {
         std::uint32_t& r = remap[t[k]];
-        if (r == 0xffffffffu) {
+        if (r == kNone) {
           r = static_cast<std::uint32_t>(out.positions.size());
           out.positions.push_back(m_.positions[t[k]]);
           if (m_.has_normals()) out.normals.push_back(m_.normals[t[k]]);
@@ -434,21 +549,21 @@ class Decimator {
 
   Mesh& m_;
   const DecimateOptions& opt_;
+  const bool trace_ = std::getenv("PANOPREP_DECIMATE_TRACE") != nullptr;  ///< a line a pass on stderr
   ViewingRegion viewing_;
-  double cos_flip_;
-  std::vector<std::vector<std::uint32_t>> vf_;
-  std::vector<char> face_alive_, vert_alive_;
-  std::vector<std::uint32_t> version_;
+  double cos_flip_ = 0, tie_scale_ = 0;
   std::vector<Quadric> q_;
-  std::priority_queue<Candidate> heap_;
-  static constexpr std::size_t kMaxValence = 40;
-  std::vector<std::uint32_t> s_nu_, s_nv_, s_opp_;
-  std::vector<glm::uvec3> s_after_;
-  double tie_scale_ = 0;
-  std::vector<std::uint32_t> piece_of_, piece_faces_;
-  std::vector<double> piece_area_;
-  std::vector<std::vector<std::uint32_t>> piece_vertices_;
-  std::size_t alive_faces_ = 0;
+  std::vector<glm::vec3> n0_;  ///< unit normal of each input face (0 if it had none)
+  std::vector<char> face_alive_, vert_alive_, locked_;
+  std::vector<std::uint32_t> live_;  ///< live faces, in index order
+  std::size_t alive_ = 0;            ///< live faces during a pass
+  std::vector<std::uint32_t> adj_start_, adj_, fill_;
+  std::vector<Candidate> cands_, scratch_;
+  std::vector<std::vector<Candidate>> per_block_;
+  std::vector<std::uint32_t> mark_;  ///< per vertex: the epoch of valid() that saw it
+  std::uint32_t epoch_ = 0;
+  std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
+  std::vector<double> piece_area_, piece_cost_;
 };
 
 }  // namespace

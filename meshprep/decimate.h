@@ -8,8 +8,15 @@
 // the RMS angle over the area the collapse affects. Open borders add
 // perpendicular constraint planes (`border_weight`), so silhouettes of thin
 // pieces hold. A collapse is refused when it would make the mesh
-// non-manifold (link condition), duplicate a face, flip a face (normal
-// turning by more than `max_normal_turn_deg`) or make a degenerate one.
+// non-manifold (link condition), duplicate a face, flip a face (its normal
+// turning by more than `max_normal_turn_deg` in the collapse, or from the
+// normal of the input face it descends from) or make a degenerate one.
+//
+// Collapses are made in passes over the whole mesh (as meshoptimizer does):
+// each pass ranks every edge by error and takes, in that order, collapses
+// whose ends no earlier collapse of the pass touched, up to what the target
+// needs and 1.5 x the error at which the pass would meet it. Results do not
+// depend on the number of threads.
 //
 // Returns what it achieved: faces, the largest error of the collapses made,
 // and why it stopped.
@@ -36,7 +43,7 @@ struct ViewingRegion {
 
 struct DecimateOptions {
   std::size_t target_faces = 0;       ///< stop at or below this many faces (0: no face target)
-  double max_error_deg = 0;           ///< stop before a collapse above this error (0: no error limit)
+  double max_error_deg = 0;           ///< make no collapse above this error (0: no error limit)
   ViewingRegion viewing;              ///< empty: ViewingRegion::around(the mesh's bounds)
   double min_view_distance = 0.25;    ///< metres: D is never taken below this
   double border_weight = 4.0;         ///< of the perpendicular planes along open borders
@@ -51,6 +58,7 @@ struct DecimateResult {
   double max_error_deg = 0;  ///< the largest error of the collapses made
   std::size_t collapses = 0;
   std::size_t pieces_removed = 0;  ///< connected pieces removed whole
+  std::size_t passes = 0;          ///< passes over the mesh that collapsed something
   /// "target faces reached", "error limit reached", "no valid collapse left" (with ", and removing the last
   /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
   std::string stop_reason;

@@ -19,6 +19,7 @@ add_executable(panoprep_tests
   probe_image_test.cpp
   metrics_test.cpp
   decimate_test.cpp
+  radix_sort_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(panoprep_tests PRIVATE PANOPREP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 // panoprep clean IN -o OUT, panoprep decimate IN -o OUT (--faces N | --ratio R | --max-error-deg E)
+#include <chrono>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -90,27 +91,49 @@ Command add_decimate_command(CLI::App& app) {
               l = projector::read_layout(o->layout);
               d.viewing = projector::to_viewing_region(l);
             }
+            // Each stage's wall time goes into the report: the whole process is what users wait for.
+            using Clock = std::chrono::steady_clock;
+            auto t = Clock::now();
+            auto lap = [&t] {
+              const auto now = Clock::now();
+              const double s = std::chrono::duration<double>(now - t).count();
+              t = now;
+              return s;
+            };
             meshprep::Mesh m = meshprep::read_mesh(o->in);
+            const double read_s = lap();
             const meshprep::CleanReport c = meshprep::clean(m);
+            const double clean_s = lap();
             const std::size_t input = c.input_faces;
             projector::CullReport cr;
             if (o->cull && o->layout.empty()) throw UsageError("--cull needs --layout");
             const bool cull = o->cull;
             if (cull) cr = projector::cull_invisible(m, l, o->cull_opt);
+            const double cull_s = lap();
             if (o->faces > 0) d.target_faces = o->faces;
             if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
             d.max_error_deg = o->max_error;
             const meshprep::DecimateResult r = meshprep::decimate(m, d);
+            const double decimate_s = lap();
             meshprep::write_mesh(m, o->out);
+            const double write_s = lap();
             if (d.target_faces > 0 && r.output_faces > d.target_faces)
               meshprep::log::warn("stopped at " + std::to_string(r.output_faces) + " faces, above the target " +
                                   std::to_string(d.target_faces) + ": " + r.stop_reason);
             if (!o->report.empty()) {
-              nlohmann::json j = {{"input_faces", input},           {"output_faces", r.output_faces},
-                                  {"target_faces", d.target_faces}, {"max_error_deg", r.max_error_deg},
-                                  {"collapses", r.collapses},       {"pieces_removed", r.pieces_removed},
-                                  {"stop_reason", r.stop_reason},   {"seconds", r.seconds},
+              nlohmann::json j = {{"input_faces", input},
+                                  {"output_faces", r.output_faces},
+                                  {"target_faces", d.target_faces},
+                                  {"max_error_deg", r.max_error_deg},
+                                  {"collapses", r.collapses},
+                                  {"pieces_removed", r.pieces_removed},
+                                  {"passes", r.passes},
+                                  {"stop_reason", r.stop_reason},
+                                  {"seconds", r.seconds},
                                   {"clean", clean_json(c)}};
+              j["stage_seconds"] = {{"read", read_s},   {"clean", clean_s},
+                                    {"cull", cull_s},   {"decimate", decimate_s},
+                                    {"write", write_s}, {"total", read_s + clean_s + cull_s + decimate_s + write_s}};
               if (cull)
                 j["cull"] = {{"viewpoints", cr.viewpoints},           {"removed_faces", cr.removed_faces},
                              {"found_by_images", cr.found_by_images}, {"found_by_face_rays", cr.found_by_face_rays},

@@ -1,0 +1,50 @@
+#include "meshprep/util/radix_sort.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace meshprep {
+namespace {
+
+struct Item {
+  std::uint32_t key, id;
+};
+
+TEST(RadixSort, MatchesAStableSortOnRandomKeys) {
+  std::uint64_t s = 99;
+  auto rnd = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return s;
+  };
+  for (const std::size_t n : {0u, 1u, 7u, 5000u}) {
+    for (const int spread : {3, 32}) {  // many ties; then full 32-bit keys
+      std::vector<Item> items(n), scratch;
+      for (std::size_t i = 0; i < n; ++i)
+        items[i] = {spread == 32 ? std::uint32_t(rnd()) : std::uint32_t(rnd() % 3) << 20, std::uint32_t(i)};
+      std::vector<Item> expect = items;
+      std::stable_sort(expect.begin(), expect.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
+      radix_sort(items, scratch, [](const Item& i) { return i.key; });
+      ASSERT_EQ(items.size(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        EXPECT_EQ(items[i].key, expect[i].key) << i;
+        EXPECT_EQ(items[i].id, expect[i].id) << "ties keep their order, at " << i;
+      }
+    }
+  }
+}
+
+TEST(RadixSort, SortKeyOrdersNonNegativeDoubles) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double values[] = {-0.0, 0.0, 1e-300, 1e-40, 1e-30, 0.5, 1.0, 1.0 + 1e-6, 3e38, 1e300, inf};
+  for (std::size_t i = 0; i + 1 < std::size(values); ++i)
+    EXPECT_LE(sort_key(values[i]), sort_key(values[i + 1])) << values[i] << " vs " << values[i + 1];
+  EXPECT_LT(sort_key(1e-30), sort_key(0.5));
+  EXPECT_EQ(sort_key(-0.0), sort_key(0.0));
+  EXPECT_EQ(sort_key(std::nan("")), 0xffffffffu) << "NaN sorts last";
+}
+
+}  // namespace
+}  // namespace meshprep
