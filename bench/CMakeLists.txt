@@ -13,3 +13,7 @@ target_link_libraries(panoprep_bench_render PRIVATE projector panoprep_samples)
 add_executable(panoprep_bench_decimate decimate_bench.cpp cgal_peer.cpp)
 target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer
                                                       CGAL::CGAL)
+
+# Whole-process `panoprep decimate` against load + meshopt_simplify + write.
+add_executable(panoprep_bench_pipeline pipeline_bench.cpp)
+target_link_libraries(panoprep_bench_pipeline PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer)

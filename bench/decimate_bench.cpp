@@ -2,7 +2,8 @@
 // simplifiers at the same face count, scored by the silhouette metrics from
 // the walk views and sampled walk positions (between probes), not only from
 // the probes. One line a case. CGAL's Lindstrom-Turk runs too unless
-// PANOPREP_NO_CGAL is set (it is the slow one).
+// PANOPREP_NO_CGAL is set (it is the slow one). PANOPREP_CONTOUR_WEIGHT
+// overrides DecimateOptions::contour_weight (for sweeps).
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -84,14 +85,17 @@ int main(int argc, char** argv) {
       meshprep::DecimateOptions d;
       d.target_faces = target;
       d.viewing = projector::to_viewing_region(scene.layout);
+      if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));
     }
+    if (std::getenv("PANOPREP_ONLY_LAYOUT")) continue;
     {
       meshprep::Mesh m = welded;
       meshprep::DecimateOptions d;
       d.target_faces = target;
+      if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (no layout)", m, since(t));

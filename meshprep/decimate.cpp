@@ -38,6 +38,7 @@ namespace {
 constexpr double kRadToDeg = 57.29577951308232;
 constexpr std::uint32_t kRemovePiece = 0xffffffffu;
 constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face removed with its piece
 /// A pass stops taking collapses above this many times the cost at which it
 /// would have met its goal (once a tenth of the goal is done), so that a
 /// pass does not reach far past the error order a one-at-a-time decimator
@@ -84,15 +85,12 @@ class Decimator {
     tie_scale_ = 1e-14 / (diag * diag);
     build_quadrics();
     if (opt_.remove_pieces) find_pieces();
-    // Each face keeps its index through collapses: the input face's normal
-    // is what "flipped" is judged against, so turns cannot add up to a fold.
-    n0_.resize(nf);
-    for (std::size_t f = 0; f < nf; ++f) {
-      const glm::uvec3 t = m.faces[f];
-      const glm::dvec3 n = glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]);
-      const double l = glm::length(n);
-      n0_[f] = l > 0 ? glm::vec3(n / l) : glm::vec3(0.0f);
-    }
+    // A face is judged against the surface it stands for (the area-weighted
+    // normal of the input faces merged into it), so turns cannot add up to
+    // a fold over many collapses.
+    merged_into_.assign(nf, kNone);
+    stands_for_.resize(nf);
+    for (std::uint32_t f = 0; f < nf; ++f) stands_for_[f] = glm::vec3(0.5 * face_normal(f));
   }
 
   DecimateResult run() {
@@ -183,13 +181,22 @@ class Decimator {
       r.stop_reason = "target faces reached";
     else if (kept_last_piece && r.stop_reason == "no valid collapse left")
       r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
-    compact();
+    compact(r);
     r.output_faces = m_.face_count();
     return r;
   }
 
  private:
+  /// 1 / D^2, D the distance to the nearest place of the viewing region
+  /// (never below min_view_distance). (The mean of 1 / D^2 over sampled
+  /// viewpoints was tried: lower chamfer at 0.2 %, more wrong surface.)
+  double inv_d2(const glm::dvec3& p) const {
+    const double D = std::max(viewing_.distance(p), opt_.min_view_distance);
+    return 1.0 / (D * D);
+  }
+
   void build_quadrics() {
+    const std::vector<glm::dvec3> eyes = contour_viewpoints();
     q_.assign(m_.vertex_count(), Quadric{});
     const std::size_t nf = m_.face_count();
     alive_ = nf;
@@ -204,8 +211,7 @@ class Decimator {
       if (!(len > 0)) continue;
       n /= len;
       const double area = 0.5 * len;
-      const double D = std::max(viewing_.distance((a + b + c) / 3.0), opt_.min_view_distance);
-      Quadric q = Quadric::plane(n, -glm::dot(n, a), area / (D * D));
+      Quadric q = Quadric::plane(n, -glm::dot(n, a), area * inv_d2((a + b + c) / 3.0));
       q.area = area;
       for (int k = 0; k < 3; ++k) q_[t[k]] += q;
       for (int k = 0; k < 3; ++k) {
@@ -217,23 +223,54 @@ class Decimator {
     for (std::size_t i = 0; i < edges.size();) {
       std::size_t j = i;
       while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-      if (j - i == 1) {
-        const std::uint32_t x = std::uint32_t(edges[i].first >> 32), y = std::uint32_t(edges[i].first & 0xffffffffu);
-        const glm::uvec3 t = m_.faces[edges[i].second];
-        const glm::dvec3 a = m_.positions[x], b = m_.positions[y];
-        const glm::dvec3 fn = glm::cross(m_.positions[t.y] - m_.positions[t.x], m_.positions[t.z] - m_.positions[t.x]);
+      const std::uint32_t x = std::uint32_t(edges[i].first >> 32), y = std::uint32_t(edges[i].first & 0xffffffffu);
+      const glm::dvec3 a = m_.positions[x], b = m_.positions[y];
+      const double el = glm::length(b - a);
+      if (j - i == 1 && el > 0) {
+        const glm::dvec3 fn = face_normal(edges[i].second);
         glm::dvec3 n = glm::cross(b - a, fn);
-        const double len = glm::length(n), el = glm::length(b - a);
-        if (len > 0 && el > 0) {
+        const double len = glm::length(n);
+        if (len > 0) {
           n /= len;
-          const double D = std::max(viewing_.distance(0.5 * (a + b)), opt_.min_view_distance);
-          Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el / (D * D));
+          Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el * inv_d2(0.5 * (a + b)));
+          q_[x] += q;
+          q_[y] += q;
+        }
+      } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
+        // A contour from a viewpoint: one face turned to it, the other away.
+        // The plane through the edge and the eye holds the contour's image
+        // in place; leaving it moves the contour by (distance / D) radians.
+        const glm::dvec3 n1 = face_normal(edges[i].second), n2 = face_normal(edges[i + 1].second);
+        for (const glm::dvec3& e : eyes) {
+          if ((glm::dot(n1, a - e) > 0) == (glm::dot(n2, a - e) > 0)) continue;
+          glm::dvec3 n = glm::cross(b - a, e - a);
+          const double len = glm::length(n);
+          if (!(len > 0)) continue;
+          n /= len;
+          const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
+          Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
           q_[x] += q;
           q_[y] += q;
         }
       }
       i = j;
     }
+  }
+
+  glm::dvec3 face_normal(std::uint32_t f) const {
+    const glm::uvec3 t = m_.faces[f];
+    return glm::cross(m_.positions[t.y] - m_.positions[t.x], m_.positions[t.z] - m_.positions[t.x]);
+  }
+
+  /// Where contours are judged from: the viewing points, and each box's
+  /// corners and centre.
+  std::vector<glm::dvec3> contour_viewpoints() const {
+    std::vector<glm::dvec3> eyes = viewing_.points;
+    for (const auto& [lo, hi] : viewing_.boxes) {
+      for (int c = 0; c < 8; ++c) eyes.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
+      eyes.push_back(0.5 * (lo + hi));
+    }
+    return eyes;
   }
 
   /// Connected pieces (by shared vertices), each a candidate for removal at
@@ -308,6 +345,7 @@ class Decimator {
       for (std::uint32_t j = adj_start_[v]; j < adj_start_[v + 1]; ++j)
         if (face_alive_[adj_[j]]) {
           face_alive_[adj_[j]] = 0;
+          merged_into_[adj_[j]] = kRemoved;
           --alive_;
         }
       vert_alive_[v] = 0;
@@ -484,8 +522,8 @@ class Decimator {
         const double l0 = glm::length(n0), l1 = glm::length(n1);
         if (!(l1 > 1e-12 * (l0 + 1e-300)) || !(l1 > 0)) return false;        // degenerate
         if (l0 > 0 && glm::dot(n0, n1) < cos_flip_ * l0 * l1) return false;  // flipped
-        const glm::dvec3 nin(n0_[*f]);
-        if (nin != glm::dvec3(0.0) && glm::dot(nin, n1) < cos_flip_ * l1) return false;  // turned from the input face
+        const glm::dvec3 ns(stands_for_[*f]);
+        if (glm::dot(ns, n1) < cos_flip_ * l1 * glm::length(ns)) return false;  // turned from what it stands for
       }
     return true;
   }
@@ -493,6 +531,21 @@ class Decimator {
   /// Faces around u move to v (keeping their index); the one or two on the
   /// edge die.
   void collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
+    // Provenance: each face on the edge merges into the face across its
+    // other edge at u (else at v), which now covers its area.
+    std::uint32_t dying[2] = {kNone, kNone};
+    int n_dying = 0;
+    for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1] && n_dying < 2; ++j) {
+      const glm::uvec3 t = m_.faces[adj_[j]];
+      if (face_alive_[adj_[j]] && (t.x == v || t.y == v || t.z == v)) dying[n_dying++] = adj_[j];
+    }
+    for (int d = 0; d < n_dying; ++d) {
+      const glm::uvec3 t = m_.faces[dying[d]];
+      const std::uint32_t x = t.x != u && t.x != v ? t.x : (t.y != u && t.y != v ? t.y : t.z);
+      const std::uint32_t g = survivor(u, v, x, dying);
+      merged_into_[dying[d]] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
+      if (g != kNone) stands_for_[g] += stands_for_[dying[d]];
+    }
     for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1]; ++j) {
       const std::uint32_t f = adj_[j];
       if (!face_alive_[f]) continue;
@@ -511,6 +564,22 @@ class Decimator {
     q_[v] += q_[u];
   }
 
+  /// The live face across edge (u, x), else across (v, x), else any live
+  /// face around u or v that the collapse keeps; kNone when there is none.
+  std::uint32_t survivor(std::uint32_t u, std::uint32_t v, std::uint32_t x, const std::uint32_t dying[2]) const {
+    auto has = [](const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; };
+    std::uint32_t any = kNone;
+    for (const std::uint32_t w : {u, v})
+      for (std::uint32_t j = adj_start_[w]; j < adj_start_[w + 1]; ++j) {
+        const std::uint32_t g = adj_[j];
+        if (!face_alive_[g] || g == dying[0] || g == dying[1]) continue;
+        const glm::uvec3 t = m_.faces[g];
+        if (has(t, x)) return g;
+        if (any == kNone) any = g;
+      }
+    return any;
+  }
+
   /// Debug builds: every live face has three distinct live vertices.
   void check_faces() const {
 #ifndef NDEBUG
@@ -522,7 +591,7 @@ class Decimator {
 #endif
   }
 
-  void compact() {
+  void compact(DecimateResult& r) {
     std::vector<std::uint32_t> remap(m_.vertex_count(), kNone);
     Mesh out;
     out.materials = std::move(m_.materials);
@@ -543,8 +612,37 @@ class Decimator {
       out.face_source.push_back(m_.face_source[f]);
       if (m_.has_face_materials()) out.face_material.push_back(m_.face_material[f]);
     }
+    provenance(r);
     m_ = std::move(out);
     PANOPREP_DCHECK_MESH(m_);
+  }
+
+  /// Every input face's output face (following merges), as lists per output
+  /// face of the input faces' sources.
+  void provenance(DecimateResult& r) {
+    const std::size_t nf = merged_into_.size();
+    std::vector<std::uint32_t> out_index(nf, kNone);
+    for (std::size_t i = 0; i < live_.size(); ++i) out_index[live_[i]] = std::uint32_t(i);
+    std::vector<std::uint32_t> root(nf);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+      std::uint32_t g = f;
+      while (merged_into_[g] != kNone && merged_into_[g] != kRemoved) g = merged_into_[g];
+      root[f] = merged_into_[g] == kRemoved ? kNone : out_index[g];
+      std::uint32_t h = f;  // path compression: later walks are short
+      while (merged_into_[h] != kNone && merged_into_[h] != kRemoved && merged_into_[h] != g) {
+        const std::uint32_t next = merged_into_[h];
+        merged_into_[h] = g;
+        h = next;
+      }
+    }
+    r.sources_start.assign(live_.size() + 1, 0);
+    for (std::uint32_t f = 0; f < nf; ++f)
+      if (root[f] != kNone) ++r.sources_start[root[f] + 1];
+    for (std::size_t i = 0; i < live_.size(); ++i) r.sources_start[i + 1] += r.sources_start[i];
+    r.sources.resize(r.sources_start.back());
+    std::vector<std::uint32_t> fill(r.sources_start.begin(), r.sources_start.end() - 1);
+    for (std::uint32_t f = 0; f < nf; ++f)
+      if (root[f] != kNone) r.sources[fill[root[f]]++] = m_.face_source[f];
   }
 
   Mesh& m_;
@@ -553,7 +651,8 @@ class Decimator {
   ViewingRegion viewing_;
   double cos_flip_ = 0, tie_scale_ = 0;
   std::vector<Quadric> q_;
-  std::vector<glm::vec3> n0_;  ///< unit normal of each input face (0 if it had none)
+  std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
+  std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
   std::vector<char> face_alive_, vert_alive_, locked_;
   std::vector<std::uint32_t> live_;  ///< live faces, in index order
   std::size_t alive_ = 0;            ///< live faces during a pass

@@ -7,7 +7,8 @@
 // sum of squared angular displacements (radians^2); its error in degrees is
 // the RMS angle over the area the collapse affects. Open borders add
 // perpendicular constraint planes (`border_weight`), so silhouettes of thin
-// pieces hold. A collapse is refused when it would make the mesh
+// pieces hold; so do contour edges, with planes through the edge and each
+// viewpoint it is a contour from (`contour_weight`). A collapse is refused when it would make the mesh
 // non-manifold (link condition), duplicate a face, flip a face (its normal
 // turning by more than `max_normal_turn_deg` in the collapse, or from the
 // normal of the input face it descends from) or make a degenerate one.
@@ -42,11 +43,16 @@ struct ViewingRegion {
 };
 
 struct DecimateOptions {
-  std::size_t target_faces = 0;       ///< stop at or below this many faces (0: no face target)
-  double max_error_deg = 0;           ///< make no collapse above this error (0: no error limit)
-  ViewingRegion viewing;              ///< empty: ViewingRegion::around(the mesh's bounds)
-  double min_view_distance = 0.25;    ///< metres: D is never taken below this
-  double border_weight = 4.0;         ///< of the perpendicular planes along open borders
+  std::size_t target_faces = 0;     ///< stop at or below this many faces (0: no face target)
+  double max_error_deg = 0;         ///< make no collapse above this error (0: no error limit)
+  ViewingRegion viewing;            ///< empty: ViewingRegion::around(the mesh's bounds)
+  double min_view_distance = 0.25;  ///< metres: D is never taken below this
+  double border_weight = 4.0;       ///< of the perpendicular planes along open borders
+  /// Of the planes through contour edges and the viewpoints they are
+  /// contours from (one face turned to the viewpoint, the other away;
+  /// viewpoints: the points, and each box's corners and centre). 16 was the
+  /// best of 0/4/16/64 on the sample (docs/decimation.md).
+  double contour_weight = 16.0;
   double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
   /// Whole connected pieces may vanish, at the cost of their area moving by
   /// the angle they subtend from the nearest viewing place.
@@ -63,6 +69,12 @@ struct DecimateResult {
   /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
   std::string stop_reason;
   double seconds = 0;
+  /// Provenance: output face i stands for the input faces whose face_source
+  /// ids are sources[sources_start[i] .. sources_start[i + 1]) (itself
+  /// included). Each input face is in exactly one list, or in none when its
+  /// piece was removed. A face on a collapsed edge joins the face that takes
+  /// over its area (across its other edge at the removed vertex).
+  std::vector<std::uint32_t> sources_start, sources;
 };
 
 /// Decimates `mesh` in place (positions and faces; vertex attributes follow

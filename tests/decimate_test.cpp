@@ -98,6 +98,60 @@ TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
       EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0) << "a corner moved: (" << p.x << ", " << p.y << ", " << p.z << ")";
 }
 
+TEST(Decimate, ProvenanceListsEveryInputFaceOnceUnderTheOutputFaceThatCoversIt) {
+  // Each of the cube's 12 output faces must stand for input faces of its own
+  // side (the same plane), and the lists together hold every input face.
+  const Mesh input = tessellated_cube(6);
+  Mesh m = input;
+  DecimateOptions o;
+  o.target_faces = 12;
+  const DecimateResult r = decimate(m, o);
+  ASSERT_EQ(r.output_faces, 12u) << r.stop_reason;
+  ASSERT_EQ(r.sources_start.size(), 13u);
+  std::vector<int> seen(input.face_count(), 0);
+  auto unit_normal = [](const Mesh& mesh, std::size_t f) {
+    const glm::uvec3 t = mesh.faces[f];
+    return glm::normalize(
+        glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]));
+  };
+  double covered_area = 0;
+  for (std::size_t i = 0; i < 12; ++i) {
+    const glm::dvec3 n = unit_normal(m, i);
+    ASSERT_LT(r.sources_start[i], r.sources_start[i + 1]) << "output face " << i << " lists no source";
+    bool has_own_source = false;
+    for (std::uint32_t k = r.sources_start[i]; k < r.sources_start[i + 1]; ++k) {
+      const std::uint32_t src = r.sources[k];  // face_source ids: the input's face indices here
+      ASSERT_LT(src, input.face_count());
+      ++seen[src];
+      has_own_source = has_own_source || src == m.face_source[i];
+      EXPECT_GT(glm::dot(unit_normal(input, src), n), 1 - 1e-9)
+          << "output face " << i << " lists face " << src << " of another side";
+      const glm::uvec3 t = input.faces[src];
+      covered_area += 0.5 * glm::length(glm::cross(input.positions[t.y] - input.positions[t.x],
+                                                   input.positions[t.z] - input.positions[t.x]));
+    }
+    EXPECT_TRUE(has_own_source) << "output face " << i << " does not list its own face_source";
+  }
+  for (std::size_t f = 0; f < seen.size(); ++f) EXPECT_EQ(seen[f], 1) << "input face " << f;
+  EXPECT_NEAR(covered_area, 6.0, 1e-9);
+}
+
+TEST(Decimate, ProvenanceLeavesOutTheFacesOfRemovedPieces) {
+  Mesh m = sphere(24, 12, 1.0);
+  const std::size_t big = m.face_count();
+  Mesh far = sphere(6, 4, 0.01);  // a tiny piece far away: removed whole first
+  for (auto& p : far.positions) p += glm::dvec3(50, 0, 0);
+  m.append(far, glm::dmat4(1.0), static_cast<std::uint32_t>(big));
+  DecimateOptions o;
+  o.target_faces = big / 2;
+  o.viewing.points = {{0, 0, 3}};
+  const DecimateResult r = decimate(m, o);
+  ASSERT_EQ(r.pieces_removed, 1u);
+  std::vector<int> seen(big + far.face_count(), 0);
+  for (const std::uint32_t src : r.sources) ++seen.at(src);
+  for (std::size_t f = 0; f < seen.size(); ++f) EXPECT_EQ(seen[f], f < big ? 1 : 0) << "input face " << f;
+}
+
 TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
   for (std::size_t target : {2000u, 500u, 120u, 40u, 12u}) {
     Mesh m = sphere(64, 32, 1.0);
@@ -187,8 +241,8 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
     return double(s >> 11) / 9007199254740992.0;
   };
   for (int trial = 0; trial < 40; ++trial) {
-    // A noisy height field (must stay facing up) plus a soup of random
-    // triangles over shared points (non-manifold, degenerate, anything).
+    // A noisy height field plus a soup of random triangles over shared
+    // points (non-manifold, degenerate, anything).
     const int n = 8 + trial % 13;
     Mesh m = testutil::make_grid(n, 10.0);
     for (auto& p : m.positions) p.y = 0.3 * rnd();
@@ -200,17 +254,28 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
                            base + std::uint32_t(rnd() * 20));
       m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
     }
+    const Mesh raw = m;
     clean(m);
     DecimateOptions o;
     o.target_faces = 1 + static_cast<std::size_t>(rnd() * m.face_count());
     if (trial % 3 == 0) o.max_error_deg = 0.01 + rnd();
-    ASSERT_NO_THROW(decimate(m, o));
+    DecimateResult r;
+    ASSERT_NO_THROW(r = decimate(m, o));
     ASSERT_NO_THROW(m.validate());
+    // Flipped: facing away from the surface it stands for (the area-weighted
+    // normal of its sources in the input). Field faces all face up, so the
+    // surface they stand for does too.
+    auto area_normal = [](const Mesh& mesh, std::size_t f) {
+      const glm::uvec3 t = mesh.faces[f];
+      return 0.5 * glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+    };
     for (std::size_t f = 0; f < m.face_count(); ++f) {
-      if (m.face_source[f] >= field_faces) continue;
-      const glm::uvec3 t = m.faces[f];
-      const glm::dvec3 nrm = glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]);
-      ASSERT_GT(nrm.y, 0.0) << "trial " << trial << ": a face of the height field flipped";
+      glm::dvec3 stands_for(0.0);
+      for (std::uint32_t k = r.sources_start[f]; k < r.sources_start[f + 1]; ++k)
+        stands_for += area_normal(raw, r.sources[k]);
+      const glm::dvec3 nrm = area_normal(m, f);
+      ASSERT_GT(glm::dot(nrm, stands_for), 0.0) << "trial " << trial << ": face " << f << " flipped";
+      if (m.face_source[f] < field_faces) ASSERT_GT(stands_for.y, 0.0) << "trial " << trial;
     }
   }
 }

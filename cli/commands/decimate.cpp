@@ -54,7 +54,7 @@ Command add_clean_command(CLI::App& app) {
 
 Command add_decimate_command(CLI::App& app) {
   struct Opts {
-    std::string in, out, layout, report;
+    std::string in, out, layout, report, provenance;
     std::size_t faces = 0;
     double ratio = 0, max_error = 0;
     bool cull = false;
@@ -73,6 +73,8 @@ Command add_decimate_command(CLI::App& app) {
   f->excludes(r);
   sub->add_option("--layout", o->layout, "Probe layout: its probes, views and walk volumes are the viewing region");
   sub->add_option("--report", o->report, "JSON report");
+  sub->add_option("--provenance", o->provenance,
+                  "JSON: for each output face, the input faces (file order) it stands for");
   sub->add_flag("--cull", o->cull, "With a layout, first remove the faces no viewer can see");
   sub->add_option("--cull-ring", o->cull_opt.ring, "Faces kept around the visible ones")
       ->capture_default_str()
@@ -120,6 +122,18 @@ Command add_decimate_command(CLI::App& app) {
             if (d.target_faces > 0 && r.output_faces > d.target_faces)
               meshprep::log::warn("stopped at " + std::to_string(r.output_faces) + " faces, above the target " +
                                   std::to_string(d.target_faces) + ": " + r.stop_reason);
+            if (!o->provenance.empty()) {
+              std::string out = "{\"output_faces\": " + std::to_string(r.output_faces) + ", \"sources\": [";
+              for (std::size_t i = 0; i + 1 < r.sources_start.size(); ++i) {
+                out += i ? ",\n[" : "\n[";
+                for (std::uint32_t k = r.sources_start[i]; k < r.sources_start[i + 1]; ++k) {
+                  if (k > r.sources_start[i]) out += ',';
+                  out += std::to_string(r.sources[k]);
+                }
+                out += ']';
+              }
+              meshprep::write_file_atomic(o->provenance, out + "]}\n");
+            }
             if (!o->report.empty()) {
               nlohmann::json j = {{"input_faces", input},
                                   {"output_faces", r.output_faces},

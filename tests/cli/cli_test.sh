@@ -170,6 +170,17 @@ case "$case_name" in
     run 0 info --json "$DIR/d.glb"
     faces=$(grep -o '"faces": [0-9]*' "$DIR/stdout" | grep -o '[0-9]*')
     [[ $faces -le 500 ]] || fail "decimate --faces 500 gave $faces faces"
+    for k in passes stage_seconds; do grep -q "\"$k\"" "$DIR/d.json" || fail "decimate report lacks $k"; done
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/p.glb" --faces 500 --provenance "$DIR/p.json" -q
+    python3 - "$DIR/p.json" "$DIR/d.json" <<'PY' || fail "provenance does not list every input face once"
+import json, sys
+p = json.load(open(sys.argv[1])); d = json.load(open(sys.argv[2]))
+ids = [s for lst in p["sources"] for s in lst]
+assert len(p["sources"]) == p["output_faces"] <= 500, (len(p["sources"]), p["output_faces"])
+assert all(lst for lst in p["sources"]), "an output face with no source"
+assert len(ids) == len(set(ids)), "a source listed twice"
+assert len(ids) <= d["input_faces"] and max(ids) < d["input_faces"], (len(ids), d["input_faces"])
+PY
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02 -q
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull \
       --cull-samples 4 --report "$DIR/c.json" -q
