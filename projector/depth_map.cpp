@@ -1,7 +1,7 @@
 #include "projector/depth_map.h"
+#include "projector/codec/codec.h"
 
 #include <Imath/half.h>
-#include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
 #include <unistd.h>
 
@@ -217,40 +217,35 @@ void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding
   const fs::path p(path);
   const std::string tmp =
       (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw meshprep::InputError(path, "no image writer for this extension");
   const std::size_t n = m.distance.size();
-  OIIO::ImageSpec spec;
+  codec::WriteSpec spec;
+  spec.width = m.width, spec.height = m.height;
   const void* data = nullptr;
-  OIIO::TypeDesc type;
   std::vector<std::uint16_t> q16;
   std::vector<std::uint8_t> q8;
   std::vector<float> f = m.distance;
   if (enc == DepthEncoding::F32 || enc == DepthEncoding::F16) {
-    type = OIIO::TypeDesc::FLOAT;
-    spec =
-        OIIO::ImageSpec(m.width, m.height, 1, enc == DepthEncoding::F16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-    spec.channelnames = {"Z"};
+    spec.channels = 1, spec.data = codec::Pixel::Float;
+    spec.file = enc == DepthEncoding::F16 ? codec::Pixel::Half : codec::Pixel::Float;
+    spec.channel_names = {"Z"};
     data = f.data();
   } else if (enc == DepthEncoding::U16) {
     q16.resize(n);
     for (std::size_t i = 0; i < n; ++i) q16[i] = u16_encode(map.distance[i], m.near, m.far);
-    type = OIIO::TypeDesc::UINT16;
-    spec = OIIO::ImageSpec(m.width, m.height, 1, OIIO::TypeDesc::UINT16);
+    spec.channels = 1, spec.data = spec.file = codec::Pixel::U16;
     data = q16.data();
   } else {
     q8.resize(n * 4);
     for (std::size_t i = 0; i < n; ++i) rgba8_encode(map.distance[i], m.far, &q8[4 * i]);
-    type = OIIO::TypeDesc::UINT8;
-    spec = OIIO::ImageSpec(m.width, m.height, 4, OIIO::TypeDesc::UINT8);
-    // The fourth channel is data, not coverage: no (un)premultiplication.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
+    spec.channels = 4, spec.data = spec.file = codec::Pixel::U8;
+    spec.unassociated_alpha = true;  // the fourth channel is data, not coverage: no (un)premultiplication
     data = q8.data();
   }
-  spec.attribute(kMetaKey, meta_string(m));
-  spec.attribute("ImageDescription", std::string("panoprep depth map: ") + meta_string(m));
-  if (!out->open(tmp, spec) || !out->write_image(type, data) || !out->close()) {
-    const std::string err = out->geterror();
+  spec.attributes = {{kMetaKey, meta_string(m)}, {"ImageDescription", "panoprep depth map: " + meta_string(m)}};
+  bool no_writer = false;
+  std::string err;
+  if (!codec::api().write(path, tmp, spec, data, &no_writer, &err)) {
+    if (no_writer) throw meshprep::InputError(path, "no image writer for this extension");
     std::remove(tmp.c_str());
     throw meshprep::InputError(path, "cannot write depth map: " + err);
   }
@@ -263,15 +258,14 @@ void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding
 DepthMap read_depth_map(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw meshprep::InputError(path, "no such file");
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // rgba8 maps carry data in alpha
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) throw meshprep::InputError(path, "cannot read depth map: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  std::string err;
+  codec::Input in(path, nullptr, 0, true, kMetaKey, &err);  // rgba8 maps carry data in alpha
+  if (!in) throw meshprep::InputError(path, "cannot read depth map: " + err);
+  const codec::Header& spec = in.header();
   DepthMap m;
-  std::string meta = spec.get_string_attribute(kMetaKey);
+  std::string meta = spec.meta;
   if (meta.empty()) {
-    const std::string desc = spec.get_string_attribute("ImageDescription");
+    const std::string desc = spec.description;
     const auto at = desc.find("kind=");
     if (at != std::string::npos) meta = desc.substr(at);
   }
@@ -294,7 +288,7 @@ DepthMap read_depth_map(const std::string& path) {
       else if (k == "far")
         m.far = std::strtof(v.c_str(), nullptr);
     }
-  } else if (spec.format.basesize() < 2 || spec.nchannels != 1) {
+  } else if (spec.bytes_per_channel < 2 || spec.channels != 1) {
     throw meshprep::InputError(path, "not a panoprep depth map (no metadata, not a 1-channel float image)");
   }
   if (!parse_depth_kind(kind, m.kind) || !parse_depth_encoding(enc, m.encoding))
@@ -314,24 +308,24 @@ DepthMap read_depth_map(const std::string& path) {
   m.distance.resize(n);
   bool ok = true;
   if (m.encoding == DepthEncoding::F32 || m.encoding == DepthEncoding::F16) {
-    std::vector<float> buf(n * spec.nchannels);
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, buf.data());
+    std::vector<float> buf(n * spec.channels);
+    ok = in.read(codec::Pixel::Float, buf.data(), &err);
     for (std::size_t i = 0; i < n; ++i) {
-      const float d = buf[i * spec.nchannels];
+      const float d = buf[i * spec.channels];
       m.distance[i] = std::isnan(d) || d < 0 ? DepthMap::kNone : d;
     }
   } else if (m.encoding == DepthEncoding::U16) {
-    if (spec.nchannels != 1) throw meshprep::InputError(path, "a u16 depth map has one channel");
+    if (spec.channels != 1) throw meshprep::InputError(path, "a u16 depth map has one channel");
     std::vector<std::uint16_t> buf(n);
-    ok = in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, buf.data());
+    ok = in.read(codec::Pixel::U16, buf.data(), &err);
     for (std::size_t i = 0; i < n; ++i) m.distance[i] = u16_decode(buf[i], m.near, m.far);
   } else {
-    if (spec.nchannels != 4) throw meshprep::InputError(path, "an rgba8 depth map has four channels");
+    if (spec.channels != 4) throw meshprep::InputError(path, "an rgba8 depth map has four channels");
     std::vector<std::uint8_t> buf(n * 4);
-    ok = in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, buf.data());
+    ok = in.read(codec::Pixel::U8, buf.data(), &err);
     for (std::size_t i = 0; i < n; ++i) m.distance[i] = rgba8_decode(&buf[4 * i], m.far);
   }
-  if (!ok) throw meshprep::InputError(path, "cannot read depth map data: " + in->geterror());
+  if (!ok) throw meshprep::InputError(path, "cannot read depth map data: " + err);
   return m;
 }
 

@@ -1,4 +1,3 @@
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <ostream>
 
 #include "meshprep/error.h"
+#include "projector/codec/codec.h"
 #include "projector/image.h"
 
 namespace projector {
@@ -41,17 +41,18 @@ bool is_float_format(const std::string& path) {
 Image read_image(const std::string& path, ImageKind kind) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw meshprep::InputError(path, "no such file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw meshprep::InputError(path, "cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 || spec.height > 65536)
+  std::string err;
+  codec::Input in(path, nullptr, 0, false, "", &err);
+  if (!in) throw meshprep::InputError(path, "cannot read image: " + err);
+  const codec::Header& h = in.header();
+  if (h.width <= 0 || h.height <= 0 || h.channels <= 0 || h.width > 65536 || h.height > 65536)
     throw meshprep::InputError(path, "bad image size");
-  Image im(spec.width, spec.height, spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, im.pixels.data()))
-    throw meshprep::InputError(path, "cannot read image data: " + in->geterror());
-  const bool eight_bit = spec.format.basesize() == 1;
+  Image im(h.width, h.height, h.channels);
+  if (!in.read(codec::Pixel::Float, im.pixels.data(), &err))
+    throw meshprep::InputError(path, "cannot read image data: " + err);
+  const bool eight_bit = h.bytes_per_channel == 1;
   if (kind == ImageKind::LinearColor && eight_bit) {
-    const int color_channels = std::min(spec.nchannels, 3);
+    const int color_channels = std::min(h.channels, 3);
     for (std::size_t p = 0; p < im.pixels.size(); p += im.channels)
       for (int c = 0; c < color_channels; ++c) im.pixels[p + c] = srgb_to_linear(im.pixels[p + c]);
   }
@@ -63,10 +64,10 @@ void write_image(const std::string& path, const Image& im, ImageKind kind) {
   // The temporary keeps the extension: it picks OpenImageIO's writer.
   const std::string tmp =
       (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw meshprep::InputError(path, "no image writer for this extension: " + OIIO::geterror());
   const bool fl = is_float_format(path);
-  OIIO::ImageSpec spec(im.width, im.height, im.channels, fl ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  codec::WriteSpec spec;
+  spec.width = im.width, spec.height = im.height, spec.channels = im.channels;
+  spec.file = fl ? codec::Pixel::Float : codec::Pixel::U8;
   if (im.channels == 4) spec.alpha_channel = 3;
   const float* data = im.pixels.data();
   std::vector<float> converted;
@@ -77,8 +78,10 @@ void write_image(const std::string& path, const Image& im, ImageKind kind) {
       for (int c = 0; c < color_channels; ++c) converted[i + c] = linear_to_srgb(converted[i + c]);
     data = converted.data();
   }
-  if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, data) || !out->close()) {
-    std::string err = out->geterror();
+  bool no_writer = false;
+  std::string err;
+  if (!codec::api().write(path, tmp, spec, data, &no_writer, &err)) {
+    if (no_writer) throw meshprep::InputError(path, "no image writer for this extension: " + err);
     std::remove(tmp.c_str());
     throw meshprep::InputError(path, "cannot write image: " + err);
   }

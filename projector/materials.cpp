@@ -1,7 +1,5 @@
 #include "projector/materials.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "projector/codec/codec.h"
 
 #include <cmath>
 
@@ -12,15 +10,15 @@ namespace projector {
 
 namespace {
 Image decode_memory(const std::vector<std::uint8_t>& bytes, const std::string& mime) {
-  OIIO::Filesystem::IOMemReader mem(bytes.data(), bytes.size());
   const std::string name = mime == "image/jpeg" ? "embedded.jpg" : "embedded.png";
-  auto in = OIIO::ImageInput::open(name, nullptr, &mem);
+  std::string err;
+  codec::Input in(name, bytes.data(), bytes.size(), false, "", &err);
   if (!in) return {};
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.width > 32768 || spec.height > 32768) return {};
-  Image im(spec.width, spec.height, spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, im.pixels.data())) return {};
-  const int cc = std::min(spec.nchannels, 3);
+  const codec::Header& spec = in.header();
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0 || spec.width > 32768 || spec.height > 32768) return {};
+  Image im(spec.width, spec.height, spec.channels);
+  if (!in.read(codec::Pixel::Float, im.pixels.data(), &err)) return {};
+  const int cc = std::min(spec.channels, 3);
   for (std::size_t p = 0; p < im.pixels.size(); p += im.channels)
     for (int c = 0; c < cc; ++c) im.pixels[p + c] = srgb_to_linear(im.pixels[p + c]);
   return im;

@@ -21,7 +21,8 @@ add_executable(panoprep_tests
   decimate_test.cpp
   radix_sort_test.cpp
 )
-target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest
+                                             GTest::gtest_main)
 target_compile_definitions(panoprep_tests PRIVATE PANOPREP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(panoprep_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
