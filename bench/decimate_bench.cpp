@@ -14,6 +14,7 @@
 #include "bench/cgal_peer.h"
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
+#include "meshprep/util/memory.h"
 #include "projector/layout.h"
 #include "projector/silhouette.h"
 #include "samples/sample_scene.h"
@@ -49,6 +50,7 @@ meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsi
 }  // namespace
 
 int main(int argc, char** argv) {
+  meshprep::use_large_pages(argv);           // as panoprep runs (every method here gets the same)
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as each case ends, even into a file
   samples::SampleOptions so;
   so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;

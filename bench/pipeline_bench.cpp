@@ -1,8 +1,9 @@
 // Whole-process decimation: `panoprep decimate` (load, clean, decimate,
 // write; the real program, run as a child process) against the time of
 // loading the same OBJ, running meshopt_simplify to the same face count and
-// writing the result, in this process. One line a case: seconds of each,
-// their ratio, the child's peak memory and its stage times.
+// writing the result, in this process. One line a case: seconds of each
+// (the fastest of three runs: this VM's timings vary by up to 40 %), their
+// ratio, the child's peak memory and its stage times.
 //   build/bin/panoprep_bench_pipeline [DETAIL...]   (default: 0.527 = ~400k faces, 1.863 = ~5M)
 #include <meshoptimizer.h>
 #include <sys/resource.h>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "meshprep/io/mesh_io.h"
+#include "meshprep/util/memory.h"
 #include "projector/layout.h"
 #include "samples/sample_scene.h"
 
@@ -56,6 +58,7 @@ double peer_pipeline(const std::string& in, const std::string& out, std::size_t 
 }  // namespace
 
 int main(int argc, char** argv) {
+  meshprep::use_large_pages(argv);  // the same memory settings as panoprep's: the peer loads as fast
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::vector<double> details;
   for (int i = 1; i < argc; ++i) details.push_back(std::atof(argv[i]));
@@ -75,21 +78,27 @@ int main(int argc, char** argv) {
     for (const double ratio : {0.01, 0.002}) {
       const std::size_t target = static_cast<std::size_t>(ratio * nf);
       std::size_t peer_faces = 0;
-      const double peer = peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces);
+      double peer = 1e30, ours = 1e30;
+      nlohmann::json j;
       const std::string report = (dir / "report.json").string();
       const std::string cmd = exe.string() + " decimate " + obj + " -o " + (dir / "out.obj").string() + " --faces " +
                               std::to_string(target) + " --layout " + layout + " --report " + report + " -q";
-      const auto t = Clock::now();
-      const int rc = std::system(cmd.c_str());
-      const double ours = since(t);
+      for (int run = 0; run < 3; ++run) {
+        peer = std::min(peer, peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces));
+        const auto t = Clock::now();
+        const int rc = std::system(cmd.c_str());
+        const double s = since(t);
+        if (rc != 0) {
+          std::printf("  panoprep decimate failed (%d): %s\n", rc, cmd.c_str());
+          return 1;
+        }
+        if (s < ours) {
+          ours = s;
+          std::ifstream(report) >> j;  // the stage times of the fastest run
+        }
+      }
       rusage ru{};
       getrusage(RUSAGE_CHILDREN, &ru);  // the largest child so far
-      if (rc != 0) {
-        std::printf("  panoprep decimate failed (%d): %s\n", rc, cmd.c_str());
-        return 1;
-      }
-      nlohmann::json j;
-      std::ifstream(report) >> j;
       const auto& st = j["stage_seconds"];
       std::printf(
           "  %.1f %% = %zu faces: panoprep %.2f s (read %.2f, clean %.2f, decimate %.2f, write %.2f; peak %.0f MB, "

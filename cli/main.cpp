@@ -1,5 +1,4 @@
 // panoprep: prepares film-density environments for spherical multi-projection.
-#include <malloc.h>
 
 #include <cstdio>
 #include <iostream>
@@ -8,6 +7,7 @@
 #include "cli/command.h"
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
+#include "meshprep/util/memory.h"
 
 namespace panoprep::cli {
 
@@ -26,11 +26,7 @@ void print_warnings(const std::vector<std::string>& warnings) {
 
 int main(int argc, char** argv) {
   using namespace panoprep::cli;
-  // Large arrays come from the heap and stay mapped when freed: glibc's
-  // default gives each one fresh pages from mmap, and the page faults were
-  // a third of the time of `clean` on a 1.4 M-face scene in a VM.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  meshprep::use_large_pages(argv);  // page faults were a third of the time of `clean` on 1.4 M faces
   CLI::App app{
       "panoprep: prepares film-density 3D environments for spherical multi-projection in VR,\n"
       "and previews and scores the result."};

@@ -15,6 +15,7 @@ add_library(meshprep
   util/file.cpp
   util/progress.cpp
   util/log.cpp
+  util/memory.cpp
 )
 target_include_directories(meshprep PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 target_include_directories(meshprep PRIVATE ${TINYGLTF_INCLUDE_DIR} ${STB_INCLUDE_DIR})

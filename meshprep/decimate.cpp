@@ -79,18 +79,23 @@ class Decimator {
     vert_alive_.assign(nv, 1);
     live_.resize(nf);
     for (std::uint32_t f = 0; f < nf; ++f) live_[f] = f;
-    viewing_ = opt.viewing.empty() ? ViewingRegion::around(m.bounds()) : opt.viewing;
+    const Box3 bounds = m.bounds();
+    viewing_ = opt.viewing.empty() ? ViewingRegion::around(bounds) : opt.viewing;
     cos_flip_ = std::cos(opt.max_normal_turn_deg / kRadToDeg);
-    const double diag = std::max(m.bounds().diagonal(), 1e-9);
+    const double diag = std::max(bounds.diagonal(), 1e-9);
     tie_scale_ = 1e-14 / (diag * diag);
+    const auto t0 = std::chrono::steady_clock::now();
     build_quadrics();
+    const auto t1 = std::chrono::steady_clock::now();
     if (opt_.remove_pieces) find_pieces();
-    // A face is judged against the surface it stands for (the area-weighted
-    // normal of the input faces merged into it), so turns cannot add up to
-    // a fold over many collapses.
+    if (trace_)
+      std::fprintf(stderr, "quadrics %.1f ms, pieces %.1f ms\n",
+                   std::chrono::duration<double, std::milli>(t1 - t0).count(),
+                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+    // A face is judged against the surface it stands for (stands_for_: the
+    // area-weighted normal of the input faces merged into it), so turns
+    // cannot add up to a fold over many collapses.
     merged_into_.assign(nf, kNone);
-    stands_for_.resize(nf);
-    for (std::uint32_t f = 0; f < nf; ++f) stands_for_[f] = glm::vec3(0.5 * face_normal(f));
   }
 
   DecimateResult run() {
@@ -195,66 +200,101 @@ class Decimator {
     return 1.0 / (D * D);
   }
 
+  /// Each vertex's quadric: its faces' planes weighted by area / D^2, and
+  /// the planes of the open borders and contour edges at it. In parallel
+  /// over fixed blocks of vertices; edge planes (which touch both ends) are
+  /// added afterwards in block order, so sums do not depend on threads.
   void build_quadrics() {
     const std::vector<glm::dvec3> eyes = contour_viewpoints();
-    q_.assign(m_.vertex_count(), Quadric{});
-    const std::size_t nf = m_.face_count();
+    const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+    const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
     alive_ = nf;
-    // Edges with one face are open borders: they get perpendicular planes.
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
-    edges.reserve(3 * nf);
-    for (std::uint32_t f = 0; f < nf; ++f) {
-      const glm::uvec3 t = m_.faces[f];
-      const glm::dvec3 a = m_.positions[t.x], b = m_.positions[t.y], c = m_.positions[t.z];
-      glm::dvec3 n = glm::cross(b - a, c - a);
-      const double len = glm::length(n);
-      if (!(len > 0)) continue;
-      n /= len;
-      const double area = 0.5 * len;
-      Quadric q = Quadric::plane(n, -glm::dot(n, a), area * inv_d2((a + b + c) / 3.0));
-      q.area = area;
-      for (int k = 0; k < 3; ++k) q_[t[k]] += q;
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t x = t[k], y = t[(k + 1) % 3];
-        edges.emplace_back((std::uint64_t(std::min(x, y)) << 32) | std::max(x, y), f);
-      }
-    }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i;
-      while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-      const std::uint32_t x = std::uint32_t(edges[i].first >> 32), y = std::uint32_t(edges[i].first & 0xffffffffu);
-      const glm::dvec3 a = m_.positions[x], b = m_.positions[y];
-      const double el = glm::length(b - a);
-      if (j - i == 1 && el > 0) {
-        const glm::dvec3 fn = face_normal(edges[i].second);
-        glm::dvec3 n = glm::cross(b - a, fn);
+    build_adjacency();
+    struct Plane {
+      glm::dvec3 n;
+      double d, w, area;  ///< area 0: a degenerate face, left out
+    };
+    std::vector<Plane> plane(nf);
+    stands_for_.resize(nf);
+    tbb::parallel_for(std::uint32_t(0), (nf + kBlock - 1) / kBlock, [&](std::uint32_t blk) {
+      for (std::uint32_t f = blk * kBlock; f < std::min(nf, (blk + 1) * kBlock); ++f) {
+        const glm::uvec3 t = m_.faces[f];
+        const glm::dvec3 a = m_.positions[t.x], b = m_.positions[t.y], c = m_.positions[t.z];
+        const glm::dvec3 n = glm::cross(b - a, c - a);
         const double len = glm::length(n);
-        if (len > 0) {
-          n /= len;
-          Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el * inv_d2(0.5 * (a + b)));
-          q_[x] += q;
-          q_[y] += q;
+        stands_for_[f] = glm::vec3(0.5 * n);
+        if (!(len > 0)) {
+          plane[f] = {glm::dvec3(0.0), 0, 0, 0};
+          continue;
         }
-      } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
-        // A contour from a viewpoint: one face turned to it, the other away.
-        // The plane through the edge and the eye holds the contour's image
-        // in place; leaving it moves the contour by (distance / D) radians.
-        const glm::dvec3 n1 = face_normal(edges[i].second), n2 = face_normal(edges[i + 1].second);
-        for (const glm::dvec3& e : eyes) {
-          if ((glm::dot(n1, a - e) > 0) == (glm::dot(n2, a - e) > 0)) continue;
-          glm::dvec3 n = glm::cross(b - a, e - a);
-          const double len = glm::length(n);
-          if (!(len > 0)) continue;
-          n /= len;
-          const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-          Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
-          q_[x] += q;
-          q_[y] += q;
+        const glm::dvec3 u = n / len;
+        plane[f] = {u, -glm::dot(u, a), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
+      }
+    });
+    q_.assign(nv, Quadric{});
+    const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
+    std::vector<std::vector<std::pair<std::uint32_t, Quadric>>> edge_planes(blocks);
+    tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t blk) {
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour above, face)
+      auto& out = edge_planes[blk];
+      for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
+        Quadric qx;
+        ring.clear();
+        for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
+          const std::uint32_t f = adj_[j];
+          const Plane& pl = plane[f];
+          if (!(pl.area > 0)) continue;
+          Quadric q = Quadric::plane(pl.n, pl.d, pl.w);
+          q.area = pl.area;
+          qx += q;
+          for (int k = 0; k < 3; ++k)
+            if (m_.faces[f][k] > x) ring.emplace_back(m_.faces[f][k], f);
+        }
+        q_[x] = qx;
+        std::sort(ring.begin(), ring.end());
+        for (std::size_t i = 0; i < ring.size();) {
+          std::size_t j = i;
+          while (j < ring.size() && ring[j].first == ring[i].first) ++j;
+          const std::uint32_t y = ring[i].first;
+          const glm::dvec3 a = m_.positions[x], b = m_.positions[y];
+          const double el = glm::length(b - a);
+          if (j - i == 1 && el > 0) {
+            // An open border: the plane through it, perpendicular to its face.
+            glm::dvec3 n = glm::cross(b - a, plane[ring[i].second].n);
+            const double len = glm::length(n);
+            if (len > 0) {
+              n /= len;
+              const Quadric q =
+                  Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el * inv_d2(0.5 * (a + b)));
+              out.emplace_back(x, q), out.emplace_back(y, q);
+            }
+          } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
+            // A contour from a viewpoint: one face turned to it, the other
+            // away. The plane through the edge and the eye holds the
+            // contour's image in place; leaving it moves the contour by
+            // (distance / D) radians.
+            const glm::dvec3 n1 = plane[ring[i].second].n, n2 = plane[ring[i + 1].second].n;
+            for (const glm::dvec3& e : eyes) {
+              if ((glm::dot(n1, a - e) > 0) == (glm::dot(n2, a - e) > 0)) continue;
+              glm::dvec3 n = glm::cross(b - a, e - a);
+              const double len = glm::length(n);
+              if (!(len > 0)) continue;
+              n /= len;
+              const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
+              const Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
+              out.emplace_back(x, q), out.emplace_back(y, q);
+            }
+          }
+          i = j;
         }
       }
-      i = j;
+    });
+    std::size_t n_edge_planes = 0;
+    for (const auto& block : edge_planes) {
+      n_edge_planes += block.size();
+      for (const auto& [x, q] : block) q_[x] += q;
     }
+    if (trace_) std::fprintf(stderr, "%zu edge planes (x2), %zu eyes\n", n_edge_planes / 2, eyes.size());
   }
 
   glm::dvec3 face_normal(std::uint32_t f) const {
@@ -670,6 +710,9 @@ class Decimator {
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   Decimator d(mesh, opt);
+  if (std::getenv("PANOPREP_DECIMATE_TRACE"))
+    std::fprintf(stderr, "setup %.1f ms\n",
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   DecimateResult r = d.run();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

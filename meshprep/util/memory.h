@@ -1,0 +1,16 @@
+// Process-wide memory settings for programs that hold large meshes.
+#pragma once
+
+namespace meshprep {
+
+/// Call first thing in main(). Large arrays then come from huge pages where
+/// the kernel allows them (THP in "madvise" mode: glibc's
+/// glibc.malloc.hugetlb=1 tunable, which must be set before the process
+/// starts, so this re-executes the program once with it set) and stay
+/// mapped when freed. In this VM a 4 KB page fault costs ~4 us: reading a
+/// 400k-face OBJ took 0.7 s with ordinary pages and 0.11 s with huge pages.
+/// Does nothing (and returns) when PANOPREP_PLAIN_PAGES is set, or when the
+/// re-execution fails.
+void use_large_pages(char** argv);
+
+}  // namespace meshprep
