@@ -234,8 +234,12 @@ class Decimator {
     q_.assign(nv, Quadric{});
     const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
     std::vector<std::vector<std::pair<std::uint32_t, Quadric>>> edge_planes(blocks);
+    const std::size_t n_eyes = eyes.size();
+    std::vector<double> ex(n_eyes), ey(n_eyes), ez(n_eyes);
+    for (std::size_t k = 0; k < n_eyes; ++k) ex[k] = eyes[k].x, ey[k] = eyes[k].y, ez[k] = eyes[k].z;
     tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t blk) {
       std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour above, face)
+      std::vector<char> sides(n_eyes);
       auto& out = edge_planes[blk];
       for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
         Quadric qx;
@@ -274,8 +278,20 @@ class Decimator {
             // contour's image in place; leaving it moves the contour by
             // (distance / D) radians.
             const glm::dvec3 n1 = plane[ring[i].second].n, n2 = plane[ring[i + 1].second].n;
-            for (const glm::dvec3& e : eyes) {
-              if ((glm::dot(n1, a - e) > 0) == (glm::dot(n2, a - e) > 0)) continue;
+            if (glm::dot(n1, n2) > 1 - 1e-12) {  // coplanar faces: a contour from no eye off their plane
+              i = j;
+              continue;
+            }
+            // The side tests for every eye first, then planes only where the
+            // sides differ.
+            for (std::size_t k = 0; k < n_eyes; ++k) {
+              const double dx = a.x - ex[k], dy = a.y - ey[k], dz = a.z - ez[k];
+              const double s1 = n1.x * dx + n1.y * dy + n1.z * dz, s2 = n2.x * dx + n2.y * dy + n2.z * dz;
+              sides[k] = (s1 > 0) != (s2 > 0);
+            }
+            for (std::size_t k = 0; k < n_eyes; ++k) {
+              if (!sides[k]) continue;
+              const glm::dvec3& e = eyes[k];
               glm::dvec3 n = glm::cross(b - a, e - a);
               const double len = glm::length(n);
               if (!(len > 0)) continue;
@@ -294,7 +310,7 @@ class Decimator {
       n_edge_planes += block.size();
       for (const auto& [x, q] : block) q_[x] += q;
     }
-    if (trace_) std::fprintf(stderr, "%zu edge planes (x2), %zu eyes\n", n_edge_planes / 2, eyes.size());
+    if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
   }
 
   glm::dvec3 face_normal(std::uint32_t f) const {
