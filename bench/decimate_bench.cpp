@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   sopt.walk_samples = walk;
   auto score = [&](const char* name, const meshprep::Mesh& m, double seconds) {
     const projector::SilhouetteReport r = projector::silhouette(scene.mesh, m, views_only, sopt);
-    std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.4f  wrong-surface %.4f  chamfer %.4f deg\n", name,
+    std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.5f  wrong-surface %.5f  chamfer %.4f deg\n", name,
                 m.face_count(), seconds, peak_mb(), r.mean.coverage_error, r.mean.wrong_surface,
                 r.mean.contour_chamfer_deg);
   };

@@ -105,12 +105,14 @@ class Decimator {
     bool kept_last_piece = false;
     locked_.assign(m_.vertex_count(), 0);
     mark_.assign(m_.vertex_count(), 0);
+    changed_at_.assign(m_.vertex_count(), kNone);
     while (true) {
       if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
       const auto t0 = std::chrono::steady_clock::now();
       build_adjacency();
       const auto t1 = std::chrono::steady_clock::now();
-      gather_candidates();
+      pass_ = static_cast<std::uint32_t>(r.passes);
+      gather_candidates(r.passes);
       const auto t2 = std::chrono::steady_clock::now();
       if (cands_.empty()) break;
       radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
@@ -424,15 +426,23 @@ class Decimator {
   }
 
   /// Every edge's best collapse, and every live piece's removal.
-  void gather_candidates() {
+  /// An edge whose ends kept their quadric and position since the last pass
+  /// keeps its ranking from then (the lists are in (a, w) order, so a merge
+  /// finds it); the others are evaluated again.
+  void gather_candidates(std::size_t pass) {
     const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
     const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
-    auto& per_block = per_block_;  // kept between passes: no page faults for fresh memory each pass
-    per_block.resize(blocks);
-    for (auto& v : per_block) v.clear();
+    per_block_.resize(blocks);  // both kept between passes: no page faults for fresh memory each pass
+    prev_block_.resize(blocks);
+    per_block_.swap(prev_block_);
+    for (auto& v : per_block_) v.clear();
+    auto& per_block = per_block_;
+    auto changed = [&](std::uint32_t x) { return pass == 0 || changed_at_[x] == pass - 1; };
     tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
       std::vector<std::uint32_t> ring;
       auto& out = per_block[b];
+      const auto& old = prev_block_[b];
+      std::size_t op = 0;
       const std::uint32_t end = std::min(nv, (b + 1) * kBlock);
       for (std::uint32_t a = b * kBlock; a < end; ++a) {
         ring.clear();
@@ -443,7 +453,16 @@ class Decimator {
           }
         std::sort(ring.begin(), ring.end());
         ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        while (op < old.size() && old[op].a < a) ++op;
+        const bool a_changed = changed(a);
         for (const std::uint32_t w : ring) {
+          if (!a_changed && !changed(w)) {
+            while (op < old.size() && old[op].a == a && old[op].b < w) ++op;
+            if (op < old.size() && old[op].a == a && old[op].b == w) {
+              out.push_back(old[op]);
+              continue;
+            }
+          }
           const Placement p = evaluate(a, w);
           out.push_back({sort_key(p.cost), float(error_deg(p.error, a, w)), a, w});
         }
@@ -504,6 +523,14 @@ class Decimator {
     // coarsen evenly instead of growing fans around a few vertices.
     const glm::dvec3 e = m_.positions[a] - m_.positions[b];
     return {std::max(best, 0.0) + tie_scale_ * glm::dot(e, e), std::max(best, 0.0), from, to, best_p};
+  }
+
+  /// Whether vectors a, b with a . b = `dot`, |a|^2 = `a2`, |b|^2 = `b2` make
+  /// an angle above max_normal_turn_deg (dot < cos |a| |b|, squared).
+  bool turned_too_far(double dot, double a2, double b2) const {
+    const double c2 = cos_flip_ * cos_flip_ * a2 * b2;
+    if (cos_flip_ >= 0) return dot < 0 || dot * dot < c2;
+    return dot < 0 && dot * dot > c2;
   }
 
   /// The link condition (the collapse keeps the mesh a manifold, and makes
@@ -575,11 +602,11 @@ class Decimator {
         const glm::dvec3 n0 = glm::cross(b0 - a0, c0 - a0);
         auto pos = [&](std::uint32_t i) { return i == u || i == v ? p : m_.positions[i]; };
         const glm::dvec3 n1 = glm::cross(pos(t.y) - pos(t.x), pos(t.z) - pos(t.x));
-        const double l0 = glm::length(n0), l1 = glm::length(n1);
-        if (!(l1 > 1e-12 * (l0 + 1e-300)) || !(l1 > 0)) return false;        // degenerate
-        if (l0 > 0 && glm::dot(n0, n1) < cos_flip_ * l0 * l1) return false;  // flipped
+        const double l0 = glm::dot(n0, n0), l1 = glm::dot(n1, n1);  // squared: no square roots in the hot loop
+        if (!(l1 > 1e-24 * l0) || !(l1 > 0)) return false;          // degenerate
+        if (l0 > 0 && turned_too_far(glm::dot(n0, n1), l0, l1)) return false;  // flipped
         const glm::dvec3 ns(stands_for_[*f]);
-        if (glm::dot(ns, n1) < cos_flip_ * l1 * glm::length(ns)) return false;  // turned from what it stands for
+        if (turned_too_far(glm::dot(ns, n1), glm::dot(ns, ns), l1)) return false;  // turned from what it stands for
       }
     return true;
   }
@@ -618,6 +645,7 @@ class Decimator {
     vert_alive_[u] = 0;
     m_.positions[v] = p;
     q_[v] += q_[u];
+    changed_at_[v] = pass_;
   }
 
   /// The live face across edge (u, x), else across (v, x), else any live
@@ -714,7 +742,9 @@ class Decimator {
   std::size_t alive_ = 0;            ///< live faces during a pass
   std::vector<std::uint32_t> adj_start_, adj_, fill_;
   std::vector<Candidate> cands_, scratch_;
-  std::vector<std::vector<Candidate>> per_block_;
+  std::vector<std::vector<Candidate>> per_block_, prev_block_;
+  std::vector<std::uint32_t> changed_at_;  ///< per vertex: the last pass that moved it (or changed its quadric)
+  std::uint32_t pass_ = 0;
   std::vector<std::uint32_t> mark_;  ///< per vertex: the epoch of valid() that saw it
   std::uint32_t epoch_ = 0;
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
