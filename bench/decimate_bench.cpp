@@ -3,13 +3,16 @@
 // the walk views and sampled walk positions (between probes), not only from
 // the probes. One line a case. CGAL's Lindstrom-Turk runs too unless
 // PANOPREP_NO_CGAL is set (it is the slow one). PANOPREP_CONTOUR_WEIGHT
-// overrides DecimateOptions::contour_weight (for sweeps).
+// overrides DecimateOptions::contour_weight and PANOPREP_MIN_VIEW_DISTANCE
+// min_view_distance (for sweeps); PANOPREP_FRACTIONS=0.002,0.02 picks the
+// targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "bench/cgal_peer.h"
 #include "meshprep/clean.h"
@@ -79,7 +82,16 @@ int main(int argc, char** argv) {
                 m.face_count(), seconds, peak_mb(), r.mean.coverage_error, r.mean.wrong_surface,
                 r.mean.contour_chamfer_deg);
   };
-  for (const double fraction : {0.02, 0.01, 0.002}) {
+  std::vector<double> fractions = {0.02, 0.01, 0.002};
+  if (const char* f = std::getenv("PANOPREP_FRACTIONS")) {  // e.g. "0.002,0.02"
+    fractions.clear();
+    for (const char* p = f; *p;) {
+      char* end = nullptr;
+      fractions.push_back(std::strtod(p, &end));
+      p = *end ? end + 1 : end;
+    }
+  }
+  for (const double fraction : fractions) {
     const std::size_t target = static_cast<std::size_t>(fraction * nf);
     std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
     {
@@ -88,6 +100,7 @@ int main(int argc, char** argv) {
       d.target_faces = target;
       d.viewing = projector::to_viewing_region(scene.layout);
       if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
+      if (const char* w = std::getenv("PANOPREP_MIN_VIEW_DISTANCE")) d.min_view_distance = std::atof(w);
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));

@@ -43,11 +43,15 @@ struct ViewingRegion {
 };
 
 struct DecimateOptions {
-  std::size_t target_faces = 0;     ///< stop at or below this many faces (0: no face target)
-  double max_error_deg = 0;         ///< make no collapse above this error (0: no error limit)
-  ViewingRegion viewing;            ///< empty: ViewingRegion::around(the mesh's bounds)
-  double min_view_distance = 0.25;  ///< metres: D is never taken below this
-  double border_weight = 4.0;       ///< of the perpendicular planes along open borders
+  std::size_t target_faces = 0;  ///< stop at or below this many faces (0: no face target)
+  double max_error_deg = 0;      ///< make no collapse above this error (0: no error limit)
+  ViewingRegion viewing;         ///< empty: ViewingRegion::around(the mesh's bounds)
+  /// Metres: D is never taken below this (an eye is not closer than that to
+  /// what it looks at). 1 m was the best of 0.25/1/2/4/8 on the sample
+  /// (docs/decimation.md): larger gives far contours more faces and near
+  /// surfaces fewer.
+  double min_view_distance = 1.0;
+  double border_weight = 4.0;  ///< of the perpendicular planes along open borders
   /// Of the planes through contour edges and the viewpoints they are
   /// contours from (one face turned to the viewpoint, the other away;
   /// viewpoints: the points, and each box's corners and centre). 16 was the
