@@ -127,9 +127,19 @@ class Decimator {
       bool over_limit = false;
       std::size_t done = 0;  // collapses and removals in this pass
       std::size_t tried = 0, scanned = 0;
-      for (const Candidate& c : cands_) {
+      for (std::size_t ci = 0; ci < cands_.size(); ++ci) {
+        const Candidate& c = cands_[ci];
         if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) break;
         ++scanned;
+        // The loop is bound by memory latency: start loading the vertex
+        // data of a candidate a few places ahead.
+        if (ci + 8 < cands_.size() && cands_[ci + 8].a != kRemovePiece) {
+          const Candidate& n = cands_[ci + 8];
+          __builtin_prefetch(&locked_[n.a]), __builtin_prefetch(&locked_[n.b]);
+          __builtin_prefetch(&adj_start_[n.a]), __builtin_prefetch(&adj_start_[n.b]);
+          __builtin_prefetch(&q_[n.a]), __builtin_prefetch(&q_[n.b]);
+          __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
+        }
         if (c.key > key_goal && alive_before - alive_ > goal / 10) break;
         if (c.a == kRemovePiece) {
           const std::uint32_t piece = c.b;
