@@ -214,8 +214,7 @@ class Decimator {
 
   /// Each vertex's quadric: its faces' planes weighted by area / D^2, and
   /// the planes of the open borders and contour edges at it. In parallel
-  /// over fixed blocks of vertices; edge planes (which touch both ends) are
-  /// added afterwards in block order, so sums do not depend on threads.
+  /// over vertices, each summing in a fixed order: nothing depends on threads.
   void build_quadrics() {
     const std::vector<glm::dvec3> eyes = contour_viewpoints();
     const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
@@ -245,14 +244,14 @@ class Decimator {
     });
     q_.assign(nv, Quadric{});
     const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
-    std::vector<std::vector<std::pair<std::uint32_t, Quadric>>> edge_planes(blocks);
+    std::vector<std::size_t> edge_planes(blocks, 0);
     const std::size_t n_eyes = eyes.size();
     std::vector<double> ex(n_eyes), ey(n_eyes), ez(n_eyes);
     for (std::size_t k = 0; k < n_eyes; ++k) ex[k] = eyes[k].x, ey[k] = eyes[k].y, ez[k] = eyes[k].z;
     tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t blk) {
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour above, face)
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour, face)
       std::vector<char> sides(n_eyes);
-      auto& out = edge_planes[blk];
+      std::size_t& count = edge_planes[blk];
       for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
         Quadric qx;
         ring.clear();
@@ -264,15 +263,17 @@ class Decimator {
           q.area = pl.area;
           qx += q;
           for (int k = 0; k < 3; ++k)
-            if (m_.faces[f][k] > x) ring.emplace_back(m_.faces[f][k], f);
+            if (m_.faces[f][k] != x) ring.emplace_back(m_.faces[f][k], f);
         }
-        q_[x] = qx;
+        // Each edge's planes are made at both of its ends, from the same
+        // numbers (lower end first, faces in index order), and added to this
+        // end only: no shared writes, nothing to store and add later.
         std::sort(ring.begin(), ring.end());
         for (std::size_t i = 0; i < ring.size();) {
           std::size_t j = i;
           while (j < ring.size() && ring[j].first == ring[i].first) ++j;
           const std::uint32_t y = ring[i].first;
-          const glm::dvec3 a = m_.positions[x], b = m_.positions[y];
+          const glm::dvec3 a = m_.positions[std::min(x, y)], b = m_.positions[std::max(x, y)];
           const double el = glm::length(b - a);
           if (j - i == 1 && el > 0) {
             // An open border: the plane through it, perpendicular to its face.
@@ -280,9 +281,8 @@ class Decimator {
             const double len = glm::length(n);
             if (len > 0) {
               n /= len;
-              const Quadric q =
-                  Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el * inv_d2(0.5 * (a + b)));
-              out.emplace_back(x, q), out.emplace_back(y, q);
+              qx += Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el * inv_d2(0.5 * (a + b)));
+              ++count;
             }
           } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
             // A contour from a viewpoint: one face turned to it, the other
@@ -309,19 +309,17 @@ class Decimator {
               if (!(len > 0)) continue;
               n /= len;
               const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-              const Quadric q = Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
-              out.emplace_back(x, q), out.emplace_back(y, q);
+              qx += Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
+              ++count;
             }
           }
           i = j;
         }
+        q_[x] = qx;
       }
     });
     std::size_t n_edge_planes = 0;
-    for (const auto& block : edge_planes) {
-      n_edge_planes += block.size();
-      for (const auto& [x, q] : block) q_[x] += q;
-    }
+    for (const std::size_t c : edge_planes) n_edge_planes += c;
     if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
   }
 
