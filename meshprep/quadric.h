@@ -32,11 +32,16 @@ struct Quadric {
   }
   /// The minimiser, when the system is well conditioned (false otherwise).
   bool optimum(glm::dvec3& out) const {
-    const glm::dmat3 A(a2, ab, ac, ab, b2, bc, ac, bc, c2);
-    const double det = glm::determinant(A);
+    // A x = -(ad, bd, cd) with A symmetric, by its cofactors (one determinant,
+    // one division: this runs for every edge of every pass).
+    const double c00 = b2 * c2 - bc * bc, c01 = ac * bc - ab * c2, c02 = ab * bc - ac * b2;
+    const double c11 = a2 * c2 - ac * ac, c12 = ab * ac - a2 * bc, c22 = a2 * b2 - ab * ab;
+    const double det = a2 * c00 + ab * c01 + ac * c02;
     const double scale = std::abs(a2 * b2 * c2) + 1e-300;
     if (std::abs(det) < 1e-9 * scale) return false;
-    out = -(glm::inverse(A) * glm::dvec3(ad, bd, cd));
+    const double inv = -1.0 / det;
+    out = glm::dvec3(c00 * ad + c01 * bd + c02 * cd, c01 * ad + c11 * bd + c12 * cd, c02 * ad + c12 * bd + c22 * cd) *
+          inv;
     return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
   }
 };
