@@ -112,7 +112,7 @@ class Decimator {
       build_adjacency();
       const auto t1 = std::chrono::steady_clock::now();
       pass_ = static_cast<std::uint32_t>(r.passes);
-      gather_candidates(r.passes);
+      gather_candidates();
       const auto t2 = std::chrono::steady_clock::now();
       if (cands_.empty()) break;
       radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
@@ -323,11 +323,6 @@ class Decimator {
     if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
   }
 
-  glm::dvec3 face_normal(std::uint32_t f) const {
-    const glm::uvec3 t = m_.faces[f];
-    return glm::cross(m_.positions[t.y] - m_.positions[t.x], m_.positions[t.z] - m_.positions[t.x]);
-  }
-
   /// Where contours are judged from: the viewing points, and each box's
   /// corners and centre.
   std::vector<glm::dvec3> contour_viewpoints() const {
@@ -437,7 +432,8 @@ class Decimator {
   /// An edge whose ends kept their quadric and position since the last pass
   /// keeps its ranking from then (the lists are in (a, w) order, so a merge
   /// finds it); the others are evaluated again.
-  void gather_candidates(std::size_t pass) {
+  void gather_candidates() {
+    const std::uint32_t pass = pass_;
     const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
     const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
     per_block_.resize(blocks);  // both kept between passes: no page faults for fresh memory each pass
