@@ -19,6 +19,7 @@ add_library(projector
   fallback_authoring.cpp
   cull.cpp
   codec/codec_loader.cpp
+  codec/write_file.cpp
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree ${IMATH_LIBRARY} TBB::tbb ${CMAKE_DL_LIBS})

@@ -3,7 +3,6 @@
 
 #include <Imath/half.h>
 #include <tbb/parallel_for.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -213,22 +212,17 @@ std::string meta_string(const DepthMap& m) {
 
 void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding enc) {
   const DepthMap m = encode_decode(map, enc);
-  namespace fs = std::filesystem;
-  const fs::path p(path);
-  const std::string tmp =
-      (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
   const std::size_t n = m.distance.size();
   codec::WriteSpec spec;
   spec.width = m.width, spec.height = m.height;
   const void* data = nullptr;
   std::vector<std::uint16_t> q16;
   std::vector<std::uint8_t> q8;
-  std::vector<float> f = m.distance;
   if (enc == DepthEncoding::F32 || enc == DepthEncoding::F16) {
     spec.channels = 1, spec.data = codec::Pixel::Float;
     spec.file = enc == DepthEncoding::F16 ? codec::Pixel::Half : codec::Pixel::Float;
     spec.channel_names = {"Z"};
-    data = f.data();
+    data = m.distance.data();
   } else if (enc == DepthEncoding::U16) {
     q16.resize(n);
     for (std::size_t i = 0; i < n; ++i) q16[i] = u16_encode(map.distance[i], m.near, m.far);
@@ -242,17 +236,7 @@ void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding
     data = q8.data();
   }
   spec.attributes = {{kMetaKey, meta_string(m)}, {"ImageDescription", "panoprep depth map: " + meta_string(m)}};
-  bool no_writer = false;
-  std::string err;
-  if (!codec::api().write(path, tmp, spec, data, &no_writer, &err)) {
-    if (no_writer) throw meshprep::InputError(path, "no image writer for this extension");
-    std::remove(tmp.c_str());
-    throw meshprep::InputError(path, "cannot write depth map: " + err);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw meshprep::InputError(path, "cannot rename the depth map into place");
-  }
+  codec::write_file(path, spec, data, "depth map");
 }
 
 DepthMap read_depth_map(const std::string& path) {

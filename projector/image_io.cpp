@@ -1,4 +1,3 @@
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,10 +59,6 @@ Image read_image(const std::string& path, ImageKind kind) {
 }
 
 void write_image(const std::string& path, const Image& im, ImageKind kind) {
-  const std::filesystem::path p(path);
-  // The temporary keeps the extension: it picks OpenImageIO's writer.
-  const std::string tmp =
-      (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
   const bool fl = is_float_format(path);
   codec::WriteSpec spec;
   spec.width = im.width, spec.height = im.height, spec.channels = im.channels;
@@ -78,17 +73,7 @@ void write_image(const std::string& path, const Image& im, ImageKind kind) {
       for (int c = 0; c < color_channels; ++c) converted[i + c] = linear_to_srgb(converted[i + c]);
     data = converted.data();
   }
-  bool no_writer = false;
-  std::string err;
-  if (!codec::api().write(path, tmp, spec, data, &no_writer, &err)) {
-    if (no_writer) throw meshprep::InputError(path, "no image writer for this extension: " + err);
-    std::remove(tmp.c_str());
-    throw meshprep::InputError(path, "cannot write image: " + err);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw meshprep::InputError(path, "cannot rename the image into place");
-  }
+  codec::write_file(path, spec, data, "image");
 }
 
 }  // namespace projector

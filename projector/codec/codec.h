@@ -55,6 +55,11 @@ struct Api {
 /// throws std::runtime_error naming what was tried when it cannot.
 const Api& api();
 
+/// Writes `path` through a temporary beside it (same extension: it picks
+/// the format), renamed into place, so a failure leaves nothing. Throws
+/// meshprep::InputError(path, ...) naming `what` ("image", "depth map").
+void write_file(const std::string& path, const WriteSpec& spec, const void* pixels, const std::string& what);
+
 /// RAII for a Reader.
 class Input {
  public:
