@@ -47,6 +47,9 @@ constexpr double kPassErrorBound = 1.5;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 
+/// Whether face `t` has vertex `w`.
+inline bool has_vertex(const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; }
+
 /// Where an edge's collapse puts the survivor, and what it costs.
 struct Placement {
   double cost;         ///< for ordering (error plus a tie-break)
@@ -245,12 +248,8 @@ class Decimator {
     q_.assign(nv, Quadric{});
     const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
     std::vector<std::size_t> edge_planes(blocks, 0);
-    const std::size_t n_eyes = eyes.size();
-    std::vector<double> ex(n_eyes), ey(n_eyes), ez(n_eyes);
-    for (std::size_t k = 0; k < n_eyes; ++k) ex[k] = eyes[k].x, ey[k] = eyes[k].y, ez[k] = eyes[k].z;
     tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t blk) {
       std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour, face)
-      std::vector<char> sides(n_eyes);
       std::size_t& count = edge_planes[blk];
       for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
         Quadric qx;
@@ -294,16 +293,8 @@ class Decimator {
               i = j;
               continue;
             }
-            // The side tests for every eye first, then planes only where the
-            // sides differ.
-            for (std::size_t k = 0; k < n_eyes; ++k) {
-              const double dx = a.x - ex[k], dy = a.y - ey[k], dz = a.z - ez[k];
-              const double s1 = n1.x * dx + n1.y * dy + n1.z * dz, s2 = n2.x * dx + n2.y * dy + n2.z * dz;
-              sides[k] = (s1 > 0) != (s2 > 0);
-            }
-            for (std::size_t k = 0; k < n_eyes; ++k) {
-              if (!sides[k]) continue;
-              const glm::dvec3& e = eyes[k];
+            for (const glm::dvec3& e : eyes) {
+              if ((glm::dot(n1, a - e) > 0) == (glm::dot(n2, a - e) > 0)) continue;
               glm::dvec3 n = glm::cross(b - a, e - a);
               const double len = glm::length(n);
               if (!(len > 0)) continue;
@@ -479,9 +470,7 @@ class Decimator {
     for (auto& v : per_block) cands_.insert(cands_.end(), v.begin(), v.end());
     for (std::uint32_t p = 0; p < piece_faces_.size(); ++p)
       if (piece_faces_[p] > 0)
-        cands_.push_back({sort_key(piece_cost_[p]),
-                          float(piece_area_[p] > 0 ? std::sqrt(piece_cost_[p] / piece_area_[p]) * kRadToDeg : 0.0),
-                          kRemovePiece, p});
+        cands_.push_back({sort_key(piece_cost_[p]), float(rms_deg(piece_cost_[p], piece_area_[p])), kRemovePiece, p});
   }
 
   static double key_cost(std::uint32_t key) {
@@ -490,9 +479,13 @@ class Decimator {
     return f;
   }
 
-  double error_deg(double cost, std::uint32_t u, std::uint32_t v) const {
-    const double area = q_[u].area + q_[v].area;
+  /// A quadric error (area x radians^2) as the RMS angle over `area`, degrees.
+  static double rms_deg(double cost, double area) {
     return area > 0 ? std::sqrt(std::max(cost, 0.0) / area) * kRadToDeg : 0.0;
+  }
+
+  double error_deg(double cost, std::uint32_t u, std::uint32_t v) const {
+    return rms_deg(cost, q_[u].area + q_[v].area);
   }
 
   Placement evaluate(std::uint32_t a, std::uint32_t b) const {
@@ -556,7 +549,7 @@ class Decimator {
       if (!face_alive_[*f]) continue;
       ++valence;
       const glm::uvec3 t = m_.faces[*f];
-      const bool has_v = t.x == v || t.y == v || t.z == v;
+      const bool has_v = has_vertex(t, v);
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t w = t[k];
         if (w == u || w == v) continue;
@@ -588,8 +581,7 @@ class Decimator {
         for (const std::uint32_t* f = b; f != e; ++f) {
           if (!face_alive_[*f]) continue;
           const glm::uvec3 t = m_.faces[*f];
-          auto in = [&](std::uint32_t x) { return t.x == x || t.y == x || t.z == x; };
-          if (in(w) && in(opposite[0]) && in(opposite[1])) return true;
+          if (has_vertex(t, w) && has_vertex(t, opposite[0]) && has_vertex(t, opposite[1])) return true;
         }
         return false;
       };
@@ -600,7 +592,7 @@ class Decimator {
       for (const std::uint32_t* f = w == u ? fu : fv; f != (w == u ? fu_end : fv_end); ++f) {
         if (!face_alive_[*f]) continue;
         const glm::uvec3 t = m_.faces[*f];
-        const bool has_u = t.x == u || t.y == u || t.z == u, has_v = t.x == v || t.y == v || t.z == v;
+        const bool has_u = has_vertex(t, u), has_v = has_vertex(t, v);
         if (has_u && has_v) continue;  // removed by the collapse
         const glm::dvec3 a0 = m_.positions[t.x], b0 = m_.positions[t.y], c0 = m_.positions[t.z];
         const glm::dvec3 n0 = glm::cross(b0 - a0, c0 - a0);
@@ -624,7 +616,7 @@ class Decimator {
     int n_dying = 0;
     for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1] && n_dying < 2; ++j) {
       const glm::uvec3 t = m_.faces[adj_[j]];
-      if (face_alive_[adj_[j]] && (t.x == v || t.y == v || t.z == v)) dying[n_dying++] = adj_[j];
+      if (face_alive_[adj_[j]] && has_vertex(t, v)) dying[n_dying++] = adj_[j];
     }
     for (int d = 0; d < n_dying; ++d) {
       const glm::uvec3 t = m_.faces[dying[d]];
@@ -637,7 +629,7 @@ class Decimator {
       const std::uint32_t f = adj_[j];
       if (!face_alive_[f]) continue;
       glm::uvec3& t = m_.faces[f];
-      if (t.x == v || t.y == v || t.z == v) {
+      if (has_vertex(t, v)) {
         face_alive_[f] = 0;
         --alive_;
         if (!piece_faces_.empty()) --piece_faces_[piece_of_[u]];  // a collapse stays inside its piece
@@ -655,14 +647,13 @@ class Decimator {
   /// The live face across edge (u, x), else across (v, x), else any live
   /// face around u or v that the collapse keeps; kNone when there is none.
   std::uint32_t survivor(std::uint32_t u, std::uint32_t v, std::uint32_t x, const std::uint32_t dying[2]) const {
-    auto has = [](const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; };
     std::uint32_t any = kNone;
     for (const std::uint32_t w : {u, v})
       for (std::uint32_t j = adj_start_[w]; j < adj_start_[w + 1]; ++j) {
         const std::uint32_t g = adj_[j];
         if (!face_alive_[g] || g == dying[0] || g == dying[1]) continue;
         const glm::uvec3 t = m_.faces[g];
-        if (has(t, x)) return g;
+        if (has_vertex(t, x)) return g;
         if (any == kNone) any = g;
       }
     return any;
