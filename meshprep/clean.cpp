@@ -8,6 +8,7 @@
 
 #include "meshprep/stats.h"
 #include "meshprep/util/check.h"
+#include "meshprep/util/group_by.h"
 
 namespace meshprep {
 
@@ -123,18 +124,14 @@ CleanReport clean(Mesh& m, const CleanOptions& opt) {
     }
   }
   if (opt.remove_duplicates) {
-    std::vector<std::uint32_t> start(nv + 1, 0), bucket(nf);
     std::vector<glm::uvec3> sorted(nf);
     for (std::size_t f = 0; f < nf; ++f) {
-      glm::uvec3 k = key[f];
-      std::sort(&k.x, &k.x + 3);
-      sorted[f] = k;
-      if (keep[f]) ++start[k.x + 1];
+      sorted[f] = key[f];
+      std::sort(&sorted[f].x, &sorted[f].x + 3);
     }
-    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t f = 0; f < nf; ++f)
-      if (keep[f]) bucket[fill[sorted[f].x]++] = std::uint32_t(f);  // in face order within a bucket
+    const Groups by_vertex = group_by(nf, nv, [&](std::size_t f) { return keep[f] ? sorted[f].x : kNoGroup; });
+    const std::vector<std::uint32_t>& start = by_vertex.start;
+    const std::vector<std::uint32_t>& bucket = by_vertex.items;  // in face order within a bucket
     for (std::size_t v = 0; v < nv; ++v)
       for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
         for (std::uint32_t j = start[v]; j < i; ++j)

@@ -11,6 +11,7 @@
 
 #include "meshprep/quadric.h"
 #include "meshprep/util/check.h"
+#include "meshprep/util/group_by.h"
 #include "meshprep/util/radix_sort.h"
 
 namespace meshprep {
@@ -354,15 +355,10 @@ class Decimator {
       if (id[r] == kNone) id[r] = n++;
       piece_of_[v] = id[r];
     }
-    // Vertices of each piece, grouped (CSR).
-    piece_start_.assign(n + 1, 0);
-    for (std::uint32_t v = 0; v < nv; ++v)
-      if (piece_of_[v] != kNone) ++piece_start_[piece_of_[v] + 1];
-    for (std::uint32_t p = 0; p < n; ++p) piece_start_[p + 1] += piece_start_[p];
-    piece_vertices_.resize(piece_start_[n]);
-    std::vector<std::uint32_t> fill(piece_start_.begin(), piece_start_.end() - 1);
-    for (std::uint32_t v = 0; v < nv; ++v)
-      if (piece_of_[v] != kNone) piece_vertices_[fill[piece_of_[v]]++] = v;
+    // Vertices of each piece, grouped.
+    Groups by_piece = group_by(nv, n, [&](std::size_t v) { return piece_of_[v]; });
+    piece_start_ = std::move(by_piece.start);
+    piece_vertices_ = std::move(by_piece.items);
     piece_faces_.assign(n, 0);
     piece_area_.assign(n, 0.0);
     std::vector<Box3> box(n);
@@ -714,14 +710,10 @@ class Decimator {
         h = next;
       }
     }
-    r.sources_start.assign(live_.size() + 1, 0);
-    for (std::uint32_t f = 0; f < nf; ++f)
-      if (root[f] != kNone) ++r.sources_start[root[f] + 1];
-    for (std::size_t i = 0; i < live_.size(); ++i) r.sources_start[i + 1] += r.sources_start[i];
-    r.sources.resize(r.sources_start.back());
-    std::vector<std::uint32_t> fill(r.sources_start.begin(), r.sources_start.end() - 1);
-    for (std::uint32_t f = 0; f < nf; ++f)
-      if (root[f] != kNone) r.sources[fill[root[f]]++] = m_.face_source[f];
+    Groups by_output = group_by(nf, live_.size(), [&](std::size_t f) { return root[f]; });
+    for (std::uint32_t& f : by_output.items) f = m_.face_source[f];
+    r.sources_start = std::move(by_output.start);
+    r.sources = std::move(by_output.items);
   }
 
   Mesh& m_;
