@@ -5,10 +5,13 @@
 // PANOPREP_NO_CGAL is set (it is the slow one). PANOPREP_CONTOUR_WEIGHT
 // overrides DecimateOptions::contour_weight and PANOPREP_MIN_VIEW_DISTANCE
 // min_view_distance (for sweeps); PANOPREP_FRACTIONS=0.002,0.02 picks the
-// targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone.
+// targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone;
+// PANOPREP_SAVE_DIR=D writes each result to D/<method>_<percent>.glb (and
+// the dense mesh and layout) for `panoprep silhouette --images`.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +20,7 @@
 #include "bench/cgal_peer.h"
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
+#include "meshprep/io/mesh_io.h"
 #include "meshprep/util/memory.h"
 #include "projector/layout.h"
 #include "projector/silhouette.h"
@@ -76,7 +80,18 @@ int main(int argc, char** argv) {
   projector::SilhouetteOptions sopt;
   sopt.width = 1024;
   sopt.walk_samples = walk;
+  const char* save_dir = std::getenv("PANOPREP_SAVE_DIR");
+  if (save_dir) {
+    meshprep::write_mesh(scene.mesh, std::string(save_dir) + "/dense.glb");
+    projector::write_layout(std::string(save_dir) + "/layout.json", scene.layout);
+  }
+  double percent = 0;
   auto score = [&](const char* name, const meshprep::Mesh& m, double seconds) {
+    if (save_dir) {
+      std::string file = std::string(save_dir) + "/";
+      for (const char* c = name; *c; ++c) file += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+      meshprep::write_mesh(m, file + "_" + std::to_string(percent) + ".glb");
+    }
     const projector::SilhouetteReport r = projector::silhouette(scene.mesh, m, views_only, sopt);
     std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.5f  wrong-surface %.5f  chamfer %.4f deg\n", name,
                 m.face_count(), seconds, peak_mb(), r.mean.coverage_error, r.mean.wrong_surface,
@@ -94,6 +109,7 @@ int main(int argc, char** argv) {
   for (const double fraction : fractions) {
     const std::size_t target = static_cast<std::size_t>(fraction * nf);
     std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
+    percent = 100 * fraction;
     {
       meshprep::Mesh m = welded;
       meshprep::DecimateOptions d;

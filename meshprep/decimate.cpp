@@ -17,10 +17,13 @@
 namespace meshprep {
 
 double ViewingRegion::distance(const glm::dvec3& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& q : points) best = std::min(best, glm::length(p - q));
-  for (const auto& [lo, hi] : boxes) best = std::min(best, glm::length(p - glm::clamp(p, lo, hi)));
-  return best;
+  double best = std::numeric_limits<double>::infinity();  // squared: one square root, not one a place
+  for (const auto& q : points) best = std::min(best, glm::dot(p - q, p - q));
+  for (const auto& [lo, hi] : boxes) {
+    const glm::dvec3 d = p - glm::clamp(p, lo, hi);
+    best = std::min(best, glm::dot(d, d));
+  }
+  return std::sqrt(best);
 }
 
 ViewingRegion ViewingRegion::around(const Box3& b) {
@@ -47,6 +50,11 @@ constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face rem
 constexpr double kPassErrorBound = 1.5;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
+/// Vertices per block of a pass's parallel part: large, as a collapse
+/// reaching across blocks waits for the serial part.
+constexpr std::uint32_t kOwnBlock = 16384;
+constexpr std::uint32_t kSerialWalk = (1u << 20) - 1;  ///< the serial part's walk id (block ids are below)
+constexpr std::size_t kMinRound = 1024;                ///< fewer candidates than this: the serial part takes them
 
 /// Whether face `t` has vertex `w`.
 inline bool has_vertex(const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; }
@@ -65,6 +73,22 @@ struct Candidate {
   std::uint32_t key;   ///< sort_key of the cost (error plus a tie-break)
   float error_deg;     ///< the RMS angle over the area it moves
   std::uint32_t a, b;  ///< the edge as evaluate() takes it; a == kRemovePiece: remove piece b
+};
+
+/// What one walk over a pass's candidates did: a block's in the parallel
+/// part, or the serial part's.
+struct Walk {
+  std::uint32_t id = 0;       ///< the block, or kSerialWalk
+  std::uint64_t counter = 0;  ///< valid()'s marks are (counter << 20 | id): unique over all walks and passes
+  std::size_t collapses = 0, pieces = 0, removed_faces = 0, tried = 0, scanned = 0;
+  double max_error = 0;
+  bool over_limit = false, kept_last_piece = false;
+  std::vector<std::uint32_t> deferred;  ///< candidates left to the serial part
+  void add(const Walk& o) {
+    collapses += o.collapses, pieces += o.pieces, tried += o.tried, scanned += o.scanned;
+    max_error = std::max(max_error, o.max_error);
+    over_limit |= o.over_limit, kept_last_piece |= o.kept_last_piece;
+  }
 };
 
 /// Collapses in passes (as meshoptimizer does): each pass ranks every edge
@@ -109,6 +133,8 @@ class Decimator {
     bool kept_last_piece = false;
     locked_.assign(m_.vertex_count(), 0);
     mark_.assign(m_.vertex_count(), 0);
+    PANOPREP_CHECK(m_.vertex_count() / kOwnBlock + 1 < kSerialWalk);
+    epochs_.assign(m_.vertex_count() / kOwnBlock + 2, 1);  // blocks, then the serial part
     changed_at_.assign(m_.vertex_count(), kNone);
     while (true) {
       if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
@@ -128,57 +154,60 @@ class Decimator {
                                          ? sort_key(kPassErrorBound * key_cost(cands_[edge_goal].key))
                                          : 0xffffffffu;
       std::fill(locked_.begin(), locked_.end(), 0);
-      bool over_limit = false;
-      std::size_t done = 0;  // collapses and removals in this pass
-      std::size_t tried = 0, scanned = 0;
-      for (std::size_t ci = 0; ci < cands_.size(); ++ci) {
-        const Candidate& c = cands_[ci];
-        if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) break;
-        ++scanned;
-        // The loop is bound by memory latency: start loading the vertex
-        // data of a candidate a few places ahead.
-        if (ci + 8 < cands_.size() && cands_[ci + 8].a != kRemovePiece) {
-          const Candidate& n = cands_[ci + 8];
-          __builtin_prefetch(&locked_[n.a]), __builtin_prefetch(&locked_[n.b]);
-          __builtin_prefetch(&adj_start_[n.a]), __builtin_prefetch(&adj_start_[n.b]);
-          __builtin_prefetch(&q_[n.a]), __builtin_prefetch(&q_[n.b]);
-          __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
+
+      // The parallel part, in rounds over the ranking: each candidate of a
+      // round is taken by the block of vertices it lies in, in ranking
+      // order, when it reads and writes only that block's vertices and
+      // faces; the others (and piece removals) wait for the serial part,
+      // which then goes on in ranking order. A round has at most half as
+      // many candidates as faces are still to go: it cannot pass the target.
+      const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal,
+                                                   [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
+                                  cands_.begin();
+      const auto t_sorted = std::chrono::steady_clock::now();
+      Walk serial;
+      std::vector<std::uint32_t> deferred;
+      std::size_t split = 0;
+      while (split < key_end) {
+        const std::size_t room = opt_.target_faces > 0 ? (alive_ - opt_.target_faces) / 2 : key_end;
+        if (room < kMinRound) break;
+        const std::size_t end = std::min(key_end, split + room);
+        for (Walk& w : parallel_part(split, end)) {
+          alive_ -= w.removed_faces;
+          deferred.insert(deferred.end(), w.deferred.begin(), w.deferred.end());
+          serial.add(w);
         }
-        if (c.key > key_goal && alive_before - alive_ > goal / 10) break;
-        if (c.a == kRemovePiece) {
-          const std::uint32_t piece = c.b;
-          if (piece_faces_[piece] == 0) continue;
-          // Never the last piece: an empty mesh is no answer to any budget,
-          // so the result stays above the target instead, and says why.
-          if (piece_faces_[piece] >= alive_) {
-            kept_last_piece = true;
-            continue;
-          }
-          const double err = c.error_deg;
-          if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
-            over_limit = true;
-            continue;
-          }
-          if (piece_locked(piece)) continue;  // a collapse in it this pass: next pass
-          remove_piece(piece);
-          r.max_error_deg = std::max(r.max_error_deg, err);
-          ++r.pieces_removed, ++done;
-          continue;
-        }
-        if (locked_[c.a] || locked_[c.b]) continue;
-        const double err = c.error_deg;
-        if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) {
-          over_limit = true;
-          continue;
-        }
-        const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
-        ++tried;
-        if (!valid(pl.u, pl.v, pl.target)) continue;
-        locked_[c.a] = locked_[c.b] = 1;
-        collapse(pl.u, pl.v, pl.target);
-        r.max_error_deg = std::max(r.max_error_deg, err);
-        ++r.collapses, ++done;
+        split = end;
       }
+      const auto t_parallel = std::chrono::steady_clock::now();
+      serial.id = kSerialWalk;
+      serial.counter = epochs_.back();
+      std::sort(deferred.begin(), deferred.end());
+      auto take_serial = [&](std::size_t ci) {
+        const Candidate& c = cands_[ci];
+        if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) return false;
+        if (c.key > key_goal && alive_before - alive_ > goal / 10) return false;
+        take(c, std::uint32_t(ci), serial, 0, 0xffffffffu);
+        alive_ -= serial.removed_faces;
+        serial.removed_faces = 0;
+        return true;
+      };
+      bool going = true;
+      for (std::size_t i = 0; i < deferred.size() && going; ++i) {
+        if (i + 8 < deferred.size()) prefetch(cands_[deferred[i + 8]]);
+        going = take_serial(deferred[i]);
+      }
+      for (std::size_t ci = split; ci < cands_.size() && going; ++ci) {
+        if (ci + 8 < cands_.size()) prefetch(cands_[ci + 8]);
+        going = take_serial(ci);
+      }
+      epochs_.back() = serial.counter;
+      r.max_error_deg = std::max(r.max_error_deg, serial.max_error);
+      r.collapses += serial.collapses;
+      r.pieces_removed += serial.pieces;
+      kept_last_piece |= serial.kept_last_piece;
+      const bool over_limit = serial.over_limit;
+      const std::size_t done = serial.collapses + serial.pieces;
       live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
                   live_.end());
       PANOPREP_DCHECK(live_.size() == alive_);
@@ -186,11 +215,12 @@ class Decimator {
       if (trace_) {
         const auto t3 = std::chrono::steady_clock::now();
         auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-        std::fprintf(stderr,
-                     "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done; adjacency %.1f ms, "
-                     "candidates %.1f ms, rest %.1f ms\n",
-                     r.passes, alive_before, alive_, cands_.size(), scanned, tried, done, ms(t0, t1), ms(t1, t2),
-                     ms(t2, t3));
+        std::fprintf(
+            stderr,
+            "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done, %zu waited for the "
+            "serial part; adjacency %.1f ms, candidates %.1f ms, sort %.1f ms, parallel %.1f ms, rest %.1f ms\n",
+            r.passes, alive_before, alive_, cands_.size(), serial.scanned, serial.tried, done, deferred.size(),
+            ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel), ms(t_parallel, t3));
       }
       if (done == 0) {
         if (over_limit) r.stop_reason = "error limit reached";
@@ -230,6 +260,11 @@ class Decimator {
       double d, w, area;  ///< area 0: a degenerate face, left out
     };
     std::vector<Plane> plane(nf);
+    // Which eyes each face is turned to, a bit each: an edge is a contour
+    // from the eyes where its two faces' bits differ (one plane test per
+    // face and eye, not per edge end and eye).
+    const std::size_t words = (eyes.size() + 63) / 64;
+    std::vector<std::uint64_t> facing(opt_.contour_weight > 0 ? nf * words : 0, 0);
     stands_for_.resize(nf);
     tbb::parallel_for(std::uint32_t(0), (nf + kBlock - 1) / kBlock, [&](std::uint32_t blk) {
       for (std::uint32_t f = blk * kBlock; f < std::min(nf, (blk + 1) * kBlock); ++f) {
@@ -244,6 +279,9 @@ class Decimator {
         }
         const glm::dvec3 u = n / len;
         plane[f] = {u, -glm::dot(u, a), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
+        if (!facing.empty())
+          for (std::size_t e = 0; e < eyes.size(); ++e)
+            if (glm::dot(n, a - eyes[e]) > 0) facing[f * words + e / 64] |= std::uint64_t(1) << (e % 64);
       }
     });
     q_.assign(nv, Quadric{});
@@ -289,21 +327,23 @@ class Decimator {
             // away. The plane through the edge and the eye holds the
             // contour's image in place; leaving it moves the contour by
             // (distance / D) radians.
-            const glm::dvec3 n1 = plane[ring[i].second].n, n2 = plane[ring[i + 1].second].n;
-            if (glm::dot(n1, n2) > 1 - 1e-12) {  // coplanar faces: a contour from no eye off their plane
+            const std::uint32_t f1 = ring[i].second, f2 = ring[i + 1].second;
+            if (glm::dot(plane[f1].n, plane[f2].n) >
+                1 - 1e-12) {  // coplanar faces: a contour from no eye off their plane
               i = j;
               continue;
             }
-            for (const glm::dvec3& e : eyes) {
-              if ((glm::dot(n1, a - e) > 0) == (glm::dot(n2, a - e) > 0)) continue;
-              glm::dvec3 n = glm::cross(b - a, e - a);
-              const double len = glm::length(n);
-              if (!(len > 0)) continue;
-              n /= len;
-              const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-              qx += Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
-              ++count;
-            }
+            for (std::size_t wd = 0; wd < words; ++wd)
+              for (std::uint64_t bits = facing[f1 * words + wd] ^ facing[f2 * words + wd]; bits; bits &= bits - 1) {
+                const glm::dvec3& e = eyes[wd * 64 + std::size_t(__builtin_ctzll(bits))];
+                glm::dvec3 n = glm::cross(b - a, e - a);
+                const double len = glm::length(n);
+                if (!(len > 0)) continue;
+                n /= len;
+                const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
+                qx += Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
+                ++count;
+              }
           }
           i = j;
         }
@@ -379,13 +419,107 @@ class Decimator {
     }
   }
 
+  /// Candidates [begin, end) by the blocks of vertices they lie in, each
+  /// block walking its own in ranking order (in parallel: blocks touch
+  /// disjoint vertices and faces, so results do not depend on threads).
+  std::vector<Walk> parallel_part(std::size_t begin, std::size_t end) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+    const std::uint32_t blocks = (nv + kOwnBlock - 1) / kOwnBlock;
+    Groups by_block = group_by(end - begin, blocks + 1, [&](std::size_t i) {
+      const Candidate& c = cands_[begin + i];
+      return c.a == kRemovePiece ? blocks : c.a / kOwnBlock;
+    });
+    for (std::uint32_t& i : by_block.items) i += static_cast<std::uint32_t>(begin);
+    std::vector<Walk> walks(blocks + 1);
+    tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+      Walk& w = walks[b];
+      w.id = b, w.counter = epochs_[b];
+      const std::uint32_t lo = b * kOwnBlock, hi = std::min(nv, lo + kOwnBlock);
+      const std::uint32_t* items = by_block.items.data() + by_block.start[b];
+      const std::size_t n = by_block.start[b + 1] - by_block.start[b];
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i + 8 < n) prefetch(cands_[items[i + 8]]);
+        take(cands_[items[i]], items[i], w, lo, hi);
+      }
+      epochs_[b] = w.counter;
+    });
+    walks[blocks].deferred.assign(by_block.items.begin() + by_block.start[blocks], by_block.items.end());
+    return walks;
+  }
+
+  /// Takes candidate c (index ci) when it is valid. A block's walk
+  /// (vertices [lo, hi)) leaves to the serial part the collapses whose faces
+  /// reach outside the block, and piece removals.
+  void take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_t lo, std::uint32_t hi) {
+    const bool block = w.id != kSerialWalk;
+    ++w.scanned;
+    if (c.a == kRemovePiece) {
+      if (block) return w.deferred.push_back(ci);
+      const std::uint32_t piece = c.b;
+      if (piece_faces_[piece] == 0) return;
+      // Never the last piece: an empty mesh is no answer to any budget,
+      // so the result stays above the target instead, and says why.
+      if (piece_faces_[piece] >= alive_) {
+        w.kept_last_piece = true;
+        return;
+      }
+      if (opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+        w.over_limit = true;
+        return;
+      }
+      if (piece_locked(piece)) return;  // a collapse in it this pass: next pass
+      w.removed_faces += remove_piece(piece);
+      w.max_error = std::max(w.max_error, double(c.error_deg));
+      ++w.pieces;
+      return;
+    }
+    if (c.a < lo || c.b >= hi) return w.deferred.push_back(ci);  // a < b
+    if (locked_[c.a] || locked_[c.b]) return;
+    if (opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+      w.over_limit = true;
+      return;
+    }
+    if (block && !ring_inside(c.a, c.b, lo, hi)) return w.deferred.push_back(ci);
+    const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
+    ++w.tried;
+    if (!valid(pl.u, pl.v, pl.target, w)) return;
+    locked_[c.a] = locked_[c.b] = 1;
+    w.removed_faces += collapse(pl.u, pl.v, pl.target);
+    w.max_error = std::max(w.max_error, double(c.error_deg));
+    ++w.collapses;
+  }
+
+  /// Whether every live face at a or b has all its vertices in [lo, hi).
+  bool ring_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi) const {
+    for (const std::uint32_t x : {a, b})
+      for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
+        if (!face_alive_[adj_[j]]) continue;
+        const glm::uvec3 t = m_.faces[adj_[j]];
+        for (int k = 0; k < 3; ++k)
+          if (t[k] < lo || t[k] >= hi) return false;
+      }
+    return true;
+  }
+
+  /// The walk is bound by memory latency: start loading the vertex data of
+  /// a candidate a few places ahead.
+  void prefetch(const Candidate& n) const {
+    if (n.a == kRemovePiece) return;
+    __builtin_prefetch(&locked_[n.a]), __builtin_prefetch(&locked_[n.b]);
+    __builtin_prefetch(&adj_start_[n.a]), __builtin_prefetch(&adj_start_[n.b]);
+    __builtin_prefetch(&q_[n.a]), __builtin_prefetch(&q_[n.b]);
+    __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
+  }
+
   bool piece_locked(std::uint32_t p) const {
     for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i)
       if (locked_[piece_vertices_[i]]) return true;
     return false;
   }
 
-  void remove_piece(std::uint32_t p) {
+  /// Returns the faces removed.
+  std::size_t remove_piece(std::uint32_t p) {
+    std::size_t removed = 0;
     // The adjacency is this pass's: it lists every live face of the piece at
     // some vertex of it, dead or alive (no collapse in the piece this pass).
     for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i) {
@@ -394,12 +528,13 @@ class Decimator {
         if (face_alive_[adj_[j]]) {
           face_alive_[adj_[j]] = 0;
           merged_into_[adj_[j]] = kRemoved;
-          --alive_;
+          ++removed;
         }
       vert_alive_[v] = 0;
       locked_[v] = 1;
     }
     piece_faces_[p] = 0;
+    return removed;
   }
 
   /// Vertex-to-face adjacency of the live faces (CSR).
@@ -529,13 +664,12 @@ class Decimator {
   /// The link condition (the collapse keeps the mesh a manifold, and makes
   /// no duplicate face), no vertex of more than kMaxValence faces, no face
   /// flipped, turned too far from its input face, or made degenerate.
-  bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
+  bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk) {
     const std::uint32_t* fu = adj_.data() + adj_start_[u];
     const std::uint32_t* fu_end = adj_.data() + adj_start_[u + 1];
     const std::uint32_t* fv = adj_.data() + adj_start_[v];
     const std::uint32_t* fv_end = adj_.data() + adj_start_[v + 1];
-    if (epoch_ >= 0xfffffff0u) std::fill(mark_.begin(), mark_.end(), 0u), epoch_ = 0;
-    const std::uint32_t seen = ++epoch_, common_seen = ++epoch_;
+    const std::uint64_t seen = (walk.counter++ << 20) | walk.id, common_seen = (walk.counter++ << 20) | walk.id;
     // Vertices: the common neighbours of u and v are exactly the third
     // vertices of the faces on edge (u, v) (one on a border, two inside).
     std::size_t valence = 0;
@@ -605,7 +739,9 @@ class Decimator {
 
   /// Faces around u move to v (keeping their index); the one or two on the
   /// edge die.
-  void collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
+  /// Returns the faces removed (1 or 2).
+  std::size_t collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
+    std::size_t removed = 0;
     // Provenance: each face on the edge merges into the face across its
     // other edge at u (else at v), which now covers its area.
     std::uint32_t dying[2] = {kNone, kNone};
@@ -627,8 +763,10 @@ class Decimator {
       glm::uvec3& t = m_.faces[f];
       if (has_vertex(t, v)) {
         face_alive_[f] = 0;
-        --alive_;
-        if (!piece_faces_.empty()) --piece_faces_[piece_of_[u]];  // a collapse stays inside its piece
+        ++removed;
+        // A collapse stays inside its piece; blocks of the parallel part
+        // may share a piece.
+        if (!piece_faces_.empty()) __atomic_sub_fetch(&piece_faces_[piece_of_[u]], 1, __ATOMIC_RELAXED);
       } else {
         for (int k = 0; k < 3; ++k)
           if (t[k] == u) t[k] = v;
@@ -638,6 +776,7 @@ class Decimator {
     m_.positions[v] = p;
     q_[v] += q_[u];
     changed_at_[v] = pass_;
+    return removed;
   }
 
   /// The live face across edge (u, x), else across (v, x), else any live
@@ -732,8 +871,8 @@ class Decimator {
   std::vector<std::vector<Candidate>> per_block_, prev_block_;
   std::vector<std::uint32_t> changed_at_;  ///< per vertex: the last pass that moved it (or changed its quadric)
   std::uint32_t pass_ = 0;
-  std::vector<std::uint32_t> mark_;  ///< per vertex: the epoch of valid() that saw it
-  std::uint32_t epoch_ = 0;
+  std::vector<std::uint64_t> mark_;    ///< per vertex: the mark of the valid() call that saw it
+  std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, then the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
   std::vector<double> piece_area_, piece_cost_;
 };

@@ -1,5 +1,6 @@
 // Cleaning and decimation on meshes with known answers.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 
@@ -167,6 +168,35 @@ TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
     EXPECT_EQ(s.degenerate_faces, 0u) << target;
     EXPECT_GT(signed_volume(m), 0.0) << "inside out at " << target;
   }
+}
+
+TEST(Decimate, ManyBlocksGiveTheSameResultOnOneThreadOrTwoAndStayClosed) {
+  // 80k vertices: several blocks of the passes' parallel part, and collapses
+  // reaching across blocks. A bumpy radius makes the ranking uneven.
+  Mesh base = sphere(400, 200, 1.0);
+  for (auto& p : base.positions) p *= 1.0 + 0.02 * std::sin(7 * p.x) * std::cos(5 * p.y + 3 * p.z);
+  DecimateOptions o;
+  o.target_faces = 3000;
+  auto run = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    Mesh m = base;
+    const DecimateResult r = decimate(m, o);
+    return std::make_pair(m, r);
+  };
+  const auto [one, r1] = run(1);
+  const auto [two, r2] = run(2);
+  ASSERT_EQ(one.faces, two.faces);
+  ASSERT_EQ(one.positions, two.positions);
+  EXPECT_EQ(r1.sources, r2.sources);
+  EXPECT_EQ(r1.max_error_deg, r2.max_error_deg);
+  EXPECT_LE(two.face_count(), o.target_faces);
+  EXPECT_GT(two.face_count(), o.target_faces * 9 / 10);
+  const MeshStats s = compute_stats(two);
+  EXPECT_EQ(s.as_indexed.border_edges, 0u);
+  EXPECT_EQ(s.as_indexed.non_manifold_edges, 0u);
+  EXPECT_EQ(s.as_indexed.components, 1u);
+  EXPECT_EQ(s.degenerate_faces, 0u);
+  EXPECT_GT(signed_volume(two), 0.0);
 }
 
 TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
