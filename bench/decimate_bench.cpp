@@ -4,10 +4,9 @@
 // the probes. One line a case. CGAL's Lindstrom-Turk runs too unless
 // PANOPREP_NO_CGAL is set (it is the slow one). PANOPREP_CONTOUR_WEIGHT
 // overrides DecimateOptions::contour_weight and PANOPREP_MIN_VIEW_DISTANCE
-// min_view_distance (for sweeps); PANOPREP_FRACTIONS=0.002,0.02 picks the
-// targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone;
-// PANOPREP_SAVE_DIR=D writes each result to D/<method>_<percent>.glb (and
-// the dense mesh and layout) for `panoprep silhouette --images`.
+// min_view_distance, PANOPREP_REGULARISATION placement_regularisation (for sweeps); PANOPREP_FRACTIONS=0.002,0.02 picks
+// the targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone; PANOPREP_SAVE_DIR=D writes each result to
+// D/<method>_<percent>.glb (and the dense mesh and layout) for `panoprep silhouette --images`.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -117,6 +116,7 @@ int main(int argc, char** argv) {
       d.viewing = projector::to_viewing_region(scene.layout);
       if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_MIN_VIEW_DISTANCE")) d.min_view_distance = std::atof(w);
+      if (const char* w = std::getenv("PANOPREP_REGULARISATION")) d.placement_regularisation = std::atof(w);
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));

@@ -59,6 +59,39 @@ constexpr std::size_t kMinRound = 1024;                ///< fewer candidates tha
 /// Whether face `t` has vertex `w`.
 inline bool has_vertex(const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; }
 
+/// Points by coordinate, for the per-face loops over viewpoints (four
+/// independent sums a step: these loops run for every face).
+struct PointArrays {
+  std::vector<double> x, y, z;
+  PointArrays() = default;
+  explicit PointArrays(const std::vector<glm::dvec3>& p) {
+    for (const glm::dvec3& q : p) x.push_back(q.x), y.push_back(q.y), z.push_back(q.z);
+  }
+  std::size_t size() const { return x.size(); }
+  /// The smallest squared distance from p to a point (+inf: none).
+  double nearest2(const glm::dvec3& p) const {
+    double best[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+    std::size_t i = 0;
+    for (; i + 4 <= size(); i += 4)
+      for (int k = 0; k < 4; ++k) {
+        const double dx = p.x - x[i + k], dy = p.y - y[i + k], dz = p.z - z[i + k];
+        best[k] = std::min(best[k], dx * dx + dy * dy + dz * dz);
+      }
+    for (; i < size(); ++i) {
+      const double dx = p.x - x[i], dy = p.y - y[i], dz = p.z - z[i];
+      best[0] = std::min(best[0], dx * dx + dy * dy + dz * dz);
+    }
+    return std::min(std::min(best[0], best[1]), std::min(best[2], best[3]));
+  }
+  /// Bit i of word i / 64: whether point i is on the side of the plane
+  /// through `a` that normal `n` points away from (the face is turned to it).
+  void facing(const glm::dvec3& n, const glm::dvec3& a, std::uint64_t* words) const {
+    const double na = glm::dot(n, a);
+    for (std::size_t i = 0; i < size(); ++i)
+      words[i / 64] |= std::uint64_t(n.x * x[i] + n.y * y[i] + n.z * z[i] < na) << (i % 64);
+  }
+};
+
 /// Where an edge's collapse puts the survivor, and what it costs.
 struct Placement {
   double cost;         ///< for ordering (error plus a tie-break)
@@ -109,6 +142,12 @@ class Decimator {
     for (std::uint32_t f = 0; f < nf; ++f) live_[f] = f;
     const Box3 bounds = m.bounds();
     viewing_ = opt.viewing.empty() ? ViewingRegion::around(bounds) : opt.viewing;
+    // Quadrics are of positions about the centre of the bounds: of absolute
+    // positions far from the origin (|p|^2 ~ 1e11 at 500 km) they lose the
+    // digits that rank small collapses. Positions themselves stay as they
+    // are (what does not move keeps its exact input value).
+    centre_ = bounds.center();
+    view_points_ = PointArrays(viewing_.points);
     cos_flip_ = std::cos(opt.max_normal_turn_deg / kRadToDeg);
     const double diag = std::max(bounds.diagonal(), 1e-9);
     tie_scale_ = 1e-14 / (diag * diag);
@@ -242,8 +281,12 @@ class Decimator {
   /// (never below min_view_distance). (The mean of 1 / D^2 over sampled
   /// viewpoints was tried: lower chamfer at 0.2 %, more wrong surface.)
   double inv_d2(const glm::dvec3& p) const {
-    const double D = std::max(viewing_.distance(p), opt_.min_view_distance);
-    return 1.0 / (D * D);
+    double d2 = view_points_.nearest2(p);
+    for (const auto& [lo, hi] : viewing_.boxes) {
+      const glm::dvec3 d = p - glm::clamp(p, lo, hi);
+      d2 = std::min(d2, glm::dot(d, d));
+    }
+    return 1.0 / std::max(d2, opt_.min_view_distance * opt_.min_view_distance);
   }
 
   /// Each vertex's quadric: its faces' planes weighted by area / D^2, and
@@ -265,6 +308,7 @@ class Decimator {
     // face and eye, not per edge end and eye).
     const std::size_t words = (eyes.size() + 63) / 64;
     std::vector<std::uint64_t> facing(opt_.contour_weight > 0 ? nf * words : 0, 0);
+    const PointArrays eye_arrays(eyes);
     stands_for_.resize(nf);
     tbb::parallel_for(std::uint32_t(0), (nf + kBlock - 1) / kBlock, [&](std::uint32_t blk) {
       for (std::uint32_t f = blk * kBlock; f < std::min(nf, (blk + 1) * kBlock); ++f) {
@@ -278,10 +322,8 @@ class Decimator {
           continue;
         }
         const glm::dvec3 u = n / len;
-        plane[f] = {u, -glm::dot(u, a), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
-        if (!facing.empty())
-          for (std::size_t e = 0; e < eyes.size(); ++e)
-            if (glm::dot(n, a - eyes[e]) > 0) facing[f * words + e / 64] |= std::uint64_t(1) << (e % 64);
+        plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
+        if (!facing.empty()) eye_arrays.facing(n, a, &facing[f * words]);
       }
     });
     q_.assign(nv, Quadric{});
@@ -319,7 +361,8 @@ class Decimator {
             const double len = glm::length(n);
             if (len > 0) {
               n /= len;
-              qx += Quadric::plane(n, -glm::dot(n, a), opt_.border_weight * el * el * inv_d2(0.5 * (a + b)));
+              const double w = opt_.border_weight * el * el * inv_d2(0.5 * (a + b));
+              qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
               ++count;
             }
           } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
@@ -341,7 +384,8 @@ class Decimator {
                 if (!(len > 0)) continue;
                 n /= len;
                 const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-                qx += Quadric::plane(n, -glm::dot(n, a), opt_.contour_weight * el * el / (D * D));
+                const double w = opt_.contour_weight * el * el / (D * D);
+                qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
                 ++count;
               }
           }
@@ -622,30 +666,24 @@ class Decimator {
   Placement evaluate(std::uint32_t a, std::uint32_t b) const {
     Quadric q = q_[a];
     q += q_[b];
-    glm::dvec3 best_p(0.0);
-    double best = std::numeric_limits<double>::infinity();
     std::uint32_t from = a, to = b;
     // The ends first (a half-edge collapse keeps positions exact where the
-    // optimum is no better: corners stay corners), then the midpoint and the
-    // quadric's optimum when they are clearly better. Differences below
+    // optimum is no better: corners stay corners), then the quadric's
+    // optimum nearest the midpoint when it is clearly better. Differences below
     // `noise` (1e-6 rad RMS over the area) are rounding: they must not move
     // a vertex off an exact position.
     const double noise = 1e-12 * q.area;
-    const glm::dvec3 candidates[3] = {m_.positions[b], m_.positions[a], 0.5 * (m_.positions[a] + m_.positions[b])};
-    for (int i = 0; i < 3; ++i) {
-      const double e = q.eval(candidates[i]);
-      if (e < best * (1.0 - 1e-9) - noise) {
-        best = e, best_p = candidates[i];
-        if (i == 1)
-          from = b, to = a;  // keep the vertex the target sits on
-        else
-          from = a, to = b;
-      }
-    }
-    glm::dvec3 opt_p;
-    if (q.optimum(opt_p)) {
-      const double e = q.eval(opt_p);
-      if (e < best * (1.0 - 1e-9) - noise) best = e, best_p = opt_p, from = a, to = b;
+    const double e_b = q.eval(m_.positions[b] - centre_), e_a = q.eval(m_.positions[a] - centre_);
+    double best = e_b;
+    glm::dvec3 best_p = m_.positions[b];
+    if (e_a < best * (1.0 - 1e-9) - noise) best = e_a, best_p = m_.positions[a], from = b, to = a;  // keep a's place
+    if (best > noise) {  // else nothing can be clearly better
+      const glm::dvec3 mid = 0.5 * (m_.positions[a] - centre_ + (m_.positions[b] - centre_));
+      glm::dvec3 p;
+      if (!q.optimum_near(mid, opt_.placement_regularisation, p))
+        p = mid;  // the optimum is never worse than the midpoint
+      const double e = q.eval(p);
+      if (e < best * (1.0 - 1e-9) - noise) best = e, best_p = p + centre_, from = a, to = b;
     }
     // Flat regions cost nothing: prefer short edges there, so that they
     // coarsen evenly instead of growing fans around a few vertices.
@@ -859,6 +897,8 @@ class Decimator {
   const DecimateOptions& opt_;
   const bool trace_ = std::getenv("PANOPREP_DECIMATE_TRACE") != nullptr;  ///< a line a pass on stderr
   ViewingRegion viewing_;
+  glm::dvec3 centre_{0.0};   ///< quadrics are of positions - centre_
+  PointArrays view_points_;  ///< viewing_.points, by coordinate
   double cos_flip_ = 0, tie_scale_ = 0;
   std::vector<Quadric> q_;
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it

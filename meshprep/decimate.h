@@ -58,6 +58,12 @@ struct DecimateOptions {
   /// best of 0/4/16/64 on the sample (docs/decimation.md).
   double contour_weight = 16.0;
   double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
+  /// The survivor goes to the minimiser of its quadric plus this x the
+  /// quadric's mean eigenvalue x the squared distance to the edge's
+  /// midpoint (when clearly better than either end): the optimum where it
+  /// is well defined, the one nearest the midpoint along a tube's axis.
+  /// 1e-3 was the best of 1e-6/1e-3/1e-2/1e-1 on the sample.
+  double placement_regularisation = 1e-3;
   /// Whole connected pieces may vanish, at the cost of their area moving by
   /// the angle they subtend from the nearest viewing place.
   bool remove_pieces = true;

@@ -30,18 +30,30 @@ struct Quadric {
     return a2 * x * x + 2 * ab * x * y + 2 * ac * x * z + 2 * ad * x + b2 * y * y + 2 * bc * y * z + 2 * bd * y +
            c2 * z * z + 2 * cd * z + d2;
   }
-  /// The minimiser, when the system is well conditioned (false otherwise).
-  bool optimum(glm::dvec3& out) const {
-    // A x = -(ad, bd, cd) with A symmetric, by its cofactors (one determinant,
-    // one division: this runs for every edge of every pass).
-    const double c00 = b2 * c2 - bc * bc, c01 = ac * bc - ab * c2, c02 = ab * bc - ac * b2;
-    const double c11 = a2 * c2 - ac * ac, c12 = ab * ac - a2 * bc, c22 = a2 * b2 - ab * ab;
-    const double det = a2 * c00 + ab * c01 + ac * c02;
-    const double scale = std::abs(a2 * b2 * c2) + 1e-300;
-    if (std::abs(det) < 1e-9 * scale) return false;
+  /// The minimiser of q(x) + eps |x - ref|^2, eps = `reg` x the mean of
+  /// A's eigenvalues: q's optimum where it is well defined, and the optimum
+  /// nearest `ref` where it is not (along a cylinder's axis, across a
+  /// plane). The regularised system is never singular, so thin tubes get
+  /// the placement that keeps their outline, not an end. False only for an
+  /// empty quadric or a non-finite answer.
+  bool optimum_near(const glm::dvec3& ref, double reg, glm::dvec3& out) const {
+    const double eps = reg * (a2 + b2 + c2) / 3.0;
+    if (!(eps > 0)) return false;
+    // (A + eps I) d = -(A ref + b), x = ref + d: solved about ref, so far
+    // from the origin the correction keeps its digits. By cofactors (one
+    // determinant, one division: this runs for every edge of every pass).
+    const double A = a2 + eps, B = b2 + eps, C = c2 + eps;
+    const double gx = a2 * ref.x + ab * ref.y + ac * ref.z + ad;
+    const double gy = ab * ref.x + b2 * ref.y + bc * ref.z + bd;
+    const double gz = ac * ref.x + bc * ref.y + c2 * ref.z + cd;
+    const double c00 = B * C - bc * bc, c01 = ac * bc - ab * C, c02 = ab * bc - ac * B;
+    const double c11 = A * C - ac * ac, c12 = ab * ac - A * bc, c22 = A * B - ab * ab;
+    const double det = A * c00 + ab * c01 + ac * c02;
+    if (!(std::abs(det) > 0)) return false;
     const double inv = -1.0 / det;
-    out = glm::dvec3(c00 * ad + c01 * bd + c02 * cd, c01 * ad + c11 * bd + c12 * cd, c02 * ad + c12 * bd + c22 * cd) *
-          inv;
+    out = ref +
+          glm::dvec3(c00 * gx + c01 * gy + c02 * gz, c01 * gx + c11 * gy + c12 * gz, c02 * gx + c12 * gy + c22 * gz) *
+              inv;
     return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
   }
 };

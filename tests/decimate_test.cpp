@@ -99,6 +99,36 @@ TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
       EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0) << "a corner moved: (" << p.x << ", " << p.y << ", " << p.z << ")";
 }
 
+TEST(Decimate, FarFromTheOriginCornersStayExactAndErrorsStayTheSame) {
+  // Survey coordinates: 500 km out. Quadrics of absolute positions lose
+  // their digits there (|p|^2 ~ 1e11); the result must not.
+  const glm::dvec3 offset(5e5, 1e3, -5e5);
+  Mesh cube = tessellated_cube(8);
+  clean(cube);
+  for (auto& p : cube.positions) p += offset;
+  DecimateOptions o;
+  o.target_faces = 12;
+  const DecimateResult rc = decimate(cube, o);
+  EXPECT_EQ(rc.output_faces, 12u) << rc.stop_reason;
+  EXPECT_LT(rc.max_error_deg, 1e-4);
+  for (const auto& p : cube.positions)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_TRUE(p[k] == offset[k] || p[k] == offset[k] + 1.0) << "a corner moved: " << p[k] - offset[k];
+
+  Mesh near = sphere(64, 32, 1.0);
+  for (auto& p : near.positions) p *= 1.0 + 0.05 * std::sin(5 * p.x) * std::cos(3 * p.z);
+  Mesh far = near;
+  for (auto& p : far.positions) p += offset;
+  DecimateOptions s;
+  s.target_faces = 300;
+  const DecimateResult rn = decimate(near, s);
+  const DecimateResult rf = decimate(far, s);
+  EXPECT_EQ(rf.output_faces, rn.output_faces);
+  EXPECT_NEAR(rf.max_error_deg, rn.max_error_deg, 0.01 * rn.max_error_deg);
+  for (auto& p : far.positions) p -= offset;  // (a volume about the origin would lose the digits too)
+  EXPECT_NEAR(signed_volume(far), signed_volume(near), 1e-3 * signed_volume(near));
+}
+
 TEST(Decimate, ProvenanceListsEveryInputFaceOnceUnderTheOutputFaceThatCoversIt) {
   // Each of the cube's 12 output faces must stand for input faces of its own
   // side (the same plane), and the lists together hold every input face.
