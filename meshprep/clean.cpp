@@ -48,27 +48,36 @@ std::vector<std::uint32_t> weld_map(const std::vector<glm::dvec3>& pos, double t
   std::vector<Slot> table(cap);
   std::vector<std::uint32_t> next(n, kEmpty);
   const double tol2 = tol * tol;
-  auto slot = [&](std::int32_t x, std::int32_t y, std::int32_t z) -> Slot& {
+  auto hash = [](std::int32_t x, std::int32_t y, std::int32_t z) {
     // splitmix64's finaliser over the packed cell: grids of vertices make
     // regular cell patterns that a plain xor of products clusters.
     std::uint64_t h = (std::uint64_t(std::uint32_t(x)) * 0x9E3779B97F4A7C15ull) ^
                       (std::uint64_t(std::uint32_t(y)) << 21) ^ (std::uint64_t(std::uint32_t(z)) << 42) ^
                       std::uint64_t(std::uint32_t(z));
     h ^= h >> 30, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 27, h *= 0x94D049BB133111EBull, h ^= h >> 31;
-    for (std::size_t i = h & (cap - 1);; i = (i + 1) & (cap - 1)) {
+    return h;
+  };
+  auto cell = [&](const glm::dvec3& p, int k) { return std::int32_t(std::floor((p[k] - origin[k]) / cs)); };
+  auto slot = [&](std::int32_t x, std::int32_t y, std::int32_t z) -> Slot& {
+    for (std::size_t i = hash(x, y, z) & (cap - 1);; i = (i + 1) & (cap - 1)) {
       Slot& s = table[i];
       if (s.head == kEmpty || (s.x == x && s.y == y && s.z == z)) return s;
     }
   };
 
+  constexpr std::size_t kAhead = 16;  // each lookup is a cache miss in a large table: load a few vertices ahead
   for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      const glm::dvec3& q = pos[i + kAhead];
+      __builtin_prefetch(&table[hash(cell(q, 0), cell(q, 1), cell(q, 2)) & (cap - 1)]);
+    }
     const glm::dvec3 p = pos[i];
     std::uint32_t found = kEmpty;
     glm::ivec3 lo, hi, own;
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::int32_t(std::floor((p[k] - tol - origin[k]) / cs));
       hi[k] = std::int32_t(std::floor((p[k] + tol - origin[k]) / cs));
-      own[k] = std::int32_t(std::floor((p[k] - origin[k]) / cs));
+      own[k] = cell(p, k);
     }
     for (std::int32_t x = lo[0]; x <= hi[0]; ++x)
       for (std::int32_t y = lo[1]; y <= hi[1]; ++y)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,8 +21,8 @@ TEST(RadixSort, MatchesAStableSortOnRandomKeys) {
     s ^= s << 13, s ^= s >> 7, s ^= s << 17;
     return s;
   };
-  for (const std::size_t n : {0u, 1u, 7u, 5000u}) {
-    for (const int spread : {3, 32}) {  // many ties; then full 32-bit keys
+  for (const std::size_t n : {0u, 1u, 7u, 5000u, 300000u}) {  // the last: many chunks, in parallel
+    for (const int spread : {3, 32}) {                        // many ties; then full 32-bit keys
       std::vector<Item> items(n), scratch;
       for (std::size_t i = 0; i < n; ++i)
         items[i] = {spread == 32 ? std::uint32_t(rnd()) : std::uint32_t(rnd() % 3) << 20, std::uint32_t(i)};
@@ -34,6 +36,19 @@ TEST(RadixSort, MatchesAStableSortOnRandomKeys) {
       }
     }
   }
+}
+
+TEST(RadixSort, TheSameOnOneThreadAsOnTwo) {
+  std::vector<Item> one(200000), two, scratch;
+  for (std::size_t i = 0; i < one.size(); ++i)
+    one[i] = {std::uint32_t((i * 2654435761u) >> 7) % 5000u, std::uint32_t(i)};
+  two = one;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    radix_sort(one, scratch, [](const Item& i) { return i.key; });
+  }
+  radix_sort(two, scratch, [](const Item& i) { return i.key; });
+  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i].id, two[i].id) << i;
 }
 
 TEST(RadixSort, SortKeyOrdersNonNegativeDoubles) {
