@@ -189,8 +189,11 @@ class Decimator {
       const std::size_t alive_before = live_.size();
       const std::size_t goal = opt_.target_faces > 0 ? alive_before - opt_.target_faces : alive_before;
       const std::size_t edge_goal = goal / 2;  // an interior collapse removes two faces
-      const std::uint32_t key_goal = opt_.target_faces > 0 && edge_goal < cands_.size()
-                                         ? sort_key(kPassErrorBound * key_cost(cands_[edge_goal].key))
+      // The goal's rank counts past the collapses the last pass found
+      // invalid: near the end they are the cheapest, and ranked first again.
+      const std::size_t rank = edge_goal + rejected_;
+      const std::uint32_t key_goal = opt_.target_faces > 0 && rank < cands_.size()
+                                         ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
                                          : 0xffffffffu;
       std::fill(locked_.begin(), locked_.end(), 0);
 
@@ -247,6 +250,7 @@ class Decimator {
       kept_last_piece |= serial.kept_last_piece;
       const bool over_limit = serial.over_limit;
       const std::size_t done = serial.collapses + serial.pieces;
+      rejected_ = serial.tried - serial.collapses;
       live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
                   live_.end());
       PANOPREP_DCHECK(live_.size() == alive_);
@@ -911,6 +915,7 @@ class Decimator {
   std::vector<std::vector<Candidate>> per_block_, prev_block_;
   std::vector<std::uint32_t> changed_at_;  ///< per vertex: the last pass that moved it (or changed its quadric)
   std::uint32_t pass_ = 0;
+  std::size_t rejected_ = 0;           ///< collapses the last pass tried and found invalid
   std::vector<std::uint64_t> mark_;    ///< per vertex: the mark of the valid() call that saw it
   std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, then the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
