@@ -1,7 +1,9 @@
 // Whole-process decimation: `panoprep decimate` (load, clean, decimate,
 // write; the real program, run as a child process) against the time of
 // loading the same OBJ, running meshopt_simplify to the same face count and
-// writing the result, in this process. One line a case: seconds of each
+// writing the result, as a child process too (this program with --peer:
+// both start, fault in their memory and exit alike; the time of the same
+// work inside this process is printed beside it). One line a case: seconds of each
 // (the fastest of three runs: this VM's timings vary by up to 40 %), their
 // ratio, the child's peak memory and its stage times.
 //   build/bin/panoprep_bench_pipeline [DETAIL...]   (default: 0.527 = ~400k faces, 1.863 = ~5M)
@@ -12,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -60,6 +63,12 @@ double peer_pipeline(const std::string& in, const std::string& out, std::size_t 
 int main(int argc, char** argv) {
   meshprep::use_large_pages(argv);  // the same memory settings as panoprep's: the peer loads as fast
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  if (argc == 5 && std::string(argv[1]) == "--peer") {  // the peer as a process of its own, like panoprep
+    std::size_t faces = 0;
+    peer_pipeline(argv[2], argv[3], std::strtoull(argv[4], nullptr, 10), &faces);
+    std::printf("%zu\n", faces);
+    return 0;
+  }
   std::vector<double> details;
   for (int i = 1; i < argc; ++i) details.push_back(std::atof(argv[i]));
   if (details.empty()) details = {0.527, 1.863};
@@ -78,14 +87,24 @@ int main(int argc, char** argv) {
     for (const double ratio : {0.01, 0.002}) {
       const std::size_t target = static_cast<std::size_t>(ratio * nf);
       std::size_t peer_faces = 0;
-      double peer = 1e30, ours = 1e30;
+      double peer = 1e30, peer_in_process = 1e30, ours = 1e30;
       nlohmann::json j;
       const std::string report = (dir / "report.json").string();
       const std::string cmd = exe.string() + " decimate " + obj + " -o " + (dir / "out.obj").string() + " --faces " +
                               std::to_string(target) + " --layout " + layout + " --report " + report + " -q";
+      const std::string peer_cmd = fs::canonical("/proc/self/exe").string() + " --peer " + obj + " " +
+                                   (dir / "peer.obj").string() + " " + std::to_string(target);
       for (int run = 0; run < 3; ++run) {
-        peer = std::min(peer, peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces));
-        const auto t = Clock::now();
+        peer_in_process =
+            std::min(peer_in_process, peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces));
+        auto t = Clock::now();
+        FILE* child = ::popen(peer_cmd.c_str(), "r");
+        if (!child || std::fscanf(child, "%zu", &peer_faces) != 1 || ::pclose(child) != 0) {
+          std::printf("  the peer process failed: %s\n", peer_cmd.c_str());
+          return 1;
+        }
+        peer = std::min(peer, since(t));
+        t = Clock::now();
         const int rc = std::system(cmd.c_str());
         const double s = since(t);
         if (rc != 0) {
@@ -102,10 +121,11 @@ int main(int argc, char** argv) {
       const auto& st = j["stage_seconds"];
       std::printf(
           "  %.1f %% = %zu faces: panoprep %.2f s (read %.2f, clean %.2f, decimate %.2f, write %.2f; peak %.0f MB, "
-          "%zu faces) | load+meshopt_simplify+write %.2f s (%zu faces) | ratio %.2f\n",
+          "%zu faces) | load+meshopt_simplify+write %.2f s as a process (%.2f s in this one; %zu faces) | ratio "
+          "%.2f\n",
           100 * ratio, target, ours, st["read"].get<double>(), st["clean"].get<double>(), st["decimate"].get<double>(),
           st["write"].get<double>(), double(ru.ru_maxrss) / 1024.0, j["output_faces"].get<std::size_t>(), peer,
-          peer_faces, ours / peer);
+          peer_in_process, peer_faces, ours / peer);
     }
   }
   fs::remove_all(dir);
