@@ -297,7 +297,9 @@ class Decimator {
   /// the planes of the open borders and contour edges at it. In parallel
   /// over vertices, each summing in a fixed order: nothing depends on threads.
   void build_quadrics() {
-    const std::vector<glm::dvec3> eyes = contour_viewpoints();
+    std::vector<double> eye_w;
+    std::vector<std::size_t> box_eyes;
+    const std::vector<glm::dvec3> eyes = contour_viewpoints(eye_w, box_eyes);
     const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
     const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
     alive_ = nf;
@@ -327,7 +329,7 @@ class Decimator {
         }
         const glm::dvec3 u = n / len;
         plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
-        if (!facing.empty()) eye_arrays.facing(n, a, &facing[f * words]);
+        if (!facing.empty()) facing_bits(eye_arrays, box_eyes, n, a, &facing[f * words]);
       }
     });
     q_.assign(nv, Quadric{});
@@ -388,7 +390,8 @@ class Decimator {
                 if (!(len > 0)) continue;
                 n /= len;
                 const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-                const double w = opt_.contour_weight * el * el / (D * D);
+                const double w =
+                    eye_w[wd * 64 + std::size_t(__builtin_ctzll(bits))] * opt_.contour_weight * el * el / (D * D);
                 qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
                 ++count;
               }
@@ -403,13 +406,51 @@ class Decimator {
     if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
   }
 
-  /// Where contours are judged from: the viewing points, and each box's
-  /// corners and centre.
-  std::vector<glm::dvec3> contour_viewpoints() const {
+  /// Which eyes face f (normal n, through a) is turned to: the points one by
+  /// one; a box's eyes all at once when the face's plane misses the box
+  /// (most faces: the ground, walls, everything outside the walk volume).
+  void facing_bits(const PointArrays& eyes, const std::vector<std::size_t>& box_eyes, const glm::dvec3& n,
+                   const glm::dvec3& a, std::uint64_t* words) const {
+    const double na = glm::dot(n, a);
+    auto test = [&](std::size_t i) {
+      words[i / 64] |= std::uint64_t(n.x * eyes.x[i] + n.y * eyes.y[i] + n.z * eyes.z[i] < na) << (i % 64);
+    };
+    for (std::size_t i = 0; i < box_eyes[0]; ++i) test(i);
+    for (std::size_t b = 0; b < viewing_.boxes.size(); ++b) {
+      const auto& [lo, hi] = viewing_.boxes[b];
+      const double c = glm::dot(n, 0.5 * (lo + hi));
+      const double r = 0.5 * glm::dot(glm::abs(n), hi - lo);
+      const double margin = 1e-9 * (std::abs(na) + std::abs(c) + r);  // else the eyes' own tests decide
+      if (c + r < na - margin) {
+        for (std::size_t i = box_eyes[b]; i < box_eyes[b + 1]; ++i) words[i / 64] |= std::uint64_t(1) << (i % 64);
+      } else if (!(c - r > na + margin)) {
+        for (std::size_t i = box_eyes[b]; i < box_eyes[b + 1]; ++i) test(i);
+      }
+    }
+  }
+
+  /// Where contours are judged from: the viewing points (weight 1 each),
+  /// and each box on a grid of about contour_eye_spacing (a single layer
+  /// across a side shorter than that: walk volumes are thin in height), the
+  /// box's eyes sharing the weight of 9 (what its corners and centre had).
+  /// Eyes of box i are eyes[box_eyes[i] .. box_eyes[i + 1]).
+  std::vector<glm::dvec3> contour_viewpoints(std::vector<double>& w, std::vector<std::size_t>& box_eyes) const {
     std::vector<glm::dvec3> eyes = viewing_.points;
+    w.assign(eyes.size(), 1.0);
+    box_eyes.assign(1, eyes.size());
+    const double spacing = std::max(opt_.contour_eye_spacing, 1e-3);
     for (const auto& [lo, hi] : viewing_.boxes) {
-      for (int c = 0; c < 8; ++c) eyes.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
-      eyes.push_back(0.5 * (lo + hi));
+      glm::ivec3 n;
+      for (int k = 0; k < 3; ++k) n[k] = 1 + int(std::min(64.0, std::floor((hi[k] - lo[k]) / spacing + 0.5)));
+      for (int x = 0; x < n.x; ++x)
+        for (int y = 0; y < n.y; ++y)
+          for (int z = 0; z < n.z; ++z) {
+            const glm::dvec3 t(n.x > 1 ? double(x) / (n.x - 1) : 0.5, n.y > 1 ? double(y) / (n.y - 1) : 0.5,
+                               n.z > 1 ? double(z) / (n.z - 1) : 0.5);
+            eyes.push_back(lo + t * (hi - lo));
+            w.push_back(9.0 / (n.x * n.y * n.z));
+          }
+      box_eyes.push_back(eyes.size());
     }
     return eyes;
   }

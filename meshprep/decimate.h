@@ -54,9 +54,15 @@ struct DecimateOptions {
   double border_weight = 4.0;  ///< of the perpendicular planes along open borders
   /// Of the planes through contour edges and the viewpoints they are
   /// contours from (one face turned to the viewpoint, the other away;
-  /// viewpoints: the points, and each box's corners and centre). 16 was the
-  /// best of 0/4/16/64 on the sample (docs/decimation.md).
-  double contour_weight = 16.0;
+  /// viewpoints: the points, and each box sampled on a grid, its eyes
+  /// sharing the weight of 9). 32 was the best of 8/16/32 on the sample
+  /// with the grid (docs/decimation.md).
+  double contour_weight = 32.0;
+  /// Metres between the eyes a box is sampled with for contours (a single
+  /// layer across a side shorter than this). 5 m: the sample's 30 x 30 m
+  /// walk volume gets 7 x 1 x 7 eyes; its corners and centre alone gave
+  /// 1.7x the contour chamfer at 2 % (docs/decimation.md).
+  double contour_eye_spacing = 5.0;
   double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
   /// The survivor goes to the minimiser of its quadric plus this x the
   /// quadric's mean eigenvalue x the squared distance to the edge's
