@@ -8,16 +8,21 @@
 // the RMS angle over the area the collapse affects. Open borders add
 // perpendicular constraint planes (`border_weight`), so silhouettes of thin
 // pieces hold; so do contour edges, with planes through the edge and each
-// viewpoint it is a contour from (`contour_weight`). A collapse is refused when it would make the mesh
-// non-manifold (link condition), duplicate a face, flip a face (its normal
+// viewpoint it is a contour from (`contour_weight`). A collapse is refused
+// when it would make the mesh non-manifold (link condition), duplicate a
+// face, flip a face (its normal
 // turning by more than `max_normal_turn_deg` in the collapse, or from the
 // normal of the input face it descends from) or make a degenerate one.
 //
 // Collapses are made in passes over the whole mesh (as meshoptimizer does):
 // each pass ranks every edge by error and takes, in that order, collapses
 // whose ends no earlier collapse of the pass touched, up to what the target
-// needs and 1.5 x the error at which the pass would meet it. Results do not
-// depend on the number of threads.
+// needs and 1.5 x the error at which the pass would meet it. Within a pass,
+// fixed blocks of vertices take their own collapses in parallel; collapses
+// reaching across blocks wait for a serial walk. Results do not depend on
+// the number of threads. Quadrics are of positions about the centre of the
+// bounds (far from the origin they keep their digits); positions that do
+// not move keep their exact input values.
 //
 // Returns what it achieved: faces, the largest error of the collapses made,
 // and why it stopped.
