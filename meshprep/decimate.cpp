@@ -16,27 +16,6 @@
 
 namespace meshprep {
 
-double ViewingRegion::distance(const glm::dvec3& p) const {
-  double best = std::numeric_limits<double>::infinity();  // squared: one square root, not one a place
-  for (const auto& q : points) best = std::min(best, glm::dot(p - q, p - q));
-  for (const auto& [lo, hi] : boxes) {
-    const glm::dvec3 d = p - glm::clamp(p, lo, hi);
-    best = std::min(best, glm::dot(d, d));
-  }
-  return std::sqrt(best);
-}
-
-ViewingRegion ViewingRegion::around(const Box3& b) {
-  ViewingRegion r;
-  if (b.empty()) return r;
-  const glm::dvec3 c = b.center(), h = glm::max(b.size(), glm::dvec3(1e-6));  // grown to twice the size
-  for (int x = -1; x <= 1; ++x)
-    for (int y = -1; y <= 1; ++y)
-      for (int z = -1; z <= 1; ++z)
-        if (x || y || z) r.points.push_back(c + glm::dvec3(x, y, z) * h);
-  return r;
-}
-
 namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
@@ -58,39 +37,6 @@ constexpr std::size_t kMinRound = 1024;                ///< fewer candidates tha
 
 /// Whether face `t` has vertex `w`.
 inline bool has_vertex(const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; }
-
-/// Points by coordinate, for the per-face loops over viewpoints (four
-/// independent sums a step: these loops run for every face).
-struct PointArrays {
-  std::vector<double> x, y, z;
-  PointArrays() = default;
-  explicit PointArrays(const std::vector<glm::dvec3>& p) {
-    for (const glm::dvec3& q : p) x.push_back(q.x), y.push_back(q.y), z.push_back(q.z);
-  }
-  std::size_t size() const { return x.size(); }
-  /// The smallest squared distance from p to a point (+inf: none).
-  double nearest2(const glm::dvec3& p) const {
-    double best[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
-    std::size_t i = 0;
-    for (; i + 4 <= size(); i += 4)
-      for (int k = 0; k < 4; ++k) {
-        const double dx = p.x - x[i + k], dy = p.y - y[i + k], dz = p.z - z[i + k];
-        best[k] = std::min(best[k], dx * dx + dy * dy + dz * dz);
-      }
-    for (; i < size(); ++i) {
-      const double dx = p.x - x[i], dy = p.y - y[i], dz = p.z - z[i];
-      best[0] = std::min(best[0], dx * dx + dy * dy + dz * dz);
-    }
-    return std::min(std::min(best[0], best[1]), std::min(best[2], best[3]));
-  }
-  /// Bit i of word i / 64: whether point i is on the side of the plane
-  /// through `a` that normal `n` points away from (the face is turned to it).
-  void facing(const glm::dvec3& n, const glm::dvec3& a, std::uint64_t* words) const {
-    const double na = glm::dot(n, a);
-    for (std::size_t i = 0; i < size(); ++i)
-      words[i / 64] |= std::uint64_t(n.x * x[i] + n.y * y[i] + n.z * z[i] < na) << (i % 64);
-  }
-};
 
 /// Where an edge's collapse puts the survivor, and what it costs.
 struct Placement {
@@ -147,7 +93,6 @@ class Decimator {
     // digits that rank small collapses. Positions themselves stay as they
     // are (what does not move keeps its exact input value).
     centre_ = bounds.center();
-    view_points_ = PointArrays(viewing_.points);
     cos_flip_ = std::cos(opt.max_normal_turn_deg / kRadToDeg);
     const double diag = std::max(bounds.diagonal(), 1e-9);
     tie_scale_ = 1e-14 / (diag * diag);
@@ -285,11 +230,7 @@ class Decimator {
   /// (never below min_view_distance). (The mean of 1 / D^2 over sampled
   /// viewpoints was tried: lower chamfer at 0.2 %, more wrong surface.)
   double inv_d2(const glm::dvec3& p) const {
-    double d2 = view_points_.nearest2(p);
-    for (const auto& [lo, hi] : viewing_.boxes) {
-      const glm::dvec3 d = p - glm::clamp(p, lo, hi);
-      d2 = std::min(d2, glm::dot(d, d));
-    }
+    const double d2 = viewing_.distance2(p);
     return 1.0 / std::max(d2, opt_.min_view_distance * opt_.min_view_distance);
   }
 
@@ -297,9 +238,7 @@ class Decimator {
   /// the planes of the open borders and contour edges at it. In parallel
   /// over vertices, each summing in a fixed order: nothing depends on threads.
   void build_quadrics() {
-    std::vector<double> eye_w;
-    std::vector<std::size_t> box_eyes;
-    const std::vector<glm::dvec3> eyes = contour_viewpoints(eye_w, box_eyes);
+    const ContourEyes eyes(viewing_, opt_.contour_eye_spacing);
     const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
     const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
     alive_ = nf;
@@ -312,9 +251,8 @@ class Decimator {
     // Which eyes each face is turned to, a bit each: an edge is a contour
     // from the eyes where its two faces' bits differ (one plane test per
     // face and eye, not per edge end and eye).
-    const std::size_t words = (eyes.size() + 63) / 64;
+    const std::size_t words = eyes.words();
     std::vector<std::uint64_t> facing(opt_.contour_weight > 0 ? nf * words : 0, 0);
-    const PointArrays eye_arrays(eyes);
     stands_for_.resize(nf);
     tbb::parallel_for(std::uint32_t(0), (nf + kBlock - 1) / kBlock, [&](std::uint32_t blk) {
       for (std::uint32_t f = blk * kBlock; f < std::min(nf, (blk + 1) * kBlock); ++f) {
@@ -329,7 +267,7 @@ class Decimator {
         }
         const glm::dvec3 u = n / len;
         plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
-        if (!facing.empty()) facing_bits(eye_arrays, box_eyes, n, a, &facing[f * words]);
+        if (!facing.empty()) eyes.facing(n, a, &facing[f * words]);
       }
     });
     q_.assign(nv, Quadric{});
@@ -377,21 +315,20 @@ class Decimator {
             // contour's image in place; leaving it moves the contour by
             // (distance / D) radians.
             const std::uint32_t f1 = ring[i].second, f2 = ring[i + 1].second;
-            if (glm::dot(plane[f1].n, plane[f2].n) >
-                1 - 1e-12) {  // coplanar faces: a contour from no eye off their plane
-              i = j;
+            if (glm::dot(plane[f1].n, plane[f2].n) > 1 - 1e-12) {
+              i = j;  // coplanar faces: a contour from no eye off their plane
               continue;
             }
             for (std::size_t wd = 0; wd < words; ++wd)
               for (std::uint64_t bits = facing[f1 * words + wd] ^ facing[f2 * words + wd]; bits; bits &= bits - 1) {
-                const glm::dvec3& e = eyes[wd * 64 + std::size_t(__builtin_ctzll(bits))];
+                const std::size_t ei = wd * 64 + std::size_t(__builtin_ctzll(bits));
+                const glm::dvec3 e = eyes.eye(ei);
                 glm::dvec3 n = glm::cross(b - a, e - a);
                 const double len = glm::length(n);
                 if (!(len > 0)) continue;
                 n /= len;
                 const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-                const double w =
-                    eye_w[wd * 64 + std::size_t(__builtin_ctzll(bits))] * opt_.contour_weight * el * el / (D * D);
+                const double w = eyes.weight[ei] * opt_.contour_weight * el * el / (D * D);
                 qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
                 ++count;
               }
@@ -404,55 +341,6 @@ class Decimator {
     std::size_t n_edge_planes = 0;
     for (const std::size_t c : edge_planes) n_edge_planes += c;
     if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
-  }
-
-  /// Which eyes face f (normal n, through a) is turned to: the points one by
-  /// one; a box's eyes all at once when the face's plane misses the box
-  /// (most faces: the ground, walls, everything outside the walk volume).
-  void facing_bits(const PointArrays& eyes, const std::vector<std::size_t>& box_eyes, const glm::dvec3& n,
-                   const glm::dvec3& a, std::uint64_t* words) const {
-    const double na = glm::dot(n, a);
-    auto test = [&](std::size_t i) {
-      words[i / 64] |= std::uint64_t(n.x * eyes.x[i] + n.y * eyes.y[i] + n.z * eyes.z[i] < na) << (i % 64);
-    };
-    for (std::size_t i = 0; i < box_eyes[0]; ++i) test(i);
-    for (std::size_t b = 0; b < viewing_.boxes.size(); ++b) {
-      const auto& [lo, hi] = viewing_.boxes[b];
-      const double c = glm::dot(n, 0.5 * (lo + hi));
-      const double r = 0.5 * glm::dot(glm::abs(n), hi - lo);
-      const double margin = 1e-9 * (std::abs(na) + std::abs(c) + r);  // else the eyes' own tests decide
-      if (c + r < na - margin) {
-        for (std::size_t i = box_eyes[b]; i < box_eyes[b + 1]; ++i) words[i / 64] |= std::uint64_t(1) << (i % 64);
-      } else if (!(c - r > na + margin)) {
-        for (std::size_t i = box_eyes[b]; i < box_eyes[b + 1]; ++i) test(i);
-      }
-    }
-  }
-
-  /// Where contours are judged from: the viewing points (weight 1 each),
-  /// and each box on a grid of about contour_eye_spacing (a single layer
-  /// across a side shorter than that: walk volumes are thin in height), the
-  /// box's eyes sharing the weight of 9 (what its corners and centre had).
-  /// Eyes of box i are eyes[box_eyes[i] .. box_eyes[i + 1]).
-  std::vector<glm::dvec3> contour_viewpoints(std::vector<double>& w, std::vector<std::size_t>& box_eyes) const {
-    std::vector<glm::dvec3> eyes = viewing_.points;
-    w.assign(eyes.size(), 1.0);
-    box_eyes.assign(1, eyes.size());
-    const double spacing = std::max(opt_.contour_eye_spacing, 1e-3);
-    for (const auto& [lo, hi] : viewing_.boxes) {
-      glm::ivec3 n;
-      for (int k = 0; k < 3; ++k) n[k] = 1 + int(std::min(64.0, std::floor((hi[k] - lo[k]) / spacing + 0.5)));
-      for (int x = 0; x < n.x; ++x)
-        for (int y = 0; y < n.y; ++y)
-          for (int z = 0; z < n.z; ++z) {
-            const glm::dvec3 t(n.x > 1 ? double(x) / (n.x - 1) : 0.5, n.y > 1 ? double(y) / (n.y - 1) : 0.5,
-                               n.z > 1 ? double(z) / (n.z - 1) : 0.5);
-            eyes.push_back(lo + t * (hi - lo));
-            w.push_back(9.0 / (n.x * n.y * n.z));
-          }
-      box_eyes.push_back(eyes.size());
-    }
-    return eyes;
   }
 
   /// Connected pieces (by shared vertices), each a candidate for removal at
@@ -942,8 +830,7 @@ class Decimator {
   const DecimateOptions& opt_;
   const bool trace_ = std::getenv("PANOPREP_DECIMATE_TRACE") != nullptr;  ///< a line a pass on stderr
   ViewingRegion viewing_;
-  glm::dvec3 centre_{0.0};   ///< quadrics are of positions - centre_
-  PointArrays view_points_;  ///< viewing_.points, by coordinate
+  glm::dvec3 centre_{0.0};  ///< quadrics are of positions - centre_
   double cos_flip_ = 0, tie_scale_ = 0;
   std::vector<Quadric> q_;
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it

@@ -32,20 +32,9 @@
 #include <vector>
 
 #include "meshprep/mesh.h"
+#include "meshprep/viewing_region.h"
 
 namespace meshprep {
-
-/// Where a viewer can be: points and boxes.
-struct ViewingRegion {
-  std::vector<glm::dvec3> points;
-  std::vector<std::pair<glm::dvec3, glm::dvec3>> boxes;  ///< min, max
-  /// Distance from `p` to the nearest point or box (0 inside a box).
-  double distance(const glm::dvec3& p) const;
-  bool empty() const { return points.empty() && boxes.empty(); }
-  /// 26 viewpoints around `b` (corners, edge and face centres of the box
-  /// grown to twice its size): "seen from all around".
-  static ViewingRegion around(const Box3& b);
-};
 
 struct DecimateOptions {
   std::size_t target_faces = 0;  ///< stop at or below this many faces (0: no face target)

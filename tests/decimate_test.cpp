@@ -335,7 +335,9 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
         stands_for += area_normal(raw, r.sources[k]);
       const glm::dvec3 nrm = area_normal(m, f);
       ASSERT_GT(glm::dot(nrm, stands_for), 0.0) << "trial " << trial << ": face " << f << " flipped";
-      if (m.face_source[f] < field_faces) ASSERT_GT(stands_for.y, 0.0) << "trial " << trial;
+      if (m.face_source[f] < field_faces) {
+        ASSERT_GT(stands_for.y, 0.0) << "trial " << trial;
+      }
     }
   }
 }

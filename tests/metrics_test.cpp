@@ -130,7 +130,9 @@ TEST(Silhouette, NoFalseContoursAtTheSeamThePolesOrOnGrazingGround) {
   const std::vector<char> c = contour_pixels(gv);
   for (int y = 0; y < gv.height; ++y)
     for (int x = 0; x < gv.width; ++x)
-      if (c[std::size_t(y) * gv.width + x]) ASSERT_LE(std::abs(y - gv.height / 2), 2) << "false contour at row " << y;
+      if (c[std::size_t(y) * gv.width + x]) {
+        ASSERT_LE(std::abs(y - gv.height / 2), 2) << "false contour at row " << y;
+      }
 }
 
 TEST(ImageMetrics, WsPsnrMatchesAHandComputation) {

@@ -1,0 +1,70 @@
+#include "meshprep/viewing_region.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace meshprep {
+namespace {
+
+TEST(ContourEyes, AWalkVolumeIsSampledOnAGridThatSharesTheWeightOfNine) {
+  ViewingRegion r;
+  r.points = {{0, 1.6, 0}, {3, 1.6, 0}};
+  r.boxes = {{{-15, 1.2, -15}, {15, 2.0, 15}}};
+  const ContourEyes e(r, 5.0);
+  ASSERT_EQ(e.box_start.size(), 2u);
+  EXPECT_EQ(e.box_start[0], 2u);
+  EXPECT_EQ(e.size(), 2u + 7u * 1u * 7u);  // 30 m / 5 m + 1 a side; 0.8 m high: one layer, at mid-height
+  double sum = 0;
+  for (std::size_t i = e.box_start[0]; i < e.size(); ++i) {
+    sum += e.weight[i];
+    EXPECT_DOUBLE_EQ(e.y[i], 1.6);
+    EXPECT_GE(e.x[i], -15.0);
+    EXPECT_LE(e.x[i], 15.0);
+  }
+  EXPECT_NEAR(sum, 9.0, 1e-12);
+  EXPECT_EQ(e.weight[0], 1.0);
+  EXPECT_EQ(e.words(), 1u);
+}
+
+TEST(ContourEyes, FacingBitsEqualEachEyesOwnTestForPlanesMissingOrCuttingTheBoxes) {
+  ViewingRegion r;
+  r.points = {{0.5, 0.5, 0.5}, {-4, 1, 2}};
+  r.boxes = {{{-10, 1, -10}, {10, 2, 10}}, {{20, 0, 20}, {21, 1, 60}}};
+  const ContourEyes e(r, 1.5);  // > 64 eyes: several words
+  ASSERT_GT(e.words(), 1u);
+  std::uint64_t s = 7;
+  auto rnd = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return double(s >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    // Planes through random points, some through the boxes, some far off;
+    // a third axis-aligned, exactly through a layer of eyes (ties).
+    glm::dvec3 n(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
+    if (trial % 3 == 0) n = glm::dvec3(0, 1, 0);
+    n = glm::normalize(n);
+    const glm::dvec3 a =
+        trial % 3 == 0 ? glm::dvec3(0, 1.5, 0) : glm::dvec3(80 * rnd() - 40, 4 * rnd() - 1, 80 * rnd() - 20);
+    std::vector<std::uint64_t> words(e.words(), 0);
+    e.facing(n, a, words.data());
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      const bool expect = glm::dot(n, e.eye(i)) < glm::dot(n, a);
+      const bool got = (words[i / 64] >> (i % 64)) & 1;
+      ASSERT_EQ(got, expect) << "trial " << trial << ", eye " << i;
+    }
+  }
+}
+
+TEST(ViewingRegion, DistanceIsToTheNearestPointOrBox) {
+  ViewingRegion r;
+  r.points = {{10, 0, 0}};
+  r.boxes = {{{-1, -1, -1}, {1, 1, 1}}};
+  EXPECT_DOUBLE_EQ(r.distance({0.5, 0, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(r.distance({4, 0, 0}), 3.0);
+  EXPECT_DOUBLE_EQ(r.distance({7, 0, 0}), 3.0);
+  EXPECT_DOUBLE_EQ(r.distance2({10, 2, 0}), 4.0);
+}
+
+}  // namespace
+}  // namespace meshprep
