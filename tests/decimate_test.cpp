@@ -229,6 +229,42 @@ TEST(Decimate, ManyBlocksGiveTheSameResultOnOneThreadOrTwoAndStayClosed) {
   EXPECT_GT(signed_volume(two), 0.0);
 }
 
+TEST(Decimate, ManyBlocksWithManyPiecesGiveTheSameResultOnOneThreadOrTwo) {
+  // A field of 600 pebbles (each its own piece, across all blocks) around a
+  // bumpy sphere: piece removals wait for the serial part, collapses inside
+  // pebbles run in the blocks, and both count the faces of one piece.
+  Mesh base = sphere(160, 80, 1.0);
+  for (auto& p : base.positions) p *= 1.0 + 0.03 * std::sin(9 * p.x) * std::cos(4 * p.z);
+  for (int i = 0; i < 600; ++i) {
+    glm::dmat4 at(1.0);
+    const double a = 0.37 * i, r = 3.0 + 0.05 * i;
+    at[3] = glm::dvec4(r * std::cos(a), 0.1 * (i % 7), r * std::sin(a), 1.0);
+    base.append(sphere(12, 6, 0.05 + 0.0002 * i), at, static_cast<std::uint32_t>(base.face_count()));
+  }
+  ASSERT_GT(base.vertex_count(), 3u * 16384u);
+  DecimateOptions o;
+  o.target_faces = 1500;  // below 600 tetrahedra: pebbles must go
+  o.viewing.points = {{0.0, 0.5, 0.0}};
+  auto run = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    Mesh m = base;
+    const DecimateResult r = decimate(m, o);
+    return std::make_pair(m, r);
+  };
+  const auto [one, r1] = run(1);
+  const auto [two, r2] = run(2);
+  ASSERT_EQ(one.faces, two.faces);
+  ASSERT_EQ(one.positions, two.positions);
+  EXPECT_EQ(r1.sources, r2.sources);
+  EXPECT_EQ(r1.pieces_removed, r2.pieces_removed);
+  EXPECT_GT(r2.pieces_removed, 100u) << "far pebbles should go whole";
+  EXPECT_LE(two.face_count(), o.target_faces);
+  const MeshStats s = compute_stats(two);
+  EXPECT_EQ(s.as_indexed.border_edges, 0u);
+  EXPECT_EQ(s.as_indexed.non_manifold_edges, 0u);
+  EXPECT_EQ(s.degenerate_faces, 0u);
+}
+
 TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
   // A closed sphere cannot go below a tetrahedron; a budget of 2 faces is
   // met only by deleting everything, which is no answer: the result stays
