@@ -571,11 +571,12 @@ class Decimator {
         }
       }
     });
-    std::size_t total = 0;
-    for (const auto& v : per_block) total += v.size();
-    cands_.clear();
-    cands_.reserve(total + piece_faces_.size());
-    for (auto& v : per_block) cands_.insert(cands_.end(), v.begin(), v.end());
+    std::vector<std::size_t> at(blocks + 1, 0);
+    for (std::uint32_t b = 0; b < blocks; ++b) at[b + 1] = at[b] + per_block[b].size();
+    cands_.resize(at[blocks]);  // shrinking after the first pass: nothing to initialise
+    tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+      std::copy(per_block[b].begin(), per_block[b].end(), cands_.begin() + std::ptrdiff_t(at[b]));
+    });
     for (std::uint32_t p = 0; p < piece_faces_.size(); ++p)
       if (piece_faces_[p] > 0)
         cands_.push_back({sort_key(piece_cost_[p]), float(rms_deg(piece_cost_[p], piece_area_[p])), kRemovePiece, p});
