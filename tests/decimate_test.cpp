@@ -200,13 +200,9 @@ TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
   }
 }
 
-TEST(Decimate, ManyBlocksGiveTheSameResultOnOneThreadOrTwoAndStayClosed) {
-  // 80k vertices: several blocks of the passes' parallel part, and collapses
-  // reaching across blocks. A bumpy radius makes the ranking uneven.
-  Mesh base = sphere(400, 200, 1.0);
-  for (auto& p : base.positions) p *= 1.0 + 0.02 * std::sin(7 * p.x) * std::cos(5 * p.y + 3 * p.z);
-  DecimateOptions o;
-  o.target_faces = 3000;
+/// Decimates a copy of `base` on one thread and on two, expects the same
+/// result from both (mesh, provenance, report), and returns the second.
+static std::pair<Mesh, DecimateResult> decimate_on_one_thread_and_two(const Mesh& base, const DecimateOptions& o) {
   auto run = [&](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Mesh m = base;
@@ -214,11 +210,24 @@ TEST(Decimate, ManyBlocksGiveTheSameResultOnOneThreadOrTwoAndStayClosed) {
     return std::make_pair(m, r);
   };
   const auto [one, r1] = run(1);
-  const auto [two, r2] = run(2);
-  ASSERT_EQ(one.faces, two.faces);
-  ASSERT_EQ(one.positions, two.positions);
-  EXPECT_EQ(r1.sources, r2.sources);
-  EXPECT_EQ(r1.max_error_deg, r2.max_error_deg);
+  auto two = run(2);
+  EXPECT_EQ(one.faces, two.first.faces);
+  EXPECT_EQ(one.positions, two.first.positions);
+  EXPECT_EQ(r1.sources, two.second.sources);
+  EXPECT_EQ(r1.max_error_deg, two.second.max_error_deg);
+  EXPECT_EQ(r1.pieces_removed, two.second.pieces_removed);
+  EXPECT_EQ(r1.collapses, two.second.collapses);
+  return two;
+}
+
+TEST(Decimate, ManyBlocksGiveTheSameResultOnOneThreadOrTwoAndStayClosed) {
+  // 80k vertices: several blocks of the passes' parallel part, and collapses
+  // reaching across blocks. A bumpy radius makes the ranking uneven.
+  Mesh base = sphere(400, 200, 1.0);
+  for (auto& p : base.positions) p *= 1.0 + 0.02 * std::sin(7 * p.x) * std::cos(5 * p.y + 3 * p.z);
+  DecimateOptions o;
+  o.target_faces = 3000;
+  const auto [two, r2] = decimate_on_one_thread_and_two(base, o);
   EXPECT_LE(two.face_count(), o.target_faces);
   EXPECT_GT(two.face_count(), o.target_faces * 9 / 10);
   const MeshStats s = compute_stats(two);
@@ -245,18 +254,7 @@ TEST(Decimate, ManyBlocksWithManyPiecesGiveTheSameResultOnOneThreadOrTwo) {
   DecimateOptions o;
   o.target_faces = 1500;  // below 600 tetrahedra: pebbles must go
   o.viewing.points = {{0.0, 0.5, 0.0}};
-  auto run = [&](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    Mesh m = base;
-    const DecimateResult r = decimate(m, o);
-    return std::make_pair(m, r);
-  };
-  const auto [one, r1] = run(1);
-  const auto [two, r2] = run(2);
-  ASSERT_EQ(one.faces, two.faces);
-  ASSERT_EQ(one.positions, two.positions);
-  EXPECT_EQ(r1.sources, r2.sources);
-  EXPECT_EQ(r1.pieces_removed, r2.pieces_removed);
+  const auto [two, r2] = decimate_on_one_thread_and_two(base, o);
   EXPECT_GT(r2.pieces_removed, 100u) << "far pebbles should go whole";
   EXPECT_LE(two.face_count(), o.target_faces);
   const MeshStats s = compute_stats(two);
