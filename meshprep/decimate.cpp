@@ -97,9 +97,9 @@ class Decimator {
     const double diag = std::max(bounds.diagonal(), 1e-9);
     tie_scale_ = 1e-14 / (diag * diag);
     const auto t0 = std::chrono::steady_clock::now();
-    build_quadrics();
+    const std::vector<double> face_area = build_quadrics();
     const auto t1 = std::chrono::steady_clock::now();
-    if (opt_.remove_pieces) find_pieces();
+    if (opt_.remove_pieces) find_pieces(face_area);
     if (trace_)
       std::fprintf(stderr, "quadrics %.1f ms, pieces %.1f ms\n",
                    std::chrono::duration<double, std::milli>(t1 - t0).count(),
@@ -237,7 +237,8 @@ class Decimator {
   /// Each vertex's quadric: its faces' planes weighted by area / D^2, and
   /// the planes of the open borders and contour edges at it. In parallel
   /// over vertices, each summing in a fixed order: nothing depends on threads.
-  void build_quadrics() {
+  /// Returns each face's area (0: degenerate).
+  std::vector<double> build_quadrics() {
     const ContourEyes eyes(viewing_, opt_.contour_eye_spacing);
     const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
     const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
@@ -245,9 +246,10 @@ class Decimator {
     build_adjacency();
     struct Plane {
       glm::dvec3 n;
-      double d, w, area;  ///< area 0: a degenerate face, left out
+      double d, w;
     };
     std::vector<Plane> plane(nf);
+    std::vector<double> area(nf);  ///< 0: a degenerate face, left out
     // Which eyes each face is turned to, a bit each: an edge is a contour
     // from the eyes where its two faces' bits differ (one plane test per
     // face and eye, not per edge end and eye).
@@ -262,11 +264,13 @@ class Decimator {
         const double len = glm::length(n);
         stands_for_[f] = glm::vec3(0.5 * n);
         if (!(len > 0)) {
-          plane[f] = {glm::dvec3(0.0), 0, 0, 0};
+          plane[f] = {glm::dvec3(0.0), 0, 0};
+          area[f] = 0;
           continue;
         }
         const glm::dvec3 u = n / len;
-        plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0), 0.5 * len};
+        plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0)};
+        area[f] = 0.5 * len;
         if (!facing.empty()) eyes.facing(n, a, &facing[f * words]);
       }
     });
@@ -282,9 +286,9 @@ class Decimator {
         for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
           const std::uint32_t f = adj_[j];
           const Plane& pl = plane[f];
-          if (!(pl.area > 0)) continue;
+          if (!(area[f] > 0)) continue;
           Quadric q = Quadric::plane(pl.n, pl.d, pl.w);
-          q.area = pl.area;
+          q.area = area[f];
           qx += q;
           for (int k = 0; k < 3; ++k)
             if (m_.faces[f][k] != x) ring.emplace_back(m_.faces[f][k], f);
@@ -341,6 +345,7 @@ class Decimator {
     std::size_t n_edge_planes = 0;
     for (const std::size_t c : edge_planes) n_edge_planes += c;
     if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
+    return area;
   }
 
   /// Connected pieces (by shared vertices), each a candidate for removal at
@@ -348,7 +353,7 @@ class Decimator {
   /// nearest viewing place: pieces too small to be seen at the error reached
   /// vanish before larger ones are distorted (real scenes are thousands of
   /// pieces that no topology-keeping collapse takes below a few faces).
-  void find_pieces() {
+  void find_pieces(const std::vector<double>& face_area) {
     const std::size_t nv = m_.vertex_count();
     std::vector<std::uint32_t> parent(nv);
     for (std::uint32_t i = 0; i < nv; ++i) parent[i] = i;
@@ -383,8 +388,7 @@ class Decimator {
       const glm::uvec3 t = m_.faces[f];
       const std::uint32_t p = piece_of_[t.x];
       ++piece_faces_[p];
-      piece_area_[p] +=
-          0.5 * glm::length(glm::cross(m_.positions[t.y] - m_.positions[t.x], m_.positions[t.z] - m_.positions[t.x]));
+      piece_area_[p] += face_area[f];
       for (int k = 0; k < 3; ++k) box[p].extend(m_.positions[t[k]]);
     }
     piece_cost_.resize(n);
