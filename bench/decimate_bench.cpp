@@ -31,18 +31,6 @@ namespace {
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-/// Peak resident memory so far, MB (VmHWM).
-double peak_mb() {
-  FILE* f = std::fopen("/proc/self/status", "r");
-  if (!f) return 0;
-  char line[256];
-  double kb = 0;
-  while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "VmHWM: %lf kB", &kb) == 1) break;
-  std::fclose(f);
-  return kb / 1024.0;
-}
-
 meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsigned>& idx) {
   meshprep::Mesh m;
   m.positions = welded.positions;
@@ -93,7 +81,7 @@ int main(int argc, char** argv) {
     }
     const projector::SilhouetteReport r = projector::silhouette(scene.mesh, m, views_only, sopt);
     std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.5f  wrong-surface %.5f  chamfer %.4f deg\n", name,
-                m.face_count(), seconds, peak_mb(), r.mean.coverage_error, r.mean.wrong_surface,
+                m.face_count(), seconds, meshprep::peak_memory_mb(), r.mean.coverage_error, r.mean.wrong_surface,
                 r.mean.contour_chamfer_deg);
   };
   std::vector<double> fractions = {0.02, 0.01, 0.002};

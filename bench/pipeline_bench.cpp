@@ -5,11 +5,12 @@
 // both start, fault in their memory and exit alike; the time of the same
 // work inside this process is printed beside it). One line a case: seconds of each
 // (the fastest of three runs: this VM's timings vary by up to 40 %), their
-// ratio, the child's peak memory and its stage times.
+// ratio, each child's own peak memory, and panoprep's stage times.
 //   build/bin/panoprep_bench_pipeline [DETAIL...]   (default: 0.527 = ~400k faces, 1.863 = ~5M)
+#include <fcntl.h>
 #include <meshoptimizer.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -58,6 +59,36 @@ double peer_pipeline(const std::string& in, const std::string& out, std::size_t 
   return since(t);
 }
 
+/// What a child process did: wall seconds and exit status. (Its peak
+/// memory it reports itself: wait4 would count the memory it shared with
+/// this process at fork.)
+struct ChildRun {
+  double seconds = 0;
+  int status = -1;
+};
+
+/// Runs argv[0] with `argv` (no shell: both programs start alike), its
+/// standard output into `out_file`, and waits for it.
+ChildRun run_child(const std::vector<std::string>& argv, const std::string& out_file) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const auto t = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) ::dup2(fd, 1), ::close(fd);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  ChildRun r;
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) return r;
+  r.seconds = since(t);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,13 +97,14 @@ int main(int argc, char** argv) {
   if (argc == 5 && std::string(argv[1]) == "--peer") {  // the peer as a process of its own, like panoprep
     std::size_t faces = 0;
     peer_pipeline(argv[2], argv[3], std::strtoull(argv[4], nullptr, 10), &faces);
-    std::printf("%zu\n", faces);
+    std::printf("%zu %.1f\n", faces, meshprep::peak_memory_mb());
     return 0;
   }
   std::vector<double> details;
   for (int i = 1; i < argc; ++i) details.push_back(std::atof(argv[i]));
   if (details.empty()) details = {0.527, 1.863};
-  const fs::path exe = fs::canonical("/proc/self/exe").parent_path() / "panoprep";
+  const fs::path self = fs::canonical("/proc/self/exe");
+  const std::string exe = (self.parent_path() / "panoprep").string();
   const fs::path dir = fs::temp_directory_path() / ("panoprep_pipeline_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (const double detail : details) {
@@ -87,45 +119,44 @@ int main(int argc, char** argv) {
     for (const double ratio : {0.01, 0.002}) {
       const std::size_t target = static_cast<std::size_t>(ratio * nf);
       std::size_t peer_faces = 0;
-      double peer = 1e30, peer_in_process = 1e30, ours = 1e30;
+      ChildRun peer, ours;
+      peer.seconds = ours.seconds = 1e30;
+      double peer_in_process = 1e30, peer_peak_mb = 0;
       nlohmann::json j;
-      const std::string report = (dir / "report.json").string();
-      const std::string cmd = exe.string() + " decimate " + obj + " -o " + (dir / "out.obj").string() + " --faces " +
-                              std::to_string(target) + " --layout " + layout + " --report " + report + " -q";
-      const std::string peer_cmd = fs::canonical("/proc/self/exe").string() + " --peer " + obj + " " +
-                                   (dir / "peer.obj").string() + " " + std::to_string(target);
+      const std::string report = (dir / "report.json").string(), faces_file = (dir / "peer_faces.txt").string();
+      const std::vector<std::string> ours_argv = {
+          exe,    "decimate", obj,    "-o", (dir / "out.obj").string(), "--faces", std::to_string(target), "--layout",
+          layout, "--report", report, "-q"};
+      const std::vector<std::string> peer_argv = {self.string(), "--peer", obj, (dir / "peer.obj").string(),
+                                                  std::to_string(target)};
       for (int run = 0; run < 3; ++run) {
         peer_in_process =
             std::min(peer_in_process, peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces));
-        auto t = Clock::now();
-        FILE* child = ::popen(peer_cmd.c_str(), "r");
-        if (!child || std::fscanf(child, "%zu", &peer_faces) != 1 || ::pclose(child) != 0) {
-          std::printf("  the peer process failed: %s\n", peer_cmd.c_str());
+        const ChildRun p = run_child(peer_argv, faces_file);
+        if (p.status != 0 || !(std::ifstream(faces_file) >> peer_faces >> peer_peak_mb)) {
+          std::printf("  the peer process failed (%d)\n", p.status);
           return 1;
         }
-        peer = std::min(peer, since(t));
-        t = Clock::now();
-        const int rc = std::system(cmd.c_str());
-        const double s = since(t);
-        if (rc != 0) {
-          std::printf("  panoprep decimate failed (%d): %s\n", rc, cmd.c_str());
+        if (p.seconds < peer.seconds) peer = p;
+        const ChildRun o = run_child(ours_argv, "/dev/null");
+        if (o.status != 0) {
+          std::printf("  panoprep decimate failed (%d)\n", o.status);
           return 1;
         }
-        if (s < ours) {
-          ours = s;
+        if (o.seconds < ours.seconds) {
+          ours = o;
           std::ifstream(report) >> j;  // the stage times of the fastest run
         }
       }
-      rusage ru{};
-      getrusage(RUSAGE_CHILDREN, &ru);  // the largest child so far
       const auto& st = j["stage_seconds"];
       std::printf(
           "  %.1f %% = %zu faces: panoprep %.2f s (read %.2f, clean %.2f, decimate %.2f, write %.2f; peak %.0f MB, "
-          "%zu faces) | load+meshopt_simplify+write %.2f s as a process (%.2f s in this one; %zu faces) | ratio "
-          "%.2f\n",
-          100 * ratio, target, ours, st["read"].get<double>(), st["clean"].get<double>(), st["decimate"].get<double>(),
-          st["write"].get<double>(), double(ru.ru_maxrss) / 1024.0, j["output_faces"].get<std::size_t>(), peer,
-          peer_in_process, peer_faces, ours / peer);
+          "%zu faces) | load+meshopt_simplify+write %.2f s as a process (peak %.0f MB; %.2f s in this one; %zu "
+          "faces) | ratio %.2f\n",
+          100 * ratio, target, ours.seconds, st["read"].get<double>(), st["clean"].get<double>(),
+          st["decimate"].get<double>(), st["write"].get<double>(), j["peak_memory_mb"].get<double>(),
+          j["output_faces"].get<std::size_t>(), peer.seconds, peer_peak_mb, peer_in_process, peer_faces,
+          ours.seconds / peer.seconds);
     }
   }
   fs::remove_all(dir);

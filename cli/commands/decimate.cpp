@@ -11,6 +11,7 @@
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
+#include "meshprep/util/memory.h"
 #include "projector/cull.h"
 #include "projector/layout.h"
 
@@ -148,6 +149,7 @@ Command add_decimate_command(CLI::App& app) {
               j["stage_seconds"] = {{"read", read_s},   {"clean", clean_s},
                                     {"cull", cull_s},   {"decimate", decimate_s},
                                     {"write", write_s}, {"total", read_s + clean_s + cull_s + decimate_s + write_s}};
+              j["peak_memory_mb"] = meshprep::peak_memory_mb();
               if (cull)
                 j["cull"] = {{"viewpoints", cr.viewpoints},           {"removed_faces", cr.removed_faces},
                              {"found_by_images", cr.found_by_images}, {"found_by_face_rays", cr.found_by_face_rays},

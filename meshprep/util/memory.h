@@ -13,4 +13,10 @@ namespace meshprep {
 /// re-execution fails.
 void use_large_pages(char** argv);
 
+/// This process's peak resident memory so far, MB (VmHWM; 0 where the
+/// kernel does not say). Of this program image: a re-execution starts anew,
+/// and so does nothing inherited from a parent at fork (which getrusage and
+/// wait4 count).
+double peak_memory_mb();
+
 }  // namespace meshprep
