@@ -3,6 +3,7 @@ add_library(meshprep
   stats.cpp
   clean.cpp
   decimate.cpp
+  manifold.cpp
   viewing_region.cpp
   util/radix_sort.cpp
   io/mesh_io.cpp

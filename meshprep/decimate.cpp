@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "meshprep/manifold.h"
 #include "meshprep/quadric.h"
 #include "meshprep/util/check.h"
 #include "meshprep/util/group_by.h"
@@ -649,7 +650,7 @@ class Decimator {
     // Vertices: the common neighbours of u and v are exactly the third
     // vertices of the faces on edge (u, v) (one on a border, two inside).
     std::size_t valence = 0;
-    std::uint32_t opposite[2];
+    std::uint32_t opposite[2], dying[2] = {kNone, kNone};
     int n_opposite = 0;
     for (const std::uint32_t* f = fu; f != fu_end; ++f) {
       if (!face_alive_[*f]) continue;
@@ -662,6 +663,7 @@ class Decimator {
         mark_[w] = seen;
         if (has_v) {
           if (n_opposite == 2) return false;  // three faces on the edge: non-manifold
+          dying[n_opposite] = *f;
           opposite[n_opposite++] = w;
         }
       }
@@ -693,7 +695,10 @@ class Decimator {
       };
       if (has_face(fu, fu_end, u) && has_face(fv, fv_end, v)) return false;
     }
-    // Faces that stay: no flip, no degenerate one.
+    // Faces that stay: no flip, no degenerate one. The faces that take over
+    // the dying ones' areas are judged by what they will stand for.
+    std::uint32_t heir[2] = {kNone, kNone};
+    for (int k = 0; k < n_opposite; ++k) heir[k] = survivor(u, v, opposite[k], dying);
     for (const std::uint32_t w : {u, v})
       for (const std::uint32_t* f = w == u ? fu : fv; f != (w == u ? fu_end : fv_end); ++f) {
         if (!face_alive_[*f]) continue;
@@ -707,7 +712,9 @@ class Decimator {
         const double l0 = glm::dot(n0, n0), l1 = glm::dot(n1, n1);  // squared: no square roots in the hot loop
         if (!(l1 > 1e-24 * l0) || !(l1 > 0)) return false;          // degenerate
         if (l0 > 0 && turned_too_far(glm::dot(n0, n1), l0, l1)) return false;  // flipped
-        const glm::dvec3 ns(stands_for_[*f]);
+        glm::dvec3 ns(stands_for_[*f]);
+        for (int k = 0; k < n_opposite; ++k)
+          if (heir[k] == *f) ns += glm::dvec3(stands_for_[dying[k]]);
         if (turned_too_far(glm::dot(ns, n1), glm::dot(ns, ns), l1)) return false;  // turned from what it stands for
       }
     return true;
@@ -859,11 +866,15 @@ class Decimator {
 
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
+  // Pieces welded where they only touch would hold the link condition
+  // against every collapse at the shared vertices.
+  const ManifoldSplit split = split_non_manifold_vertices(mesh);
   Decimator d(mesh, opt);
   if (std::getenv("PANOPREP_DECIMATE_TRACE"))
     std::fprintf(stderr, "setup %.1f ms\n",
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   DecimateResult r = d.run();
+  r.vertices_split = split.vertices_split;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

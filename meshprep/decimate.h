@@ -75,6 +75,7 @@ struct DecimateResult {
   std::size_t collapses = 0;
   std::size_t pieces_removed = 0;  ///< connected pieces removed whole
   std::size_t passes = 0;          ///< passes over the mesh that collapsed something
+  std::size_t vertices_split = 0;  ///< non-manifold vertices split first (split_non_manifold_vertices)
   /// "target faces reached", "error limit reached", "no valid collapse left" (with ", and removing the last
   /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
   std::string stop_reason;

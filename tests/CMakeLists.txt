@@ -20,6 +20,7 @@ add_executable(panoprep_tests
   metrics_test.cpp
   decimate_test.cpp
   radix_sort_test.cpp
+  manifold_test.cpp
   viewing_region_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest

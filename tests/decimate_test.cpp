@@ -99,6 +99,28 @@ TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
       EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0) << "a corner moved: (" << p.x << ", " << p.y << ", " << p.z << ")";
 }
 
+TEST(Decimate, ABoxWeldedToTheGroundItStandsOnGoesToTwelvePlusTwoFaces) {
+  // The weld joins the box's bottom to the ground grid at the points where
+  // they coincide (as exports of a pedestal on paving are): without the
+  // split of those vertices every collapse at them broke the link condition.
+  Mesh m = testutil::make_grid(10, 10.0);
+  Mesh box = tessellated_cube(4);
+  for (auto& p : box.positions) p = glm::dvec3(4, 0, 4) + 2.0 * p;
+  m.append(box, glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));
+  clean(m);
+  ASSERT_EQ(count_topology(m.faces, m.vertex_count()).components, 1u) << "the weld joined box and ground";
+  DecimateOptions o;
+  o.target_faces = 14;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_EQ(r.vertices_split, 9u);
+  EXPECT_EQ(r.output_faces, 14u) << r.stop_reason;
+  EXPECT_LT(r.max_error_deg, 1e-4);
+  for (const auto& p : m.positions)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_TRUE(p[k] == 0.0 || p[k] == 10.0 || p[k] == 4.0 || p[k] == 6.0 || (k == 1 && p[k] == 2.0))
+          << "a corner moved: (" << p.x << ", " << p.y << ", " << p.z << ")";
+}
+
 TEST(Decimate, FarFromTheOriginCornersStayExactAndErrorsStayTheSame) {
   // Survey coordinates: 500 km out. Quadrics of absolute positions lose
   // their digits there (|p|^2 ~ 1e11); the result must not.
@@ -334,7 +356,7 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
     s ^= s << 13, s ^= s >> 7, s ^= s << 17;
     return double(s >> 11) / 9007199254740992.0;
   };
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 400; ++trial) {
     // A noisy height field plus a soup of random triangles over shared
     // points (non-manifold, degenerate, anything).
     const int n = 8 + trial % 13;

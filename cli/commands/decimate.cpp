@@ -143,6 +143,7 @@ Command add_decimate_command(CLI::App& app) {
                                   {"collapses", r.collapses},
                                   {"pieces_removed", r.pieces_removed},
                                   {"passes", r.passes},
+                                  {"non_manifold_vertices_split", r.vertices_split},
                                   {"stop_reason", r.stop_reason},
                                   {"seconds", r.seconds},
                                   {"clean", clean_json(c)}};

@@ -1,0 +1,32 @@
+// Splitting non-manifold vertices: where separate surfaces share a vertex
+// (a pedestal's bottom welded to the ground at coincident grid points, two
+// boxes touching at a corner) or three or more faces share an edge, each
+// fan of faces around the vertex gets a vertex of its own.
+//
+// Welding by position joins pieces that only touch; the decimator's link
+// condition then refuses every collapse at the shared vertices, and the
+// surfaces around them stay at input density (on the sample, 166 faces of
+// hidden ground under one pedestal at the 0.2 % budget). After the split
+// every edge has one or two faces and every vertex one fan, and what only
+// touched is separate again.
+#pragma once
+
+#include <cstddef>
+
+#include "meshprep/mesh.h"
+
+namespace meshprep {
+
+struct ManifoldSplit {
+  std::size_t vertices_split = 0;  ///< non-manifold vertices (more than one fan)
+  std::size_t vertices_added = 0;  ///< copies made: each split vertex's fans beyond its first
+};
+
+/// Gives each fan of faces around a vertex its own vertex. Two faces around
+/// v are in one fan when they share an edge (v, w) that no third face has
+/// (orientation is not looked at). The first fan (that of v's lowest face)
+/// keeps v; the copies are appended, with v's attributes, in vertex order.
+/// Faces keep their index, material and source. Deterministic; parallel.
+ManifoldSplit split_non_manifold_vertices(Mesh& mesh);
+
+}  // namespace meshprep

@@ -1,0 +1,99 @@
+// Splitting non-manifold vertices, on meshes whose fans are known.
+#include <gtest/gtest.h>
+
+#include "meshprep/manifold.h"
+#include "meshprep/stats.h"
+#include "test_util.h"
+
+using namespace meshprep;
+using testutil::make_cube;
+
+namespace {
+
+/// `b` appended to `a`, its vertex `shared_b` replaced by a's `shared_a`.
+Mesh join_at_vertex(Mesh a, const Mesh& b, std::uint32_t shared_a, std::uint32_t shared_b) {
+  std::vector<std::uint32_t> map(b.positions.size());
+  for (std::uint32_t v = 0; v < b.positions.size(); ++v) {
+    if (v == shared_b) {
+      map[v] = shared_a;
+      continue;
+    }
+    map[v] = static_cast<std::uint32_t>(a.positions.size());
+    a.positions.push_back(b.positions[v]);
+  }
+  for (std::size_t f = 0; f < b.faces.size(); ++f) {
+    a.faces.emplace_back(map[b.faces[f].x], map[b.faces[f].y], map[b.faces[f].z]);
+    a.face_source.push_back(static_cast<std::uint32_t>(a.face_source.size()));
+  }
+  return a;
+}
+
+}  // namespace
+
+TEST(SplitNonManifold, AManifoldMeshIsLeftAsItIs) {
+  Mesh m = testutil::make_grid(6);
+  const Mesh before = m;
+  const ManifoldSplit s = split_non_manifold_vertices(m);
+  EXPECT_EQ(s.vertices_split, 0u);
+  EXPECT_EQ(s.vertices_added, 0u);
+  EXPECT_EQ(m.positions, before.positions);
+  EXPECT_EQ(m.faces, before.faces);
+}
+
+TEST(SplitNonManifold, TwoCubesTouchingAtACornerBecomeTwoClosedPieces) {
+  // Cube a's corner (1,1,1) is vertex 7; cube b at (1,1,1) has it as vertex 0.
+  Mesh m = join_at_vertex(make_cube(), make_cube(glm::dvec3(1.0)), 7, 0);
+  m.colors.assign(m.positions.size(), glm::vec4(0.5f));
+  m.colors[7] = glm::vec4(0.1f, 0.2f, 0.3f, 1.0f);
+  ASSERT_EQ(count_topology(m.faces, m.vertex_count()).components, 1u);
+  const ManifoldSplit s = split_non_manifold_vertices(m);
+  EXPECT_EQ(s.vertices_split, 1u);
+  EXPECT_EQ(s.vertices_added, 1u);
+  ASSERT_EQ(m.vertex_count(), 16u);
+  EXPECT_EQ(m.positions[15], glm::dvec3(1.0));
+  EXPECT_EQ(m.colors[15], m.colors[7]) << "the copy keeps the vertex's attributes";
+  const TopologyCounts t = count_topology(m.faces, m.vertex_count());
+  EXPECT_EQ(t.components, 2u);
+  EXPECT_EQ(t.border_edges, 0u);
+  // The first cube (the lowest faces) keeps vertex 7; the second has the copy.
+  for (std::size_t f = 0; f < 12; ++f) EXPECT_NE(m.faces[f].x + m.faces[f].y + m.faces[f].z, 0u);
+  for (std::size_t f = 12; f < 24; ++f)
+    EXPECT_FALSE(m.faces[f].x == 7 || m.faces[f].y == 7 || m.faces[f].z == 7) << "face " << f;
+  EXPECT_EQ(split_non_manifold_vertices(m).vertices_split, 0u) << "one fan a vertex after the split";
+}
+
+TEST(SplitNonManifold, ThreeFacesOnAnEdgeBecomeThreeSeparateFaces) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 0, 1}};
+  m.faces = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};  // a book of three pages on edge (0, 1)
+  m.face_source = {0, 1, 2};
+  ASSERT_EQ(count_topology(m.faces, m.vertex_count()).non_manifold_edges, 1u);
+  const ManifoldSplit s = split_non_manifold_vertices(m);
+  EXPECT_EQ(s.vertices_split, 2u);
+  EXPECT_EQ(s.vertices_added, 4u);
+  const TopologyCounts t = count_topology(m.faces, m.vertex_count());
+  EXPECT_EQ(t.non_manifold_edges, 0u);
+  EXPECT_EQ(t.border_edges, 9u);
+  EXPECT_EQ(t.components, 3u);
+  EXPECT_EQ(m.face_source, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(SplitNonManifold, AGroundGridWeldedUnderABoxSeparatesFromIt) {
+  // A 4 x 4 grid with a closed cube standing on its middle, welded to it at
+  // the cube's four bottom corners: each corner has a ground fan and a cube fan.
+  Mesh m = testutil::make_grid(4, 4.0);
+  const Mesh cube = make_cube(glm::dvec3(1, 0, 1), 2.0);
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (const auto& p : cube.positions) m.positions.push_back(p);
+  for (const auto& f : cube.faces) {
+    m.faces.push_back(f + glm::uvec3(base));
+    m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
+  }
+  const std::vector<std::uint32_t> weld = exact_position_weld(m.positions);
+  for (auto& f : m.faces) f = glm::uvec3(weld[f.x], weld[f.y], weld[f.z]);
+  ASSERT_EQ(count_topology(m.faces, m.vertex_count()).components, 1u);
+  const ManifoldSplit s = split_non_manifold_vertices(m);
+  EXPECT_EQ(s.vertices_split, 4u);
+  EXPECT_EQ(s.vertices_added, 4u);
+  EXPECT_EQ(count_topology(m.faces, m.vertex_count()).components, 2u);
+}
