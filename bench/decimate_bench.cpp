@@ -6,7 +6,8 @@
 // overrides DecimateOptions::contour_weight and PANOPREP_MIN_VIEW_DISTANCE
 // min_view_distance, PANOPREP_REGULARISATION placement_regularisation (for sweeps); PANOPREP_FRACTIONS=0.002,0.02 picks
 // the targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone; PANOPREP_SAVE_DIR=D writes each result to
-// D/<method>_<percent>.glb (and the dense mesh and layout) for `panoprep silhouette --images`.
+// D/<method>_<percent>.glb (and the dense mesh and layout) for `panoprep silhouette --images`; PANOPREP_SCORE_WIDTH
+// sets the renders' width (1024: 0.35 deg a pixel, coarse for the 2 % budgets' sub-pixel contour shifts).
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   views_only.probes.clear();
   projector::SilhouetteOptions sopt;
   sopt.width = 1024;
+  if (const char* w = std::getenv("PANOPREP_SCORE_WIDTH")) sopt.width = std::atoi(w);
   sopt.walk_samples = walk;
   const char* save_dir = std::getenv("PANOPREP_SAVE_DIR");
   if (save_dir) {
