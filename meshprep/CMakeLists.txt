@@ -3,6 +3,9 @@ add_library(meshprep
   stats.cpp
   clean.cpp
   decimate.cpp
+  decimate/error_model.cpp
+  decimate/passes.cpp
+  decimate/output.cpp
   manifold.cpp
   viewing_region.cpp
   util/radix_sort.cpp

@@ -1,0 +1,210 @@
+// The decimator's state and its parts (the contract is meshprep/decimate.h):
+// the error model (error_model.cpp: quadrics of faces, open borders and
+// contours; pieces), the passes of collapses (passes.cpp: ranking, the
+// parallel and serial walks, placement, the validity checks, the collapse)
+// and the result (output.cpp: compaction and provenance). Internal to
+// meshprep; one Decimator decimates one mesh.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "meshprep/decimate.h"
+#include "meshprep/quadric.h"
+#include "meshprep/viewing_region.h"
+
+namespace meshprep::decimation {
+
+constexpr double kRadToDeg = 57.29577951308232;
+constexpr std::uint32_t kRemovePiece = 0xffffffffu;
+constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face removed with its piece
+/// A pass stops taking collapses above this many times the cost at which it
+/// would have met its goal (once a tenth of the goal is done), so that a
+/// pass does not reach far past the error order a one-at-a-time decimator
+/// would keep (meshoptimizer uses the same bound).
+constexpr double kPassErrorBound = 1.5;
+constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
+constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
+/// Vertices per block of a pass's parallel part: large, as a collapse
+/// reaching across blocks waits for the serial part.
+constexpr std::uint32_t kOwnBlock = 16384;
+constexpr std::uint32_t kSerialWalk = (1u << 20) - 1;  ///< the serial part's walk id (block ids are below)
+constexpr std::size_t kMinRound = 1024;                ///< fewer candidates than this: the serial part takes them
+
+/// Whether face `t` has vertex `w`.
+inline bool has_vertex(const glm::uvec3& t, std::uint32_t w) { return t.x == w || t.y == w || t.z == w; }
+
+/// Where an edge's collapse puts the survivor, and what it costs.
+struct Placement {
+  double cost;         ///< for ordering (error plus a tie-break)
+  double error;        ///< the quadric error alone
+  std::uint32_t u, v;  ///< collapse u into v
+  glm::dvec3 target;
+};
+
+/// An edge (a, b) or a piece in a pass's ranking: 16 bytes, as there are
+/// millions; the placement is computed again for the few taken.
+struct Candidate {
+  std::uint32_t key;   ///< sort_key of the cost (error plus a tie-break)
+  float error_deg;     ///< the RMS angle over the area it moves
+  std::uint32_t a, b;  ///< the edge as evaluate() takes it; a == kRemovePiece: remove piece b
+};
+
+/// What one walk over a pass's candidates did: a block's in the parallel
+/// part, or the serial part's.
+struct Walk {
+  std::uint32_t id = 0;       ///< the block, or kSerialWalk
+  std::uint64_t counter = 0;  ///< valid()'s marks are (counter << 20 | id): unique over all walks and passes
+  std::size_t collapses = 0, pieces = 0, removed_faces = 0, tried = 0, scanned = 0;
+  double max_error = 0;
+  bool over_limit = false, kept_last_piece = false;
+  std::vector<std::uint32_t> deferred;  ///< candidates left to the serial part
+  void add(const Walk& o) {
+    collapses += o.collapses, pieces += o.pieces, tried += o.tried, scanned += o.scanned;
+    max_error = std::max(max_error, o.max_error);
+    over_limit |= o.over_limit, kept_last_piece |= o.kept_last_piece;
+  }
+};
+
+/// Collapses in passes (as meshoptimizer does): each pass ranks every edge
+/// by its quadric error, then takes collapses in that order as long as
+/// neither end took part in a collapse of the pass already. The pass works
+/// on the vertex-to-face adjacency built at its start: faces keep their
+/// index when a collapse moves them from u to v, so the lists stay complete
+/// for every vertex but the (locked) survivors, and dead faces are skipped.
+/// Checks read the faces' and positions' current state. The adjacency is
+/// rebuilt between passes.
+class Decimator {
+ public:
+  Decimator(Mesh& m, const DecimateOptions& opt);
+
+  DecimateResult run();
+
+ private:
+  /// 1 / D^2, D the distance to the nearest place of the viewing region
+  /// (never below min_view_distance). (The mean of 1 / D^2 over sampled
+  /// viewpoints was tried: lower chamfer at 0.2 %, more wrong surface.)
+  double inv_d2(const glm::dvec3& p) const;
+
+  /// Each vertex's quadric: its faces' planes weighted by area / D^2, and
+  /// the planes of the open borders and contour edges at it. In parallel
+  /// over vertices, each summing in a fixed order: nothing depends on threads.
+  /// Returns each face's area (0: degenerate).
+  std::vector<double> build_quadrics();
+
+  /// Connected pieces (by shared vertices), each a candidate for removal at
+  /// the cost of its whole area moving by the angle it subtends from the
+  /// nearest viewing place: pieces too small to be seen at the error reached
+  /// vanish before larger ones are distorted (real scenes are thousands of
+  /// pieces that no topology-keeping collapse takes below a few faces).
+  void find_pieces(const std::vector<double>& face_area);
+
+  /// Candidates [begin, end) by the blocks of vertices they lie in, each
+  /// block walking its own in ranking order (in parallel: blocks touch
+  /// disjoint vertices and faces, so results do not depend on threads).
+  std::vector<Walk> parallel_part(std::size_t begin, std::size_t end);
+
+  /// Takes candidate c (index ci) when it is valid. A block's walk
+  /// (vertices [lo, hi)) leaves to the serial part the collapses whose faces
+  /// reach outside the block, and piece removals.
+  void take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_t lo, std::uint32_t hi);
+
+  /// Whether every live face at a or b has all its vertices in [lo, hi).
+  bool ring_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi) const;
+
+  /// The walk is bound by memory latency: start loading the vertex data of
+  /// a candidate a few places ahead.
+  void prefetch(const Candidate& n) const;
+
+  bool piece_locked(std::uint32_t p) const;
+
+  /// Returns the faces removed.
+  std::size_t remove_piece(std::uint32_t p);
+
+  /// Vertex-to-face adjacency of the live faces (CSR).
+  void build_adjacency();
+
+  /// Every edge's best collapse, and every live piece's removal.
+  /// An edge whose ends kept their quadric and position since the last pass
+  /// keeps its ranking from then (the lists are in (a, w) order, so a merge
+  /// finds it); the others are evaluated again.
+  void gather_candidates();
+
+  static double key_cost(std::uint32_t key) {
+    float f;
+    std::memcpy(&f, &key, sizeof f);
+    return f;
+  }
+
+  /// A quadric error (area x radians^2) as the RMS angle over `area`, degrees.
+  static double rms_deg(double cost, double area) {
+    return area > 0 ? std::sqrt(std::max(cost, 0.0) / area) * kRadToDeg : 0.0;
+  }
+
+  double error_deg(double cost, std::uint32_t u, std::uint32_t v) const {
+    return rms_deg(cost, q_[u].area + q_[v].area);
+  }
+
+  Placement evaluate(std::uint32_t a, std::uint32_t b) const;
+
+  /// Whether vectors a, b with a . b = `dot`, |a|^2 = `a2`, |b|^2 = `b2` make
+  /// an angle above max_normal_turn_deg (dot < cos |a| |b|, squared).
+  bool turned_too_far(double dot, double a2, double b2) const {
+    const double c2 = cos_flip_ * cos_flip_ * a2 * b2;
+    if (cos_flip_ >= 0) return dot < 0 || dot * dot < c2;
+    return dot < 0 && dot * dot > c2;
+  }
+
+  /// The link condition (the collapse keeps the mesh a manifold, and makes
+  /// no duplicate face), no vertex of more than kMaxValence faces, no face
+  /// flipped, turned too far from its input face, or made degenerate.
+  bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk);
+
+  /// Faces around u move to v (keeping their index); the one or two on the
+  /// edge die.
+  /// Returns the faces removed (1 or 2).
+  std::size_t collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p);
+
+  /// The live face across edge (u, x), else across (v, x), else any live
+  /// face around u or v that the collapse keeps; kNone when there is none.
+  std::uint32_t survivor(std::uint32_t u, std::uint32_t v, std::uint32_t x, const std::uint32_t dying[2]) const;
+
+  /// Debug builds: every live face has three distinct live vertices.
+  void check_faces() const;
+
+  void compact(DecimateResult& r);
+
+  /// Every input face's output face (following merges), as lists per output
+  /// face of the input faces' sources.
+  void provenance(DecimateResult& r);
+
+  Mesh& m_;
+  const DecimateOptions& opt_;
+  const bool trace_ = std::getenv("PANOPREP_DECIMATE_TRACE") != nullptr;  ///< a line a pass on stderr
+  ViewingRegion viewing_;
+  glm::dvec3 centre_{0.0};  ///< quadrics are of positions - centre_
+  double cos_flip_ = 0, tie_scale_ = 0;
+  std::vector<Quadric> q_;
+  std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
+  std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
+  std::vector<char> face_alive_, vert_alive_, locked_;
+  std::vector<std::uint32_t> live_;  ///< live faces, in index order
+  std::size_t alive_ = 0;            ///< live faces during a pass
+  std::vector<std::uint32_t> adj_start_, adj_, fill_;
+  std::vector<Candidate> cands_, scratch_;
+  std::vector<std::vector<Candidate>> per_block_, prev_block_;
+  std::vector<std::uint32_t> changed_at_;  ///< per vertex: the last pass that moved it (or changed its quadric)
+  std::uint32_t pass_ = 0;
+  std::size_t rejected_ = 0;           ///< collapses the last pass tried and found invalid
+  std::vector<std::uint64_t> mark_;    ///< per vertex: the mark of the valid() call that saw it
+  std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, then the serial part): its mark counter
+  std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
+  std::vector<double> piece_area_, piece_cost_;
+};
+
+}  // namespace meshprep::decimation

@@ -1,0 +1,221 @@
+// The error model: each vertex's quadric (its faces' planes weighted by
+// area / D^2, the planes of open borders and contour edges at it) and the
+// connected pieces, with the cost of removing each whole.
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "meshprep/decimate/decimator.h"
+#include "meshprep/util/group_by.h"
+
+namespace meshprep::decimation {
+
+Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
+  const std::size_t nv = m.vertex_count(), nf = m.face_count();
+  face_alive_.assign(nf, 1);
+  vert_alive_.assign(nv, 1);
+  live_.resize(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) live_[f] = f;
+  const Box3 bounds = m.bounds();
+  viewing_ = opt.viewing.empty() ? ViewingRegion::around(bounds) : opt.viewing;
+  // Quadrics are of positions about the centre of the bounds: of absolute
+  // positions far from the origin (|p|^2 ~ 1e11 at 500 km) they lose the
+  // digits that rank small collapses. Positions themselves stay as they
+  // are (what does not move keeps its exact input value).
+  centre_ = bounds.center();
+  cos_flip_ = std::cos(opt.max_normal_turn_deg / kRadToDeg);
+  const double diag = std::max(bounds.diagonal(), 1e-9);
+  tie_scale_ = 1e-14 / (diag * diag);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<double> face_area = build_quadrics();
+  const auto t1 = std::chrono::steady_clock::now();
+  if (opt_.remove_pieces) find_pieces(face_area);
+  if (trace_)
+    std::fprintf(stderr, "quadrics %.1f ms, pieces %.1f ms\n",
+                 std::chrono::duration<double, std::milli>(t1 - t0).count(),
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+  // A face is judged against the surface it stands for (stands_for_: the
+  // area-weighted normal of the input faces merged into it), so turns
+  // cannot add up to a fold over many collapses.
+  merged_into_.assign(nf, kNone);
+}
+
+double Decimator::inv_d2(const glm::dvec3& p) const {
+  const double d2 = viewing_.distance2(p);
+  return 1.0 / std::max(d2, opt_.min_view_distance * opt_.min_view_distance);
+}
+
+std::vector<double> Decimator::build_quadrics() {
+  const ContourEyes eyes(viewing_, opt_.contour_eye_spacing);
+  const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+  const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
+  alive_ = nf;
+  build_adjacency();
+  struct Plane {
+    glm::dvec3 n;
+    double d, w;
+  };
+  std::vector<Plane> plane(nf);
+  std::vector<double> area(nf);  ///< 0: a degenerate face, left out
+  // Which eyes each face is turned to, a bit each: an edge is a contour
+  // from the eyes where its two faces' bits differ (one plane test per
+  // face and eye, not per edge end and eye).
+  const std::size_t words = eyes.words();
+  std::vector<std::uint64_t> facing(opt_.contour_weight > 0 ? nf * words : 0, 0);
+  stands_for_.resize(nf);
+  tbb::parallel_for(std::uint32_t(0), (nf + kBlock - 1) / kBlock, [&](std::uint32_t blk) {
+    for (std::uint32_t f = blk * kBlock; f < std::min(nf, (blk + 1) * kBlock); ++f) {
+      const glm::uvec3 t = m_.faces[f];
+      const glm::dvec3 a = m_.positions[t.x], b = m_.positions[t.y], c = m_.positions[t.z];
+      const glm::dvec3 n = glm::cross(b - a, c - a);
+      const double len = glm::length(n);
+      stands_for_[f] = glm::vec3(0.5 * n);
+      if (!(len > 0)) {
+        plane[f] = {glm::dvec3(0.0), 0, 0};
+        area[f] = 0;
+        continue;
+      }
+      const glm::dvec3 u = n / len;
+      plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0)};
+      area[f] = 0.5 * len;
+      if (!facing.empty()) eyes.facing(n, a, &facing[f * words]);
+    }
+  });
+  q_.assign(nv, Quadric{});
+  const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
+  std::vector<std::size_t> edge_planes(blocks, 0);
+  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t blk) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour, face)
+    std::size_t& count = edge_planes[blk];
+    for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
+      Quadric qx;
+      ring.clear();
+      for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
+        const std::uint32_t f = adj_[j];
+        const Plane& pl = plane[f];
+        if (!(area[f] > 0)) continue;
+        Quadric q = Quadric::plane(pl.n, pl.d, pl.w);
+        q.area = area[f];
+        qx += q;
+        for (int k = 0; k < 3; ++k)
+          if (m_.faces[f][k] != x) ring.emplace_back(m_.faces[f][k], f);
+      }
+      // Each edge's planes are made at both of its ends, from the same
+      // numbers (lower end first, faces in index order), and added to this
+      // end only: no shared writes, nothing to store and add later.
+      std::sort(ring.begin(), ring.end());
+      for (std::size_t i = 0; i < ring.size();) {
+        std::size_t j = i;
+        while (j < ring.size() && ring[j].first == ring[i].first) ++j;
+        const std::uint32_t y = ring[i].first;
+        const glm::dvec3 a = m_.positions[std::min(x, y)], b = m_.positions[std::max(x, y)];
+        const double el = glm::length(b - a);
+        if (j - i == 1 && el > 0) {
+          // An open border: the plane through it, perpendicular to its face.
+          glm::dvec3 n = glm::cross(b - a, plane[ring[i].second].n);
+          const double len = glm::length(n);
+          if (len > 0) {
+            n /= len;
+            const double w = opt_.border_weight * el * el * inv_d2(0.5 * (a + b));
+            qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
+            ++count;
+          }
+        } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
+          // A contour from a viewpoint: one face turned to it, the other
+          // away. The plane through the edge and the eye holds the
+          // contour's image in place; leaving it moves the contour by
+          // (distance / D) radians.
+          const std::uint32_t f1 = ring[i].second, f2 = ring[i + 1].second;
+          if (glm::dot(plane[f1].n, plane[f2].n) > 1 - 1e-12) {
+            i = j;  // coplanar faces: a contour from no eye off their plane
+            continue;
+          }
+          for (std::size_t wd = 0; wd < words; ++wd)
+            for (std::uint64_t bits = facing[f1 * words + wd] ^ facing[f2 * words + wd]; bits; bits &= bits - 1) {
+              const std::size_t ei = wd * 64 + std::size_t(__builtin_ctzll(bits));
+              const glm::dvec3 e = eyes.eye(ei);
+              glm::dvec3 n = glm::cross(b - a, e - a);
+              const double len = glm::length(n);
+              if (!(len > 0)) continue;
+              n /= len;
+              const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
+              const double w = eyes.weight[ei] * opt_.contour_weight * el * el / (D * D);
+              qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
+              ++count;
+            }
+        }
+        i = j;
+      }
+      q_[x] = qx;
+    }
+  });
+  std::size_t n_edge_planes = 0;
+  for (const std::size_t c : edge_planes) n_edge_planes += c;
+  if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
+  return area;
+}
+
+void Decimator::find_pieces(const std::vector<double>& face_area) {
+  const std::size_t nv = m_.vertex_count();
+  std::vector<std::uint32_t> parent(nv);
+  for (std::uint32_t i = 0; i < nv; ++i) parent[i] = i;
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<char> used(nv, 0);
+  for (const auto& f : m_.faces) {
+    const std::uint32_t a = find(f.x), b = find(f.y);
+    parent[b] = a;
+    parent[find(f.z)] = find(a);
+    used[f.x] = used[f.y] = used[f.z] = 1;
+  }
+  piece_of_.assign(nv, kNone);
+  std::vector<std::uint32_t> id(nv, kNone);
+  std::uint32_t n = 0;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (!used[v]) continue;
+    const std::uint32_t r = find(v);
+    if (id[r] == kNone) id[r] = n++;
+    piece_of_[v] = id[r];
+  }
+  // Vertices of each piece, grouped.
+  Groups by_piece = group_by(nv, n, [&](std::size_t v) { return piece_of_[v]; });
+  piece_start_ = std::move(by_piece.start);
+  piece_vertices_ = std::move(by_piece.items);
+  piece_faces_.assign(n, 0);
+  piece_area_.assign(n, 0.0);
+  std::vector<Box3> box(n);
+  for (std::size_t f = 0; f < m_.face_count(); ++f) {
+    const glm::uvec3 t = m_.faces[f];
+    const std::uint32_t p = piece_of_[t.x];
+    ++piece_faces_[p];
+    piece_area_[p] += face_area[f];
+    for (int k = 0; k < 3; ++k) box[p].extend(m_.positions[t[k]]);
+  }
+  piece_cost_.resize(n);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    const double radius = 0.5 * box[p].diagonal();
+    const double D = std::max(viewing_.distance(box[p].center()) - radius, opt_.min_view_distance);
+    const double angle = std::atan(radius / D);
+    piece_cost_[p] = piece_area_[p] * angle * angle;
+  }
+}
+
+void Decimator::build_adjacency() {
+  const std::size_t nv = m_.vertex_count();
+  adj_start_.assign(nv + 1, 0);
+  for (const std::uint32_t f : live_)
+    for (int k = 0; k < 3; ++k) ++adj_start_[m_.faces[f][k] + 1];
+  for (std::size_t v = 0; v < nv; ++v) adj_start_[v + 1] += adj_start_[v];
+  adj_.resize(adj_start_[nv]);
+  fill_.assign(adj_start_.begin(), adj_start_.end() - 1);
+  for (const std::uint32_t f : live_)
+    for (int k = 0; k < 3; ++k) adj_[fill_[m_.faces[f][k]]++] = f;
+}
+
+}  // namespace meshprep::decimation

@@ -1,0 +1,453 @@
+// The passes of collapses: the ranking of every edge and piece, the
+// parallel walks of blocks and the serial walk, the placement of each
+// survivor, the checks a collapse must pass, and the collapse itself. One
+// translation unit: the walks call placement and checks in their hot loop.
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "meshprep/decimate/decimator.h"
+#include "meshprep/util/check.h"
+#include "meshprep/util/group_by.h"
+#include "meshprep/util/radix_sort.h"
+
+namespace meshprep::decimation {
+
+DecimateResult Decimator::run() {
+  DecimateResult r;
+  r.input_faces = live_.size();
+  r.stop_reason = "no valid collapse left";
+  bool kept_last_piece = false;
+  locked_.assign(m_.vertex_count(), 0);
+  mark_.assign(m_.vertex_count(), 0);
+  PANOPREP_CHECK(m_.vertex_count() / kOwnBlock + 1 < kSerialWalk);
+  epochs_.assign(m_.vertex_count() / kOwnBlock + 2, 1);  // blocks, then the serial part
+  changed_at_.assign(m_.vertex_count(), kNone);
+  while (true) {
+    if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    build_adjacency();
+    const auto t1 = std::chrono::steady_clock::now();
+    pass_ = static_cast<std::uint32_t>(r.passes);
+    gather_candidates();
+    const auto t2 = std::chrono::steady_clock::now();
+    if (cands_.empty()) break;
+    radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
+
+    const std::size_t alive_before = live_.size();
+    const std::size_t goal = opt_.target_faces > 0 ? alive_before - opt_.target_faces : alive_before;
+    const std::size_t edge_goal = goal / 2;  // an interior collapse removes two faces
+    // The goal's rank counts past the collapses the last pass found
+    // invalid: near the end they are the cheapest, and ranked first again.
+    const std::size_t rank = edge_goal + rejected_;
+    const std::uint32_t key_goal = opt_.target_faces > 0 && rank < cands_.size()
+                                       ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
+                                       : 0xffffffffu;
+    std::fill(locked_.begin(), locked_.end(), 0);
+
+    // The parallel part, in rounds over the ranking: each candidate of a
+    // round is taken by the block of vertices it lies in, in ranking
+    // order, when it reads and writes only that block's vertices and
+    // faces; the others (and piece removals) wait for the serial part,
+    // which then goes on in ranking order. A round has at most half as
+    // many candidates as faces are still to go: it cannot pass the target.
+    const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal,
+                                                 [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
+                                cands_.begin();
+    const auto t_sorted = std::chrono::steady_clock::now();
+    Walk serial;
+    std::vector<std::uint32_t> deferred;
+    std::size_t split = 0;
+    while (split < key_end) {
+      const std::size_t room = opt_.target_faces > 0 ? (alive_ - opt_.target_faces) / 2 : key_end;
+      if (room < kMinRound) break;
+      const std::size_t end = std::min(key_end, split + room);
+      for (Walk& w : parallel_part(split, end)) {
+        alive_ -= w.removed_faces;
+        deferred.insert(deferred.end(), w.deferred.begin(), w.deferred.end());
+        serial.add(w);
+      }
+      split = end;
+    }
+    const auto t_parallel = std::chrono::steady_clock::now();
+    serial.id = kSerialWalk;
+    serial.counter = epochs_.back();
+    std::sort(deferred.begin(), deferred.end());
+    auto take_serial = [&](std::size_t ci) {
+      const Candidate& c = cands_[ci];
+      if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) return false;
+      if (c.key > key_goal && alive_before - alive_ > goal / 10) return false;
+      take(c, std::uint32_t(ci), serial, 0, 0xffffffffu);
+      alive_ -= serial.removed_faces;
+      serial.removed_faces = 0;
+      return true;
+    };
+    bool going = true;
+    for (std::size_t i = 0; i < deferred.size() && going; ++i) {
+      if (i + 8 < deferred.size()) prefetch(cands_[deferred[i + 8]]);
+      going = take_serial(deferred[i]);
+    }
+    for (std::size_t ci = split; ci < cands_.size() && going; ++ci) {
+      if (ci + 8 < cands_.size()) prefetch(cands_[ci + 8]);
+      going = take_serial(ci);
+    }
+    epochs_.back() = serial.counter;
+    r.max_error_deg = std::max(r.max_error_deg, serial.max_error);
+    r.collapses += serial.collapses;
+    r.pieces_removed += serial.pieces;
+    kept_last_piece |= serial.kept_last_piece;
+    const bool over_limit = serial.over_limit;
+    const std::size_t done = serial.collapses + serial.pieces;
+    rejected_ = serial.tried - serial.collapses;
+    live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
+                live_.end());
+    PANOPREP_DCHECK(live_.size() == alive_);
+    check_faces();
+    if (trace_) {
+      const auto t3 = std::chrono::steady_clock::now();
+      auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+      std::fprintf(stderr,
+                   "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done, %zu waited for the "
+                   "serial part; adjacency %.1f ms, candidates %.1f ms, sort %.1f ms, parallel %.1f ms, rest %.1f ms\n",
+                   r.passes, alive_before, alive_, cands_.size(), serial.scanned, serial.tried, done, deferred.size(),
+                   ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel), ms(t_parallel, t3));
+    }
+    if (done == 0) {
+      if (over_limit) r.stop_reason = "error limit reached";
+      break;
+    }
+    ++r.passes;
+  }
+  if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces)
+    r.stop_reason = "target faces reached";
+  else if (kept_last_piece && r.stop_reason == "no valid collapse left")
+    r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
+  compact(r);
+  r.output_faces = m_.face_count();
+  return r;
+}
+
+std::vector<Walk> Decimator::parallel_part(std::size_t begin, std::size_t end) {
+  const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+  const std::uint32_t blocks = (nv + kOwnBlock - 1) / kOwnBlock;
+  Groups by_block = group_by(end - begin, blocks + 1, [&](std::size_t i) {
+    const Candidate& c = cands_[begin + i];
+    return c.a == kRemovePiece ? blocks : c.a / kOwnBlock;
+  });
+  for (std::uint32_t& i : by_block.items) i += static_cast<std::uint32_t>(begin);
+  std::vector<Walk> walks(blocks + 1);
+  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+    Walk& w = walks[b];
+    w.id = b, w.counter = epochs_[b];
+    const std::uint32_t lo = b * kOwnBlock, hi = std::min(nv, lo + kOwnBlock);
+    const std::uint32_t* items = by_block.items.data() + by_block.start[b];
+    const std::size_t n = by_block.start[b + 1] - by_block.start[b];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i + 8 < n) prefetch(cands_[items[i + 8]]);
+      take(cands_[items[i]], items[i], w, lo, hi);
+    }
+    epochs_[b] = w.counter;
+  });
+  walks[blocks].deferred.assign(by_block.items.begin() + by_block.start[blocks], by_block.items.end());
+  return walks;
+}
+
+void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_t lo, std::uint32_t hi) {
+  const bool block = w.id != kSerialWalk;
+  ++w.scanned;
+  if (c.a == kRemovePiece) {
+    if (block) return w.deferred.push_back(ci);
+    const std::uint32_t piece = c.b;
+    if (piece_faces_[piece] == 0) return;
+    // Never the last piece: an empty mesh is no answer to any budget,
+    // so the result stays above the target instead, and says why.
+    if (piece_faces_[piece] >= alive_) {
+      w.kept_last_piece = true;
+      return;
+    }
+    if (opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+      w.over_limit = true;
+      return;
+    }
+    if (piece_locked(piece)) return;  // a collapse in it this pass: next pass
+    w.removed_faces += remove_piece(piece);
+    w.max_error = std::max(w.max_error, double(c.error_deg));
+    ++w.pieces;
+    return;
+  }
+  if (c.a < lo || c.b >= hi) return w.deferred.push_back(ci);  // a < b
+  if (locked_[c.a] || locked_[c.b]) return;
+  if (opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+    w.over_limit = true;
+    return;
+  }
+  if (block && !ring_inside(c.a, c.b, lo, hi)) return w.deferred.push_back(ci);
+  const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
+  ++w.tried;
+  if (!valid(pl.u, pl.v, pl.target, w)) return;
+  locked_[c.a] = locked_[c.b] = 1;
+  w.removed_faces += collapse(pl.u, pl.v, pl.target);
+  w.max_error = std::max(w.max_error, double(c.error_deg));
+  ++w.collapses;
+}
+
+bool Decimator::ring_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi) const {
+  for (const std::uint32_t x : {a, b})
+    for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
+      if (!face_alive_[adj_[j]]) continue;
+      const glm::uvec3 t = m_.faces[adj_[j]];
+      for (int k = 0; k < 3; ++k)
+        if (t[k] < lo || t[k] >= hi) return false;
+    }
+  return true;
+}
+
+void Decimator::prefetch(const Candidate& n) const {
+  if (n.a == kRemovePiece) return;
+  __builtin_prefetch(&locked_[n.a]), __builtin_prefetch(&locked_[n.b]);
+  __builtin_prefetch(&adj_start_[n.a]), __builtin_prefetch(&adj_start_[n.b]);
+  __builtin_prefetch(&q_[n.a]), __builtin_prefetch(&q_[n.b]);
+  __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
+}
+
+bool Decimator::piece_locked(std::uint32_t p) const {
+  for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i)
+    if (locked_[piece_vertices_[i]]) return true;
+  return false;
+}
+
+std::size_t Decimator::remove_piece(std::uint32_t p) {
+  std::size_t removed = 0;
+  // The adjacency is this pass's: it lists every live face of the piece at
+  // some vertex of it, dead or alive (no collapse in the piece this pass).
+  for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i) {
+    const std::uint32_t v = piece_vertices_[i];
+    for (std::uint32_t j = adj_start_[v]; j < adj_start_[v + 1]; ++j)
+      if (face_alive_[adj_[j]]) {
+        face_alive_[adj_[j]] = 0;
+        merged_into_[adj_[j]] = kRemoved;
+        ++removed;
+      }
+    vert_alive_[v] = 0;
+    locked_[v] = 1;
+  }
+  piece_faces_[p] = 0;
+  return removed;
+}
+
+void Decimator::gather_candidates() {
+  const std::uint32_t pass = pass_;
+  const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+  const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
+  per_block_.resize(blocks);  // both kept between passes: no page faults for fresh memory each pass
+  prev_block_.resize(blocks);
+  per_block_.swap(prev_block_);
+  for (auto& v : per_block_) v.clear();
+  auto& per_block = per_block_;
+  auto changed = [&](std::uint32_t x) { return pass == 0 || changed_at_[x] == pass - 1; };
+  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+    std::vector<std::uint32_t> ring;
+    auto& out = per_block[b];
+    const auto& old = prev_block_[b];
+    std::size_t op = 0;
+    const std::uint32_t end = std::min(nv, (b + 1) * kBlock);
+    for (std::uint32_t a = b * kBlock; a < end; ++a) {
+      ring.clear();
+      for (std::uint32_t j = adj_start_[a]; j < adj_start_[a + 1]; ++j)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t w = m_.faces[adj_[j]][k];
+          if (w > a) ring.push_back(w);  // each edge once, from its lower end
+        }
+      std::sort(ring.begin(), ring.end());
+      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      while (op < old.size() && old[op].a < a) ++op;
+      const bool a_changed = changed(a);
+      for (const std::uint32_t w : ring) {
+        if (!a_changed && !changed(w)) {
+          while (op < old.size() && old[op].a == a && old[op].b < w) ++op;
+          if (op < old.size() && old[op].a == a && old[op].b == w) {
+            out.push_back(old[op]);
+            continue;
+          }
+        }
+        const Placement p = evaluate(a, w);
+        out.push_back({sort_key(p.cost), float(error_deg(p.error, a, w)), a, w});
+      }
+    }
+  });
+  std::vector<std::size_t> at(blocks + 1, 0);
+  for (std::uint32_t b = 0; b < blocks; ++b) at[b + 1] = at[b] + per_block[b].size();
+  cands_.resize(at[blocks]);  // shrinking after the first pass: nothing to initialise
+  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+    std::copy(per_block[b].begin(), per_block[b].end(), cands_.begin() + std::ptrdiff_t(at[b]));
+  });
+  for (std::uint32_t p = 0; p < piece_faces_.size(); ++p)
+    if (piece_faces_[p] > 0)
+      cands_.push_back({sort_key(piece_cost_[p]), float(rms_deg(piece_cost_[p], piece_area_[p])), kRemovePiece, p});
+}
+
+Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
+  Quadric q = q_[a];
+  q += q_[b];
+  std::uint32_t from = a, to = b;
+  // The ends first (a half-edge collapse keeps positions exact where the
+  // optimum is no better: corners stay corners), then the quadric's
+  // optimum nearest the midpoint when it is clearly better. Differences below
+  // `noise` (1e-6 rad RMS over the area) are rounding: they must not move
+  // a vertex off an exact position.
+  const double noise = 1e-12 * q.area;
+  const double e_b = q.eval(m_.positions[b] - centre_), e_a = q.eval(m_.positions[a] - centre_);
+  double best = e_b;
+  glm::dvec3 best_p = m_.positions[b];
+  if (e_a < best * (1.0 - 1e-9) - noise) best = e_a, best_p = m_.positions[a], from = b, to = a;  // keep a's place
+  if (best > noise) {  // else nothing can be clearly better
+    const glm::dvec3 mid = 0.5 * (m_.positions[a] - centre_ + (m_.positions[b] - centre_));
+    glm::dvec3 p;
+    if (!q.optimum_near(mid, opt_.placement_regularisation, p))
+      p = mid;  // the optimum is never worse than the midpoint
+    const double e = q.eval(p);
+    if (e < best * (1.0 - 1e-9) - noise) best = e, best_p = p + centre_, from = a, to = b;
+  }
+  // Flat regions cost nothing: prefer short edges there, so that they
+  // coarsen evenly instead of growing fans around a few vertices.
+  const glm::dvec3 e = m_.positions[a] - m_.positions[b];
+  return {std::max(best, 0.0) + tie_scale_ * glm::dot(e, e), std::max(best, 0.0), from, to, best_p};
+}
+
+bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk) {
+  const std::uint32_t* fu = adj_.data() + adj_start_[u];
+  const std::uint32_t* fu_end = adj_.data() + adj_start_[u + 1];
+  const std::uint32_t* fv = adj_.data() + adj_start_[v];
+  const std::uint32_t* fv_end = adj_.data() + adj_start_[v + 1];
+  const std::uint64_t seen = (walk.counter++ << 20) | walk.id, common_seen = (walk.counter++ << 20) | walk.id;
+  // Vertices: the common neighbours of u and v are exactly the third
+  // vertices of the faces on edge (u, v) (one on a border, two inside).
+  std::size_t valence = 0;
+  std::uint32_t opposite[2], dying[2] = {kNone, kNone};
+  int n_opposite = 0;
+  for (const std::uint32_t* f = fu; f != fu_end; ++f) {
+    if (!face_alive_[*f]) continue;
+    ++valence;
+    const glm::uvec3 t = m_.faces[*f];
+    const bool has_v = has_vertex(t, v);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t w = t[k];
+      if (w == u || w == v) continue;
+      mark_[w] = seen;
+      if (has_v) {
+        if (n_opposite == 2) return false;  // three faces on the edge: non-manifold
+        dying[n_opposite] = *f;
+        opposite[n_opposite++] = w;
+      }
+    }
+  }
+  if (n_opposite == 0) return false;                                // not an edge
+  if (n_opposite == 2 && opposite[0] == opposite[1]) return false;  // a doubled face on the edge
+  std::size_t common = 0;
+  for (const std::uint32_t* f = fv; f != fv_end; ++f) {
+    if (!face_alive_[*f]) continue;
+    ++valence;
+    const glm::uvec3 t = m_.faces[*f];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t w = t[k];
+      if (w != u && w != v && mark_[w] == seen) mark_[w] = common_seen, ++common;
+    }
+  }
+  if (valence > kMaxValence) return false;  // keep fans bounded
+  if (common != std::size_t(n_opposite)) return false;
+  // Edges: with opposites x and y, faces (u, x, y) and (v, x, y) both
+  // there would collapse onto one face (a tetrahedron's worth).
+  if (n_opposite == 2) {
+    auto has_face = [&](const std::uint32_t* b, const std::uint32_t* e, std::uint32_t w) {
+      for (const std::uint32_t* f = b; f != e; ++f) {
+        if (!face_alive_[*f]) continue;
+        const glm::uvec3 t = m_.faces[*f];
+        if (has_vertex(t, w) && has_vertex(t, opposite[0]) && has_vertex(t, opposite[1])) return true;
+      }
+      return false;
+    };
+    if (has_face(fu, fu_end, u) && has_face(fv, fv_end, v)) return false;
+  }
+  // Faces that stay: no flip, no degenerate one. The faces that take over
+  // the dying ones' areas are judged by what they will stand for.
+  std::uint32_t heir[2] = {kNone, kNone};
+  for (int k = 0; k < n_opposite; ++k) heir[k] = survivor(u, v, opposite[k], dying);
+  for (const std::uint32_t w : {u, v})
+    for (const std::uint32_t* f = w == u ? fu : fv; f != (w == u ? fu_end : fv_end); ++f) {
+      if (!face_alive_[*f]) continue;
+      const glm::uvec3 t = m_.faces[*f];
+      const bool has_u = has_vertex(t, u), has_v = has_vertex(t, v);
+      if (has_u && has_v) continue;  // removed by the collapse
+      const glm::dvec3 a0 = m_.positions[t.x], b0 = m_.positions[t.y], c0 = m_.positions[t.z];
+      const glm::dvec3 n0 = glm::cross(b0 - a0, c0 - a0);
+      auto pos = [&](std::uint32_t i) { return i == u || i == v ? p : m_.positions[i]; };
+      const glm::dvec3 n1 = glm::cross(pos(t.y) - pos(t.x), pos(t.z) - pos(t.x));
+      const double l0 = glm::dot(n0, n0), l1 = glm::dot(n1, n1);             // squared: no square roots in the hot loop
+      if (!(l1 > 1e-24 * l0) || !(l1 > 0)) return false;                     // degenerate
+      if (l0 > 0 && turned_too_far(glm::dot(n0, n1), l0, l1)) return false;  // flipped
+      glm::dvec3 ns(stands_for_[*f]);
+      for (int k = 0; k < n_opposite; ++k)
+        if (heir[k] == *f) ns += glm::dvec3(stands_for_[dying[k]]);
+      if (turned_too_far(glm::dot(ns, n1), glm::dot(ns, ns), l1)) return false;  // turned from what it stands for
+    }
+  return true;
+}
+
+std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
+  std::size_t removed = 0;
+  // Provenance: each face on the edge merges into the face across its
+  // other edge at u (else at v), which now covers its area.
+  std::uint32_t dying[2] = {kNone, kNone};
+  int n_dying = 0;
+  for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1] && n_dying < 2; ++j) {
+    const glm::uvec3 t = m_.faces[adj_[j]];
+    if (face_alive_[adj_[j]] && has_vertex(t, v)) dying[n_dying++] = adj_[j];
+  }
+  for (int d = 0; d < n_dying; ++d) {
+    const glm::uvec3 t = m_.faces[dying[d]];
+    const std::uint32_t x = t.x != u && t.x != v ? t.x : (t.y != u && t.y != v ? t.y : t.z);
+    const std::uint32_t g = survivor(u, v, x, dying);
+    merged_into_[dying[d]] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
+    if (g != kNone) stands_for_[g] += stands_for_[dying[d]];
+  }
+  for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1]; ++j) {
+    const std::uint32_t f = adj_[j];
+    if (!face_alive_[f]) continue;
+    glm::uvec3& t = m_.faces[f];
+    if (has_vertex(t, v)) {
+      face_alive_[f] = 0;
+      ++removed;
+      // A collapse stays inside its piece; blocks of the parallel part
+      // may share a piece.
+      if (!piece_faces_.empty()) __atomic_sub_fetch(&piece_faces_[piece_of_[u]], 1, __ATOMIC_RELAXED);
+    } else {
+      for (int k = 0; k < 3; ++k)
+        if (t[k] == u) t[k] = v;
+    }
+  }
+  vert_alive_[u] = 0;
+  m_.positions[v] = p;
+  q_[v] += q_[u];
+  changed_at_[v] = pass_;
+  return removed;
+}
+
+std::uint32_t Decimator::survivor(std::uint32_t u, std::uint32_t v, std::uint32_t x,
+                                  const std::uint32_t dying[2]) const {
+  std::uint32_t any = kNone;
+  for (const std::uint32_t w : {u, v})
+    for (std::uint32_t j = adj_start_[w]; j < adj_start_[w + 1]; ++j) {
+      const std::uint32_t g = adj_[j];
+      if (!face_alive_[g] || g == dying[0] || g == dying[1]) continue;
+      const glm::uvec3 t = m_.faces[g];
+      if (has_vertex(t, x)) return g;
+      if (any == kNone) any = g;
+    }
+  return any;
+}
+
+}  // namespace meshprep::decimation
