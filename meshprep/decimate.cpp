@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/manifold.h"
@@ -15,7 +14,7 @@ DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {
   // against every collapse at the shared vertices.
   const ManifoldSplit split = split_non_manifold_vertices(mesh);
   decimation::Decimator d(mesh, opt);
-  if (std::getenv("PANOPREP_DECIMATE_TRACE"))
+  if (d.tracing())
     std::fprintf(stderr, "setup %.1f ms\n",
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   DecimateResult r = d.run();

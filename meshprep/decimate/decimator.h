@@ -85,6 +85,9 @@ class Decimator {
 
   DecimateResult run();
 
+  /// PANOPREP_DECIMATE_TRACE is set: a line a pass on stderr.
+  bool tracing() const { return trace_; }
+
  private:
   /// 1 / D^2, D the distance to the nearest place of the viewing region
   /// (never below min_view_distance). (The mean of 1 / D^2 over sampled

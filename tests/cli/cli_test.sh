@@ -170,7 +170,7 @@ case "$case_name" in
     run 0 info --json "$DIR/d.glb"
     faces=$(grep -o '"faces": [0-9]*' "$DIR/stdout" | grep -o '[0-9]*')
     [[ $faces -le 500 ]] || fail "decimate --faces 500 gave $faces faces"
-    for k in passes stage_seconds peak_memory_mb; do grep -q "\"$k\"" "$DIR/d.json" || fail "decimate report lacks $k"; done
+    for k in passes non_manifold_vertices_split stage_seconds peak_memory_mb; do grep -q "\"$k\"" "$DIR/d.json" || fail "decimate report lacks $k"; done
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/p.glb" --faces 500 --provenance "$DIR/p.json" -q
     python3 - "$DIR/p.json" "$DIR/d.json" <<'PY' || fail "provenance does not list every input face once"
 import json, sys
