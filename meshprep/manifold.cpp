@@ -72,14 +72,23 @@ void append_copies(std::vector<T>& attr, const std::vector<std::uint32_t>& copy_
   for (std::size_t i = 0; i < copy_of.size(); ++i) attr[n + i] = attr[copy_of[i]];
 }
 
-}  // namespace
+/// Corners grouped by vertex, and each vertex's fans beyond its first
+/// (prefix sums: the copies of vertex v are extra[v] .. extra[v + 1]).
+struct FanCounts {
+  Groups by_vertex;
+  std::vector<std::uint32_t> extra;
+  ManifoldSplit counts;
+};
 
-ManifoldSplit split_non_manifold_vertices(Mesh& mesh) {
+FanCounts count_fans(const Mesh& mesh) {
   const std::size_t nv = mesh.vertex_count(), nf = mesh.face_count();
   PANOPREP_CHECK_LE(3 * nf, std::size_t(kNoGroup));
+  FanCounts out;
   // Corners grouped by vertex, in increasing face order.
-  const Groups by_vertex = group_by(3 * nf, nv, [&](std::size_t c) { return mesh.faces[c / 3][c % 3]; });
-  std::vector<std::uint32_t> extra(nv + 1, 0);  // fans beyond the first, then their prefix sums
+  out.by_vertex = group_by(3 * nf, nv, [&](std::size_t c) { return mesh.faces[c / 3][c % 3]; });
+  const Groups& by_vertex = out.by_vertex;
+  std::vector<std::uint32_t>& extra = out.extra;
+  extra.assign(nv + 1, 0);
   const tbb::blocked_range<std::uint32_t> all(0, static_cast<std::uint32_t>(nv), 4096);
   tbb::parallel_for(all, [&](const tbb::blocked_range<std::uint32_t>& r) {
     FanFinder fans;
@@ -88,13 +97,25 @@ ManifoldSplit split_non_manifold_vertices(Mesh& mesh) {
       if (e - b > 1) extra[v + 1] = fans.find(mesh.faces, v, by_vertex.items.data() + b, e - b) - 1;
     }
   });
-  ManifoldSplit out;
   for (std::size_t v = 0; v < nv; ++v) {
-    out.vertices_split += extra[v + 1] > 0;
+    out.counts.vertices_split += extra[v + 1] > 0;
     extra[v + 1] += extra[v];
   }
-  out.vertices_added = extra[nv];
+  out.counts.vertices_added = extra[nv];
+  return out;
+}
+
+}  // namespace
+
+ManifoldSplit count_non_manifold_vertices(const Mesh& mesh) { return count_fans(mesh).counts; }
+
+ManifoldSplit split_non_manifold_vertices(Mesh& mesh) {
+  const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertex_count());
+  const FanCounts fc = count_fans(mesh);
+  const ManifoldSplit out = fc.counts;
   if (out.vertices_added == 0) return out;
+  const Groups& by_vertex = fc.by_vertex;
+  const std::vector<std::uint32_t>& extra = fc.extra;
   // Split vertices are few: found again serially, and the faces rewritten
   // only after every fan is known (a rewrite would change the edges a later
   // vertex's fans are found by).

@@ -29,4 +29,7 @@ struct ManifoldSplit {
 /// Faces keep their index, material and source. Deterministic; parallel.
 ManifoldSplit split_non_manifold_vertices(Mesh& mesh);
 
+/// What split_non_manifold_vertices would do, without doing it.
+ManifoldSplit count_non_manifold_vertices(const Mesh& mesh);
+
 }  // namespace meshprep

@@ -46,7 +46,12 @@ TEST(SplitNonManifold, TwoCubesTouchingAtACornerBecomeTwoClosedPieces) {
   m.colors.assign(m.positions.size(), glm::vec4(0.5f));
   m.colors[7] = glm::vec4(0.1f, 0.2f, 0.3f, 1.0f);
   ASSERT_EQ(count_topology(m.faces, m.vertex_count()).components, 1u);
+  const Mesh before = m;
+  const ManifoldSplit counted = count_non_manifold_vertices(m);
+  EXPECT_EQ(m.faces, before.faces) << "counting changes nothing";
   const ManifoldSplit s = split_non_manifold_vertices(m);
+  EXPECT_EQ(counted.vertices_split, s.vertices_split);
+  EXPECT_EQ(counted.vertices_added, s.vertices_added);
   EXPECT_EQ(s.vertices_split, 1u);
   EXPECT_EQ(s.vertices_added, 1u);
   ASSERT_EQ(m.vertex_count(), 16u);

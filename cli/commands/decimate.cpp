@@ -9,6 +9,8 @@
 #include "meshprep/decimate.h"
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
+#include "meshprep/manifold.h"
+#include "meshprep/stats.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
@@ -45,10 +47,23 @@ Command add_clean_command(CLI::App& app) {
             const meshprep::CleanReport r = meshprep::clean(m, o->c);
             if (m.face_count() == 0) throw meshprep::InputError(o->in, "no faces are left after cleaning");
             meshprep::write_mesh(m, o->out);
-            if (!o->report.empty()) meshprep::write_file_atomic(o->report, clean_json(r).dump(2) + "\n");
-            std::printf("%s: %zu -> %zu faces (welded %zu vertices; removed %zu degenerate, %zu duplicate faces)\n",
-                        o->out.c_str(), r.input_faces, r.output_faces, r.welded_vertices, r.degenerate_faces,
-                        r.duplicate_faces);
+            // What is left for decimation to deal with: open borders, edges of
+            // three or more faces, vertices where pieces only touch.
+            const meshprep::TopologyCounts t = meshprep::count_topology(m.faces, m.vertex_count());
+            const meshprep::ManifoldSplit nm = meshprep::count_non_manifold_vertices(m);
+            if (!o->report.empty()) {
+              nlohmann::json j = clean_json(r);
+              j["topology"] = {{"components", t.components},
+                               {"border_edges", t.border_edges},
+                               {"non_manifold_edges", t.non_manifold_edges},
+                               {"non_manifold_vertices", nm.vertices_split}};
+              meshprep::write_file_atomic(o->report, j.dump(2) + "\n");
+            }
+            std::printf(
+                "%s: %zu -> %zu faces (welded %zu vertices; removed %zu degenerate, %zu duplicate faces); %zu "
+                "components, %zu border edges, %zu non-manifold edges, %zu non-manifold vertices\n",
+                o->out.c_str(), r.input_faces, r.output_faces, r.welded_vertices, r.degenerate_faces, r.duplicate_faces,
+                t.components, t.border_edges, t.non_manifold_edges, nm.vertices_split);
             return kOk;
           }};
 }

@@ -165,6 +165,12 @@ case "$case_name" in
     run 0 sample "$DIR/s" --detail 0.05 -q
     run 0 clean "$DIR/s/plaza_dense.glb" -o "$DIR/clean.glb" --report "$DIR/clean.json" -q
     grep -q '"welded_vertices"' "$DIR/clean.json" || fail "clean report"
+    python3 - "$DIR/clean.json" <<'PY' || fail "clean report lacks the topology left"
+import json, sys
+t = json.load(open(sys.argv[1]))["topology"]
+assert all(k in t for k in ("components", "border_edges", "non_manifold_edges", "non_manifold_vertices")), t
+assert t["components"] > 1, t
+PY
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/d.glb" --faces 500 --layout "$DIR/s/plaza.json" --report "$DIR/d.json" -q
     for k in input_faces output_faces max_error_deg seconds; do grep -q "\"$k\"" "$DIR/d.json" || fail "decimate report lacks $k"; done
     run 0 info --json "$DIR/d.glb"
