@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "meshprep/mesh.h"
 
@@ -28,6 +30,18 @@ struct ManifoldSplit {
 /// keeps v; the copies are appended, with v's attributes, in vertex order.
 /// Faces keep their index, material and source. Deterministic; parallel.
 ManifoldSplit split_non_manifold_vertices(Mesh& mesh);
+
+/// The faces around each vertex v: faces[start[v] .. start[v + 1]), in
+/// increasing order (a compressed-row adjacency the caller already has).
+struct VertexFaces {
+  const std::vector<std::uint32_t>& start;
+  const std::uint32_t* faces;
+};
+
+/// The same, with the caller's adjacency of `mesh` (decimation builds one
+/// anyway: no second copy of three entries a face). The adjacency is stale
+/// afterwards when anything was split.
+ManifoldSplit split_non_manifold_vertices(Mesh& mesh, const VertexFaces& around);
 
 /// What split_non_manifold_vertices would do, without doing it.
 ManifoldSplit count_non_manifold_vertices(const Mesh& mesh);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "meshprep/decimate.h"
+#include "meshprep/manifold.h"
 #include "meshprep/quadric.h"
 #include "meshprep/viewing_region.h"
 
@@ -87,6 +88,8 @@ class Decimator {
 
   /// PANOPREP_DECIMATE_TRACE is set: a line a pass on stderr.
   bool tracing() const { return trace_; }
+  /// What the constructor split (split_non_manifold_vertices).
+  const ManifoldSplit& split() const { return split_; }
 
  private:
   /// 1 / D^2, D the distance to the nearest place of the viewing region
@@ -189,6 +192,7 @@ class Decimator {
   Mesh& m_;
   const DecimateOptions& opt_;
   const bool trace_ = std::getenv("PANOPREP_DECIMATE_TRACE") != nullptr;  ///< a line a pass on stderr
+  ManifoldSplit split_;
   ViewingRegion viewing_;
   glm::dvec3 centre_{0.0};  ///< quadrics are of positions - centre_
   double cos_flip_ = 0, tie_scale_ = 0;

@@ -10,16 +10,27 @@
 #include <cstdio>
 
 #include "meshprep/decimate/decimator.h"
+#include "meshprep/manifold.h"
 #include "meshprep/util/group_by.h"
 
 namespace meshprep::decimation {
 
 Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
-  const std::size_t nv = m.vertex_count(), nf = m.face_count();
+  const std::size_t nf = m.face_count();
   face_alive_.assign(nf, 1);
-  vert_alive_.assign(nv, 1);
   live_.resize(nf);
   for (std::uint32_t f = 0; f < nf; ++f) live_[f] = f;
+  // Pieces welded where they only touch would hold the link condition
+  // against every collapse at the shared vertices: split them first, with
+  // the adjacency the error model needs anyway.
+  const auto t_split = std::chrono::steady_clock::now();
+  build_adjacency();
+  split_ = split_non_manifold_vertices(m_, {adj_start_, adj_.data()});
+  if (split_.vertices_added > 0) build_adjacency();
+  if (trace_)
+    std::fprintf(stderr, "split %zu vertices, %.1f ms\n", split_.vertices_split,
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_split).count());
+  vert_alive_.assign(m.vertex_count(), 1);
   const Box3 bounds = m.bounds();
   viewing_ = opt.viewing.empty() ? ViewingRegion::around(bounds) : opt.viewing;
   // Quadrics are of positions about the centre of the bounds: of absolute
@@ -53,8 +64,7 @@ std::vector<double> Decimator::build_quadrics() {
   const ContourEyes eyes(viewing_, opt_.contour_eye_spacing);
   const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
   const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
-  alive_ = nf;
-  build_adjacency();
+  alive_ = nf;  // the adjacency is the constructor's
   struct Plane {
     glm::dvec3 n;
     double d, w;
