@@ -120,9 +120,6 @@ class Decimator {
   /// reach outside the block, and piece removals.
   void take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_t lo, std::uint32_t hi);
 
-  /// Whether every live face at a or b has all its vertices in [lo, hi).
-  bool ring_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi) const;
-
   /// The walk is bound by memory latency: start loading the vertex data of
   /// a candidate a few places ahead.
   void prefetch(const Candidate& n) const;
@@ -200,6 +197,10 @@ class Decimator {
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
   std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
   std::vector<char> face_alive_, vert_alive_, locked_;
+  /// Per vertex, at the pass's start: every vertex of its faces is in its
+  /// block of the parallel part (kOwnBlock). Collapses inside a block keep
+  /// it so, and no other collapse runs during the parallel part.
+  std::vector<char> inside_;
   std::vector<std::uint32_t> live_;  ///< live faces, in index order
   std::size_t alive_ = 0;            ///< live faces during a pass
   std::vector<std::uint32_t> adj_start_, adj_, fill_;

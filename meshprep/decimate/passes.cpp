@@ -185,7 +185,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
     w.over_limit = true;
     return;
   }
-  if (block && !ring_inside(c.a, c.b, lo, hi)) return w.deferred.push_back(ci);
+  if (block && !(inside_[c.a] && inside_[c.b])) return w.deferred.push_back(ci);
   const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
   ++w.tried;
   if (!valid(pl.u, pl.v, pl.target, w)) return;
@@ -193,17 +193,6 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   w.removed_faces += collapse(pl.u, pl.v, pl.target);
   w.max_error = std::max(w.max_error, double(c.error_deg));
   ++w.collapses;
-}
-
-bool Decimator::ring_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi) const {
-  for (const std::uint32_t x : {a, b})
-    for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
-      if (!face_alive_[adj_[j]]) continue;
-      const glm::uvec3 t = m_.faces[adj_[j]];
-      for (int k = 0; k < 3; ++k)
-        if (t[k] < lo || t[k] >= hi) return false;
-    }
-  return true;
 }
 
 void Decimator::prefetch(const Candidate& n) const {
@@ -249,6 +238,7 @@ void Decimator::gather_candidates() {
   for (auto& v : per_block_) v.clear();
   auto& per_block = per_block_;
   auto changed = [&](std::uint32_t x) { return pass == 0 || changed_at_[x] == pass - 1; };
+  inside_.resize(nv);
   tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
     std::vector<std::uint32_t> ring;
     auto& out = per_block[b];
@@ -257,11 +247,15 @@ void Decimator::gather_candidates() {
     const std::uint32_t end = std::min(nv, (b + 1) * kBlock);
     for (std::uint32_t a = b * kBlock; a < end; ++a) {
       ring.clear();
+      const std::uint32_t own = a / kOwnBlock;
+      bool inside = true;
       for (std::uint32_t j = adj_start_[a]; j < adj_start_[a + 1]; ++j)
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t w = m_.faces[adj_[j]][k];
+          inside &= w / kOwnBlock == own;
           if (w > a) ring.push_back(w);  // each edge once, from its lower end
         }
+      inside_[a] = inside;
       std::sort(ring.begin(), ring.end());
       ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
       while (op < old.size() && old[op].a < a) ++op;
