@@ -102,3 +102,40 @@ TEST(SplitNonManifold, AGroundGridWeldedUnderABoxSeparatesFromIt) {
   EXPECT_EQ(s.vertices_added, 4u);
   EXPECT_EQ(count_topology(m.faces, m.vertex_count()).components, 2u);
 }
+
+TEST(SplitNonManifold, RandomSoupsEndWithOneFanAVertexAndNothingElseChanged) {
+  std::uint64_t s = 99;
+  auto rnd = [&](std::uint32_t n) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return static_cast<std::uint32_t>((s >> 11) % n);
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    // Random triangles over few points: books, bowties, fans joined at
+    // vertices, every kind of non-manifold contact.
+    Mesh m;
+    const std::uint32_t nv = 4 + rnd(12);
+    for (std::uint32_t v = 0; v < nv; ++v) m.positions.push_back({rnd(5), rnd(5), rnd(5)});
+    const std::uint32_t nf = 1 + rnd(40);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+      std::uint32_t a = rnd(nv), b = rnd(nv), c = rnd(nv);
+      if (a == b || b == c || a == c) continue;
+      m.faces.emplace_back(a, b, c);
+      m.face_source.push_back(f);
+    }
+    const Mesh before = m;
+    const ManifoldSplit r = split_non_manifold_vertices(m);
+    ASSERT_NO_THROW(m.validate());
+    ASSERT_EQ(m.vertex_count(), before.vertex_count() + r.vertices_added);
+    ASSERT_EQ(m.face_source, before.face_source);
+    for (std::size_t f = 0; f < m.face_count(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(m.positions[m.faces[f][k]], before.positions[before.faces[f][k]]) << "trial " << trial;
+        ASSERT_TRUE(m.faces[f][k] == before.faces[f][k] || m.faces[f][k] >= before.vertex_count());
+      }
+    // Afterwards every vertex has one fan, and no edge has three faces
+    // unless they also share a fan at both ends.
+    EXPECT_EQ(count_non_manifold_vertices(m).vertices_split, 0u) << "trial " << trial;
+    EXPECT_LE(count_topology(m.faces, m.vertex_count()).non_manifold_edges,
+              count_topology(before.faces, before.vertex_count()).non_manifold_edges);
+  }
+}
