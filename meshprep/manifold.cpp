@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "meshprep/util/check.h"
+#include "meshprep/util/disjoint_sets.h"
 #include "meshprep/util/group_by.h"
 
 namespace meshprep {
@@ -24,12 +25,11 @@ class FanFinder {
   /// the first; returns the fan count.
   std::uint32_t find(const std::vector<glm::uvec3>& faces, std::uint32_t v, const std::uint32_t* around,
                      std::size_t k) {
-    parent_.resize(k);
+    sets_.reset(k);
     labels_.resize(k);
     edges_.resize(2 * k);
     std::size_t n = 0;
     for (std::size_t i = 0; i < k; ++i) {
-      parent_[i] = static_cast<std::uint32_t>(i);
       const glm::uvec3& t = faces[around[i]];
       for (int s = 0; s < 3; ++s)
         if (t[s] != v) edges_[n++] = std::uint64_t(t[s]) << 32 | i;  // (w, face's index in around)
@@ -45,12 +45,12 @@ class FanFinder {
     for (std::size_t i = 0; i < n;) {
       std::size_t j = i + 1;
       while (j < n && edges_[j] >> 32 == edges_[i] >> 32) ++j;
-      if (j - i == 2) unite(std::uint32_t(edges_[i]), std::uint32_t(edges_[i + 1]));
+      if (j - i == 2) sets_.unite(std::uint32_t(edges_[i]), std::uint32_t(edges_[i + 1]));
       i = j;
     }
     std::uint32_t fans = 0;
     for (std::size_t i = 0; i < k; ++i) {
-      const std::uint32_t r = root(static_cast<std::uint32_t>(i));
+      const std::uint32_t r = sets_.find(static_cast<std::uint32_t>(i));
       labels_[i] = r == i ? fans++ : labels_[r];  // a root is its fan's lowest corner: labelled first
     }
     return fans;
@@ -58,16 +58,8 @@ class FanFinder {
   std::uint32_t label(std::size_t i) const { return labels_[i]; }
 
  private:
-  std::uint32_t root(std::uint32_t i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = root(a), b = root(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
-  std::vector<std::uint32_t> parent_, labels_;
+  DisjointSets sets_;
+  std::vector<std::uint32_t> labels_;
   std::vector<std::uint64_t> edges_;
 };
 

@@ -5,22 +5,9 @@
 #include <ostream>
 #include <unordered_map>
 
-namespace meshprep {
+#include "meshprep/util/disjoint_sets.h"
 
-namespace {
-struct DisjointSets {
-  std::vector<std::uint32_t> parent;
-  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-}  // namespace
+namespace meshprep {
 
 std::vector<std::uint32_t> exact_position_weld(const std::vector<glm::dvec3>& positions, std::size_t* distinct) {
   struct Hash {

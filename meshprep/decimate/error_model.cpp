@@ -11,6 +11,7 @@
 
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/manifold.h"
+#include "meshprep/util/disjoint_sets.h"
 #include "meshprep/util/group_by.h"
 
 namespace meshprep::decimation {
@@ -171,17 +172,11 @@ std::vector<double> Decimator::build_quadrics() {
 
 void Decimator::find_pieces(const std::vector<double>& face_area) {
   const std::size_t nv = m_.vertex_count();
-  std::vector<std::uint32_t> parent(nv);
-  for (std::uint32_t i = 0; i < nv; ++i) parent[i] = i;
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets sets(nv);
   std::vector<char> used(nv, 0);
   for (const auto& f : m_.faces) {
-    const std::uint32_t a = find(f.x), b = find(f.y);
-    parent[b] = a;
-    parent[find(f.z)] = find(a);
+    sets.unite(f.x, f.y);
+    sets.unite(f.x, f.z);
     used[f.x] = used[f.y] = used[f.z] = 1;
   }
   piece_of_.assign(nv, kNone);
@@ -189,7 +184,7 @@ void Decimator::find_pieces(const std::vector<double>& face_area) {
   std::uint32_t n = 0;
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (!used[v]) continue;
-    const std::uint32_t r = find(v);
+    const std::uint32_t r = sets.find(v);
     if (id[r] == kNone) id[r] = n++;
     piece_of_[v] = id[r];
   }
