@@ -14,6 +14,10 @@
 // turning by more than `max_normal_turn_deg` in the collapse, or from the
 // normal of the input face it descends from) or make a degenerate one.
 //
+// Vertices where pieces only touch (more than one fan of faces) are split
+// first (meshprep/manifold.h): the link condition would refuse every
+// collapse at them.
+//
 // Collapses are made in passes over the whole mesh (as meshoptimizer does):
 // each pass ranks every edge by error and takes, in that order, collapses
 // whose ends no earlier collapse of the pass touched, up to what the target

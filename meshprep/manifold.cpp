@@ -1,7 +1,6 @@
 #include "meshprep/manifold.h"
 
 #include <algorithm>
-#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -51,7 +50,7 @@ class FanFinder {
     std::uint32_t fans = 0;
     for (std::size_t i = 0; i < k; ++i) {
       const std::uint32_t r = sets_.find(static_cast<std::uint32_t>(i));
-      labels_[i] = r == i ? fans++ : labels_[r];  // a root is its fan's lowest corner: labelled first
+      labels_[i] = r == i ? fans++ : labels_[r];  // a root is its fan's lowest face: labelled first
     }
     return fans;
   }
