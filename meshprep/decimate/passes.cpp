@@ -249,17 +249,27 @@ void Decimator::gather_candidates() {
       ring.clear();
       const std::uint32_t own = a / kOwnBlock;
       bool inside = true;
+      const bool a_changed = changed(a);
+      bool same = !a_changed && vert_alive_[a];
       for (std::uint32_t j = adj_start_[a]; j < adj_start_[a + 1]; ++j)
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t w = m_.faces[adj_[j]][k];
           inside &= w / kOwnBlock == own;
+          same &= w == a || !changed(w);
           if (w > a) ring.push_back(w);  // each edge once, from its lower end
         }
       inside_[a] = inside;
+      while (op < old.size() && old[op].a < a) ++op;
+      // Nothing at a or around it moved since the last pass: its edges are
+      // the same ones, with the same rankings. (A face at a changes or dies
+      // only in a collapse that leaves a vertex of it changed, or with its
+      // piece, which kills a too.)
+      if (same && !ring.empty()) {
+        for (; op < old.size() && old[op].a == a; ++op) out.push_back(old[op]);
+        continue;
+      }
       std::sort(ring.begin(), ring.end());
       ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-      while (op < old.size() && old[op].a < a) ++op;
-      const bool a_changed = changed(a);
       for (const std::uint32_t w : ring) {
         if (!a_changed && !changed(w)) {
           while (op < old.size() && old[op].a == a && old[op].b < w) ++op;
