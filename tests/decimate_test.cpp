@@ -151,6 +151,40 @@ TEST(Decimate, FarFromTheOriginCornersStayExactAndErrorsStayTheSame) {
   EXPECT_NEAR(signed_volume(far), signed_volume(near), 1e-3 * signed_volume(near));
 }
 
+TEST(Decimate, AMillimetreModelAndAKilometreOneDecimateAlike) {
+  // Tiny and huge triangles: every threshold (degenerate, noise, ties) is
+  // relative, and errors are angles, so the same scene at 1e-3 and 1e3
+  // times the size, seen from viewpoints scaled with it, gives the same
+  // result scaled.
+  Mesh base = sphere(64, 32, 1.0);
+  for (auto& p : base.positions) p *= 1.0 + 0.05 * std::sin(5 * p.x) * std::cos(3 * p.z);
+  std::vector<DecimateResult> results;
+  std::vector<Mesh> meshes;
+  for (const double scale : {1e-3, 1.0, 1e3}) {
+    Mesh m = base;
+    for (auto& p : m.positions) p *= scale;
+    DecimateOptions o;
+    o.target_faces = 300;
+    o.viewing.points = {glm::dvec3(3, 0.5, 0) * scale, glm::dvec3(-2, 1, 2) * scale};
+    o.viewing.boxes = {{glm::dvec3(-4, -1, 3) * scale, glm::dvec3(4, 1, 5) * scale}};
+    o.min_view_distance *= scale;
+    o.contour_eye_spacing *= scale;
+    results.push_back(decimate(m, o));
+    for (auto& p : m.positions) p /= scale;
+    meshes.push_back(std::move(m));
+  }
+  for (std::size_t i : {0u, 2u}) {
+    EXPECT_EQ(results[i].output_faces, results[1].output_faces) << "scale " << (i ? 1e3 : 1e-3);
+    EXPECT_EQ(results[i].collapses, results[1].collapses);
+    EXPECT_NEAR(results[i].max_error_deg, results[1].max_error_deg, 1e-6 * results[1].max_error_deg);
+    ASSERT_EQ(meshes[i].vertex_count(), meshes[1].vertex_count());
+    double worst = 0;
+    for (std::size_t v = 0; v < meshes[1].vertex_count(); ++v)
+      worst = std::max(worst, glm::length(meshes[i].positions[v] - meshes[1].positions[v]));
+    EXPECT_LT(worst, 1e-9) << "scale " << (i ? 1e3 : 1e-3) << ": unit-sized positions differ by " << worst;
+  }
+}
+
 TEST(Decimate, ProvenanceListsEveryInputFaceOnceUnderTheOutputFaceThatCoversIt) {
   // Each of the cube's 12 output faces must stand for input faces of its own
   // side (the same plane), and the lists together hold every input face.

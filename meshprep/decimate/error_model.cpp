@@ -40,8 +40,12 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // are (what does not move keeps its exact input value).
   centre_ = bounds.center();
   cos_flip_ = std::cos(opt.max_normal_turn_deg / kRadToDeg);
-  const double diag = std::max(bounds.diagonal(), 1e-9);
-  tie_scale_ = 1e-14 / (diag * diag);
+  // The tie-break of edges that cost nothing (flat parts) is in the costs'
+  // units (area x radians^2, so m^2) and far below any error that matters
+  // (1e-9 rad RMS): a millimetre model and a kilometre one rank alike. (It
+  // was 1e-14 / diagonal^2 x length^2: without units, so at 1e-3 scale it
+  // outweighed real errors and changed the result; tested.)
+  tie_scale_ = 1e-18;
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<double> face_area = build_quadrics();
   const auto t1 = std::chrono::steady_clock::now();
