@@ -65,6 +65,10 @@ struct Walk {
   double max_error = 0;
   bool over_limit = false, kept_last_piece = false;
   std::vector<std::uint32_t> deferred;  ///< candidates left to the serial part
+  /// The last collapse valid() accepted: the faces on its edge, and the
+  /// faces that take over their areas (kNone: none is left around).
+  std::uint32_t dying[2] = {kNone, kNone}, heir[2] = {kNone, kNone};
+  int n_dying = 0;
   void add(const Walk& o) {
     collapses += o.collapses, pieces += o.pieces, tried += o.tried, scanned += o.scanned;
     max_error = std::max(max_error, o.max_error);
@@ -169,9 +173,10 @@ class Decimator {
   bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk);
 
   /// Faces around u move to v (keeping their index); the one or two on the
-  /// edge die.
+  /// edge die, merging into the faces valid() found for them (`w` is the
+  /// walk whose valid() accepted this collapse last).
   /// Returns the faces removed (1 or 2).
-  std::size_t collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p);
+  std::size_t collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, const Walk& w);
 
   /// The live face across edge (u, x), else across (v, x), else any live
   /// face around u or v that the collapse keeps; kNone when there is none.

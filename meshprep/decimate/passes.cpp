@@ -190,7 +190,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   ++w.tried;
   if (!valid(pl.u, pl.v, pl.target, w)) return;
   locked_[c.a] = locked_[c.b] = 1;
-  w.removed_faces += collapse(pl.u, pl.v, pl.target);
+  w.removed_faces += collapse(pl.u, pl.v, pl.target, w);
   w.max_error = std::max(w.max_error, double(c.error_deg));
   ++w.collapses;
 }
@@ -398,25 +398,20 @@ bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Wal
         if (heir[k] == *f) ns += glm::dvec3(stands_for_[dying[k]]);
       if (turned_too_far(glm::dot(ns, n1), glm::dot(ns, ns), l1)) return false;  // turned from what it stands for
     }
+  walk.n_dying = n_opposite;
+  for (int k = 0; k < n_opposite; ++k) walk.dying[k] = dying[k], walk.heir[k] = heir[k];
   return true;
 }
 
-std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) {
+std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, const Walk& w) {
   std::size_t removed = 0;
   // Provenance: each face on the edge merges into the face across its
-  // other edge at u (else at v), which now covers its area.
-  std::uint32_t dying[2] = {kNone, kNone};
-  int n_dying = 0;
-  for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1] && n_dying < 2; ++j) {
-    const glm::uvec3 t = m_.faces[adj_[j]];
-    if (face_alive_[adj_[j]] && has_vertex(t, v)) dying[n_dying++] = adj_[j];
-  }
-  for (int d = 0; d < n_dying; ++d) {
-    const glm::uvec3 t = m_.faces[dying[d]];
-    const std::uint32_t x = t.x != u && t.x != v ? t.x : (t.y != u && t.y != v ? t.y : t.z);
-    const std::uint32_t g = survivor(u, v, x, dying);
-    merged_into_[dying[d]] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
-    if (g != kNone) stands_for_[g] += stands_for_[dying[d]];
+  // other edge at u (else at v), which now covers its area (valid() found
+  // both).
+  for (int d = 0; d < w.n_dying; ++d) {
+    const std::uint32_t g = w.heir[d];
+    merged_into_[w.dying[d]] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
+    if (g != kNone) stands_for_[g] += stands_for_[w.dying[d]];
   }
   for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1]; ++j) {
     const std::uint32_t f = adj_[j];
