@@ -66,7 +66,8 @@ double Decimator::inv_d2(const glm::dvec3& p) const {
 }
 
 std::vector<double> Decimator::build_quadrics() {
-  const ContourEyes eyes(viewing_, opt_.contour_eye_spacing);
+  // No contour planes: no eyes to test faces against.
+  const ContourEyes eyes(opt_.contour_weight > 0 ? viewing_ : ViewingRegion{}, opt_.contour_eye_spacing);
   const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
   const std::uint32_t nf = static_cast<std::uint32_t>(m_.face_count());
   alive_ = nf;  // the adjacency is the constructor's
