@@ -133,11 +133,12 @@ int main(int argc, char** argv) {
         peer_in_process =
             std::min(peer_in_process, peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces));
         const ChildRun p = run_child(peer_argv, faces_file);
-        if (p.status != 0 || !(std::ifstream(faces_file) >> peer_faces >> peer_peak_mb)) {
+        double peak_mb = 0;
+        if (p.status != 0 || !(std::ifstream(faces_file) >> peer_faces >> peak_mb)) {
           std::printf("  the peer process failed (%d)\n", p.status);
           return 1;
         }
-        if (p.seconds < peer.seconds) peer = p;
+        if (p.seconds < peer.seconds) peer = p, peer_peak_mb = peak_mb;  // the fastest run's, like panoprep's report
         const ChildRun o = run_child(ours_argv, "/dev/null");
         if (o.status != 0) {
           std::printf("  panoprep decimate failed (%d)\n", o.status);

@@ -1,7 +1,6 @@
 #include "meshprep/stats.h"
 
 #include <algorithm>
-#include <numeric>
 #include <ostream>
 #include <unordered_map>
 

@@ -16,6 +16,7 @@ namespace meshprep {
 template <class T, class Key>
 void radix_sort(std::vector<T>& items, std::vector<T>& scratch, Key key) {
   const std::size_t n = items.size();
+  if (n == 0) return;
   scratch.resize(n);
   constexpr int kBits = 11, kBuckets = 1 << kBits;
   constexpr std::size_t kChunk = 1 << 16;  // items a task: histograms stay small, tasks stay worth it
@@ -36,7 +37,6 @@ void radix_sort(std::vector<T>& items, std::vector<T>& scratch, Key key) {
       std::size_t* h = &count[c * kBuckets];
       for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) ++h[digit(items[i])];
     });
-    if (n == 0) return;
     std::size_t first = 0;  // one bucket holds everything: nothing moves
     for (std::size_t c = 0; c < chunks; ++c) first += count[c * kBuckets + digit(items[0])];
     if (first == n) continue;
