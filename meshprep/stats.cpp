@@ -65,6 +65,26 @@ TopologyCounts count_topology(const std::vector<glm::uvec3>& faces, std::size_t 
   return t;
 }
 
+std::vector<std::uint32_t> face_pieces(const std::vector<glm::uvec3>& faces, std::size_t vertex_count,
+                                       const std::vector<std::uint32_t>& remap, std::size_t* pieces) {
+  auto rep = [&](std::uint32_t v) { return remap.empty() ? v : remap[v]; };
+  DisjointSets sets(vertex_count);
+  for (const auto& f : faces) {
+    sets.unite(rep(f.x), rep(f.y));
+    sets.unite(rep(f.x), rep(f.z));
+  }
+  constexpr std::uint32_t kUnset = 0xffffffffu;
+  std::vector<std::uint32_t> id(vertex_count, kUnset), out(faces.size());
+  std::uint32_t n = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::uint32_t r = sets.find(rep(faces[f].x));
+    if (id[r] == kUnset) id[r] = n++;
+    out[f] = id[r];
+  }
+  if (pieces) *pieces = n;
+  return out;
+}
+
 MeshStats compute_stats(const Mesh& mesh) {
   MeshStats s;
   s.vertices = mesh.vertex_count();

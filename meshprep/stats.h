@@ -31,6 +31,12 @@ struct MeshStats {
 TopologyCounts count_topology(const std::vector<glm::uvec3>& faces, std::size_t vertex_count,
                               const std::vector<std::uint32_t>& remap = {});
 
+/// Each face's connected piece (faces joined by shared vertices, after
+/// `remap` if not empty), numbered in the order of each piece's first face.
+/// `pieces` (if set) receives how many there are.
+std::vector<std::uint32_t> face_pieces(const std::vector<glm::uvec3>& faces, std::size_t vertex_count,
+                                       const std::vector<std::uint32_t>& remap = {}, std::size_t* pieces = nullptr);
+
 /// Maps each vertex to the first vertex with exactly the same position.
 std::vector<std::uint32_t> exact_position_weld(const std::vector<glm::dvec3>& positions,
                                                std::size_t* distinct = nullptr);

@@ -2,11 +2,14 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 #include <unordered_map>
 
+#include "meshprep/stats.h"
 #include "projector/latlong.h"
 
 namespace projector {
@@ -17,12 +20,14 @@ DepthView render_depth_view(const RayScene& scene, const glm::dvec3& at, int wid
   v.height = width / 2;
   v.dist.assign(std::size_t(v.width) * v.height, std::numeric_limits<float>::infinity());
   v.normal.assign(v.dist.size(), glm::vec3(0.0f));
+  v.face.assign(v.dist.size(), 0xffffffffu);
   tbb::parallel_for(0, v.height, [&](int y) {
     for (int x = 0; x < v.width; ++x) {
       const Hit h = scene.intersect(at, latlong_direction(x + 0.5, y + 0.5, v.width, v.height));
       if (!h.hit()) continue;
       v.dist[std::size_t(y) * v.width + x] = h.t;
       v.normal[std::size_t(y) * v.width + x] = h.normal;
+      v.face[std::size_t(y) * v.width + x] = h.face;
     }
   });
   return v;
@@ -98,39 +103,70 @@ class SphereIndex {
   std::unordered_map<std::int64_t, std::vector<int>> grid_;
 };
 
-std::vector<glm::vec3> directions_of(const std::vector<char>& m, int W, int H) {
-  std::vector<glm::vec3> out;
+/// The set pixels of a mask: their indices and directions.
+struct MaskPixels {
+  std::vector<std::size_t> index;
+  std::vector<glm::vec3> dir;
+};
+
+MaskPixels pixels_of(const std::vector<char>& m, int W, int H) {
+  MaskPixels out;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
-      if (m[std::size_t(y) * W + x]) out.emplace_back(latlong_direction(x + 0.5, y + 0.5, W, H));
+      if (m[std::size_t(y) * W + x]) {
+        out.index.push_back(std::size_t(y) * W + x);
+        out.dir.emplace_back(latlong_direction(x + 0.5, y + 0.5, W, H));
+      }
   return out;
 }
 
-double mean_nearest_deg(const std::vector<glm::vec3>& from, const SphereIndex& to) {
+/// Angle, degrees, from each of `from` to the nearest of `to`.
+std::vector<double> nearest_deg(const std::vector<glm::vec3>& from, const SphereIndex& to) {
   std::vector<double> d(from.size());
   tbb::parallel_for(std::size_t(0), from.size(), [&](std::size_t i) {
     const float chord = std::min(to.nearest(from[i]), 2.0f);
     d[i] = 2.0 * std::asin(chord / 2.0) * 180.0 / 3.14159265358979323846;
   });
+  return d;
+}
+
+double mean_of(const std::vector<double>& d) {
   double s = 0;
   for (double v : d) s += v;  // summed in order: deterministic
-  return from.empty() ? 0.0 : s / from.size();
+  return d.empty() ? 0.0 : s / d.size();
+}
+
+/// The chamfer, and with `shares` set each contour pixel's share of it
+/// (added to its z).
+double chamfer_with_shares(const std::vector<char>& a, const std::vector<char>& b, int W, int H, PixelShares* shares) {
+  const MaskPixels pa = pixels_of(a, W, H), pb = pixels_of(b, W, H);
+  if (pa.dir.empty() && pb.dir.empty()) return 0.0;
+  if (pa.dir.empty() || pb.dir.empty()) {
+    const MaskPixels& p = pa.dir.empty() ? pb : pa;
+    if (shares)
+      for (const std::size_t i : p.index) (*shares)[i].z += 180.0 / p.index.size();
+    return 180.0;
+  }
+  const float cell = static_cast<float>(4.0 * 3.14159265358979323846 / H);  // about four pixels
+  const SphereIndex ia(pa.dir, cell), ib(pb.dir, cell);
+  const std::vector<double> da = nearest_deg(pa.dir, ib), db = nearest_deg(pb.dir, ia);
+  if (shares) {
+    for (std::size_t k = 0; k < da.size(); ++k) (*shares)[pa.index[k]].z += 0.5 * da[k] / da.size();
+    for (std::size_t k = 0; k < db.size(); ++k) (*shares)[pb.index[k]].z += 0.5 * db[k] / db.size();
+  }
+  return 0.5 * (mean_of(da) + mean_of(db));
 }
 
 }  // namespace
 
 double contour_chamfer_deg(const std::vector<char>& a, const std::vector<char>& b, int W, int H) {
-  const std::vector<glm::vec3> pa = directions_of(a, W, H), pb = directions_of(b, W, H);
-  if (pa.empty() && pb.empty()) return 0.0;
-  if (pa.empty() || pb.empty()) return 180.0;
-  const float cell = static_cast<float>(4.0 * 3.14159265358979323846 / H);  // about four pixels
-  const SphereIndex ia(pa, cell), ib(pb, cell);
-  return 0.5 * (mean_nearest_deg(pa, ib) + mean_nearest_deg(pb, ia));
+  return chamfer_with_shares(a, b, W, H, nullptr);
 }
 
 ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView& simple, const SilhouetteOptions& opt,
-                                        Image* diff, Image* contours) {
+                                        Image* diff, Image* contours, PixelShares* shares) {
   const int W = dense.width, H = dense.height;
+  if (shares) shares->assign(dense.dist.size(), glm::dvec3(0.0));
   double uni = 0, one = 0, wrong = 0;
   for (int y = 0; y < H; ++y) {
     const double w = latlong_pixel_solid_angle(y, W, H);
@@ -148,9 +184,21 @@ ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView&
   ViewpointSilhouette r;
   r.coverage_error = uni > 0 ? one / uni : 0.0;
   r.wrong_surface = uni > 0 ? wrong / uni : 0.0;
+  if (shares && uni > 0)
+    for (int y = 0; y < H; ++y) {
+      const double w = latlong_pixel_solid_angle(y, W, H) / uni;
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = std::size_t(y) * W + x;
+        const bool a = dense.hit(i), b = simple.hit(i);
+        if (a != b)
+          (*shares)[i].x = w;
+        else if (a && std::abs(simple.dist[i] - dense.dist[i]) > opt.depth_tolerance * dense.dist[i])
+          (*shares)[i].y = w;
+      }
+    }
   const std::vector<char> ca = contour_pixels(dense, opt.contour_threshold),
                           cb = contour_pixels(simple, opt.contour_threshold);
-  r.contour_chamfer_deg = contour_chamfer_deg(ca, cb, W, H);
+  r.contour_chamfer_deg = chamfer_with_shares(ca, cb, W, H, shares);
   if (diff) {
     *diff = Image(W, H, 3);
     for (std::size_t i = 0; i < dense.dist.size(); ++i) {
@@ -183,6 +231,55 @@ ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView&
   return r;
 }
 
+namespace {
+
+/// Adds `scale` x each pixel's shares to the piece the dense view shows
+/// there, or at the first of its 8 neighbours that shows one (a contour of
+/// the simplified mesh over the dense mesh's background); else to
+/// `unattributed`.
+void charge_to_pieces(const DepthView& dense, const PixelShares& shares, const std::vector<std::uint32_t>& piece_of,
+                      double scale, std::vector<glm::dvec3>& piece_share, glm::dvec3& unattributed) {
+  const int W = dense.width, H = dense.height;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (shares[i] == glm::dvec3(0.0)) continue;
+      std::uint32_t face = dense.face[i];
+      for (int k = 0; k < 9 && face == 0xffffffffu; ++k) {
+        const int dx = k % 3 - 1, dy = k / 3 - 1, ny = y + dy;
+        if (ny < 0 || ny >= H) continue;
+        face = dense.face[std::size_t(ny) * W + (x + dx + W) % W];
+      }
+      (face == 0xffffffffu ? unattributed : piece_share[piece_of[face]]) += scale * shares[i];
+    }
+}
+
+/// The pieces whose share is not zero, with their faces and bounds, largest
+/// chamfer share first.
+std::vector<PieceSilhouette> pieces_with_a_share(const meshprep::Mesh& dense,
+                                                 const std::vector<std::uint32_t>& piece_of,
+                                                 const std::vector<glm::dvec3>& share) {
+  std::vector<PieceSilhouette> all(share.size()), out;
+  for (std::uint32_t p = 0; p < all.size(); ++p) all[p].piece = p;
+  for (std::size_t f = 0; f < dense.face_count(); ++f) {
+    PieceSilhouette& p = all[piece_of[f]];
+    ++p.faces;
+    for (int k = 0; k < 3; ++k) p.bounds.extend(dense.positions[dense.faces[f][k]]);
+  }
+  for (std::uint32_t p = 0; p < all.size(); ++p) {
+    if (share[p] == glm::dvec3(0.0)) continue;
+    all[p].coverage_error = share[p].x, all[p].wrong_surface = share[p].y, all[p].contour_chamfer_deg = share[p].z;
+    out.push_back(all[p]);
+  }
+  std::sort(out.begin(), out.end(), [](const PieceSilhouette& a, const PieceSilhouette& b) {
+    return std::tie(b.contour_chamfer_deg, b.coverage_error, b.wrong_surface, a.piece) <
+           std::tie(a.contour_chamfer_deg, a.coverage_error, a.wrong_surface, b.piece);
+  });
+  return out;
+}
+
+}  // namespace
+
 SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
                             const SilhouetteOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -205,12 +302,24 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
   }
   if (!opt.images_dir.empty()) std::filesystem::create_directories(opt.images_dir);
   SilhouetteReport rep;
+  // Pieces of the dense mesh as `info` counts them (exactly coincident
+  // positions welded), and each one's share of the means.
+  std::size_t n_pieces = 0;
+  const std::vector<std::uint32_t> piece_of =
+      opt.by_piece ? meshprep::face_pieces(dense.faces, dense.vertex_count(),
+                                           meshprep::exact_position_weld(dense.positions), &n_pieces)
+                   : std::vector<std::uint32_t>{};
+  std::vector<glm::dvec3> piece_share(n_pieces, glm::dvec3(0.0));
+  glm::dvec3 unattributed(0.0);
+  PixelShares shares;
   for (auto& vp : vps) {
     const DepthView a = render_depth_view(sd, vp.position, opt.width),
                     b = render_depth_view(ss, vp.position, opt.width);
     Image diff, cont;
     const bool images = !opt.images_dir.empty();
-    ViewpointSilhouette r = compare_depth_views(a, b, opt, images ? &diff : nullptr, images ? &cont : nullptr);
+    ViewpointSilhouette r = compare_depth_views(a, b, opt, images ? &diff : nullptr, images ? &cont : nullptr,
+                                                opt.by_piece ? &shares : nullptr);
+    if (opt.by_piece) charge_to_pieces(a, shares, piece_of, 1.0 / vps.size(), piece_share, unattributed);
     r.name = vp.name;
     r.position = vp.position;
     if (images) {
@@ -224,6 +333,12 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
     rep.mean.coverage_error += r.coverage_error / rep.viewpoints.size();
     rep.mean.wrong_surface += r.wrong_surface / rep.viewpoints.size();
     rep.mean.contour_chamfer_deg += r.contour_chamfer_deg / rep.viewpoints.size();
+  }
+  if (opt.by_piece) {
+    rep.pieces = pieces_with_a_share(dense, piece_of, piece_share);
+    rep.unattributed.name = "unattributed";
+    rep.unattributed.coverage_error = unattributed.x, rep.unattributed.wrong_surface = unattributed.y,
+    rep.unattributed.contour_chamfer_deg = unattributed.z;
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

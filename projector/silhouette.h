@@ -23,11 +23,13 @@
 
 namespace projector {
 
-/// Distance and unit normal per pixel of a 360 view (+inf where nothing is hit).
+/// Distance, unit normal and face per pixel of a 360 view (+inf and no face
+/// where nothing is hit).
 struct DepthView {
   int width = 0, height = 0;
   std::vector<float> dist;
   std::vector<glm::vec3> normal;
+  std::vector<std::uint32_t> face;  ///< the mesh's face index; 0xffffffff: none
   bool hit(std::size_t i) const { return std::isfinite(dist[i]); }
 };
 
@@ -47,6 +49,9 @@ struct SilhouetteOptions {
   int walk_samples = 0;  ///< extra viewpoints sampled in the walk volumes
   std::uint64_t seed = 1;
   std::string images_dir;  ///< when set: <name>_diff.png and <name>_contours.png
+  /// Also charge every erring pixel to the dense mesh's connected piece it
+  /// shows (SilhouetteReport::pieces).
+  bool by_piece = false;
 };
 
 struct ViewpointSilhouette {
@@ -55,18 +60,41 @@ struct ViewpointSilhouette {
   double coverage_error = 0, wrong_surface = 0, contour_chamfer_deg = 0;
 };
 
+/// The share of the mean metrics that one connected piece of the dense mesh
+/// carries: each erring pixel (uncovered, wrong, or a contour pixel at some
+/// distance from the other mesh's contours) is charged to the piece the
+/// dense mesh shows there, or at a neighbouring pixel (a contour of the
+/// simplified mesh where the dense one shows nothing). The pieces' shares
+/// and the unattributed one add up to the mean.
+struct PieceSilhouette {
+  std::uint32_t piece = 0;  ///< pieces are numbered by their first face in the dense mesh
+  std::size_t faces = 0;    ///< dense faces in the piece
+  meshprep::Box3 bounds;
+  double coverage_error = 0, wrong_surface = 0, contour_chamfer_deg = 0;
+};
+
 struct SilhouetteReport {
   std::vector<ViewpointSilhouette> viewpoints;
   ViewpointSilhouette mean;  ///< name "mean"
+  /// With SilhouetteOptions::by_piece: every piece with a share, largest
+  /// chamfer share first (then coverage, wrong surface, piece number).
+  std::vector<PieceSilhouette> pieces;
+  ViewpointSilhouette unattributed;  ///< the share charged to no piece; name "unattributed"
   double seconds = 0;
 };
+
+/// Per pixel, what it adds to each metric of its viewpoint (x coverage, y
+/// wrong surface, z chamfer): the viewpoint's metrics are their sums.
+using PixelShares = std::vector<glm::dvec3>;
 
 /// The metrics between two depth views of the same viewpoint; with `diff`
 /// and `contours` set, also the images (only dense: red, only simple: blue,
 /// wrong surface: yellow, agreeing: grey; contours: dense green, simple
 /// magenta, both white).
+/// With `shares` set, also each pixel's share of them.
 ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView& simple, const SilhouetteOptions& opt,
-                                        Image* diff = nullptr, Image* contours = nullptr);
+                                        Image* diff = nullptr, Image* contours = nullptr,
+                                        PixelShares* shares = nullptr);
 
 /// From every probe and view of `layout` (and `walk_samples` random points
 /// of its viewing region).

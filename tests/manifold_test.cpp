@@ -139,3 +139,26 @@ TEST(SplitNonManifold, RandomSoupsEndWithOneFanAVertexAndNothingElseChanged) {
               count_topology(before.faces, before.vertex_count()).non_manifold_edges);
   }
 }
+
+TEST(FacePieces, NumbersPiecesByTheirFirstFaceAndJoinsThemAtWeldedCorners) {
+  // Three cubes: the second is unwelded copies of its corners (each face its
+  // own vertices), the third shares a corner position with the first.
+  meshprep::Mesh m = testutil::make_cube({5, 0, 0});
+  meshprep::Mesh loose = testutil::make_cube({0, 0, 0});
+  for (auto& f : loose.faces) {
+    const std::uint32_t base = static_cast<std::uint32_t>(m.positions.size());
+    for (int k = 0; k < 3; ++k) m.positions.push_back(loose.positions[f[k]]);
+    m.faces.emplace_back(base, base + 1, base + 2);
+  }
+  m.append(testutil::make_cube({6, 1, 1}), glm::dmat4(1.0), 0);  // touches the first at (6, 1, 1)
+  std::size_t n = 0;
+  const std::vector<std::uint32_t> raw = face_pieces(m.faces, m.vertex_count(), {}, &n);
+  EXPECT_EQ(n, 2u + 12u);  // by index: the loose cube is twelve pieces, the touching ones are apart
+  for (std::size_t f = 0; f < 12; ++f) EXPECT_EQ(raw[f], 0u);
+  EXPECT_EQ(raw[12], 1u);
+  EXPECT_EQ(raw[23], 12u);
+  EXPECT_EQ(raw[24], 13u);
+  const std::vector<std::uint32_t> welded = face_pieces(m.faces, m.vertex_count(), exact_position_weld(m.positions), &n);
+  EXPECT_EQ(n, 2u);  // welded: the loose cube is one, and the corner joins the other two
+  for (std::size_t f = 0; f < m.face_count(); ++f) EXPECT_EQ(welded[f], f >= 12 && f < 24 ? 1u : 0u) << f;
+}

@@ -284,3 +284,43 @@ TEST(Silhouette, ABoxTurnedByAKnownAngleGivesTheExpectedChamfer) {
   const ViewpointSilhouette r = compare_depth_views(a, b, {});
   EXPECT_NEAR(r.contour_chamfer_deg, expected, 360.0 / W) << "expected " << expected;
 }
+
+TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
+  // Two spheres; the simplified mesh keeps the left one exactly, grows the
+  // right one and adds a box where the dense mesh shows nothing.
+  const glm::dvec3 eye(0, 1.5, 0);
+  meshprep::Mesh dense = uv_sphere({-3, 1.5, -6}, 1.0, 128, 64);
+  dense.append(uv_sphere({3, 1.5, -6}, 1.0, 128, 64), glm::dmat4(1.0), 0);
+  meshprep::Mesh simple = uv_sphere({-3, 1.5, -6}, 1.0, 128, 64);
+  simple.append(uv_sphere({3, 1.5, -6}, 1.1, 128, 64), glm::dmat4(1.0), 0);
+  simple.append(testutil::make_cube({-0.25, 4.0, -8}, 0.5), glm::dmat4(1.0), 0);
+  Layout l;
+  Probe p0;
+  p0.name = "p0";
+  p0.position = eye;
+  l.probes.push_back(p0);
+  SilhouetteOptions o;
+  o.width = 1024;
+  o.by_piece = true;
+  const SilhouetteReport r = silhouette(dense, simple, l, o);
+  ASSERT_GT(r.mean.contour_chamfer_deg, 0.01);
+  // Only the right sphere (piece 1, after the left one's faces) has a share.
+  ASSERT_EQ(r.pieces.size(), 1u);
+  EXPECT_EQ(r.pieces[0].piece, 1u);
+  EXPECT_EQ(r.pieces[0].faces, dense.face_count() / 2);
+  EXPECT_NEAR(r.pieces[0].bounds.center().x, 3.0, 1e-9);
+  EXPECT_GT(r.pieces[0].coverage_error, 0.0);
+  // The box is charged to nothing; the shares add up to the means.
+  EXPECT_GT(r.unattributed.coverage_error, 0.0);
+  EXPECT_GT(r.unattributed.contour_chamfer_deg, 0.0);
+  const PieceSilhouette& p = r.pieces[0];
+  const ViewpointSilhouette& u = r.unattributed;
+  EXPECT_NEAR(p.coverage_error + u.coverage_error, r.mean.coverage_error, 1e-12);
+  EXPECT_NEAR(p.wrong_surface + u.wrong_surface, r.mean.wrong_surface, 1e-12);
+  EXPECT_NEAR(p.contour_chamfer_deg + u.contour_chamfer_deg, r.mean.contour_chamfer_deg, 1e-12);
+  // Against itself nothing is charged to anything.
+  const SilhouetteReport same = silhouette(dense, dense, l, o);
+  EXPECT_TRUE(same.pieces.empty());
+  EXPECT_EQ(same.unattributed.contour_chamfer_deg, 0.0);
+  EXPECT_EQ(same.unattributed.coverage_error, 0.0);
+}

@@ -1,4 +1,5 @@
 // panoprep silhouette DENSE SIMPLE and panoprep score MESH
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -19,6 +20,32 @@ nlohmann::json number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return v;
 }
+
+nlohmann::json metrics_json(double coverage, double wrong, double chamfer) {
+  return {
+      {"coverage_error", number(coverage)}, {"wrong_surface", number(wrong)}, {"contour_chamfer_deg", number(chamfer)}};
+}
+
+/// `--pieces N`: the N largest shares into the report, and printed.
+void report_pieces(const projector::SilhouetteReport& r, std::size_t n, nlohmann::json& report) {
+  nlohmann::json pieces = nlohmann::json::array();
+  for (std::size_t i = 0; i < std::min(n, r.pieces.size()); ++i) {
+    const projector::PieceSilhouette& p = r.pieces[i];
+    nlohmann::json j = metrics_json(p.coverage_error, p.wrong_surface, p.contour_chamfer_deg);
+    j["piece"] = p.piece;
+    j["faces"] = p.faces;
+    j["bounds"] = {{"min", {p.bounds.min.x, p.bounds.min.y, p.bounds.min.z}},
+                   {"max", {p.bounds.max.x, p.bounds.max.y, p.bounds.max.z}}};
+    pieces.push_back(j);
+    const glm::dvec3 c = p.bounds.center();
+    std::printf("  piece %u (%zu faces, centre %.2f %.2f %.2f): chamfer %.5f deg, coverage %.6f, wrong surface %.6f\n",
+                p.piece, p.faces, c.x, c.y, c.z, p.contour_chamfer_deg, p.coverage_error, p.wrong_surface);
+  }
+  report["pieces"] = pieces;
+  report["pieces_with_a_share"] = r.pieces.size();
+  const projector::ViewpointSilhouette& u = r.unattributed;
+  report["unattributed"] = metrics_json(u.coverage_error, u.wrong_surface, u.contour_chamfer_deg);
+}
 }  // namespace
 
 Command add_silhouette_command(CLI::App& app) {
@@ -26,6 +53,7 @@ Command add_silhouette_command(CLI::App& app) {
     std::string dense, simple, layout, report;
     projector::SilhouetteOptions s;
     double max_coverage = -1, max_wrong = -1, max_chamfer = -1;
+    std::size_t pieces = 0;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("silhouette", "Silhouette error of a simplified mesh against the dense one");
@@ -40,6 +68,9 @@ Command add_silhouette_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 10000));
   sub->add_option("--images", o->s.images_dir, "Folder for <viewpoint>_diff.png and <viewpoint>_contours.png");
+  sub->add_option("--pieces", o->pieces,
+                  "Charge the errors to the dense mesh's connected pieces; report the N with the largest shares")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
   sub->add_option("--max-coverage-error", o->max_coverage, "Exit 1 when the mean is above")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--max-wrong-surface", o->max_wrong, "Exit 1 when the mean is above")->check(CLI::Range(0.0, 1.0));
@@ -50,11 +81,10 @@ Command add_silhouette_command(CLI::App& app) {
             if (o->s.width % 2) throw UsageError("--width must be even");
             const projector::Layout layout = projector::read_layout(o->layout);
             const meshprep::Mesh dense = meshprep::read_mesh(o->dense), simple = meshprep::read_mesh(o->simple);
+            o->s.by_piece = o->pieces > 0;
             const projector::SilhouetteReport r = projector::silhouette(dense, simple, layout, o->s);
             auto row = [](const projector::ViewpointSilhouette& v) {
-              return nlohmann::json{{"coverage_error", number(v.coverage_error)},
-                                    {"wrong_surface", number(v.wrong_surface)},
-                                    {"contour_chamfer_deg", number(v.contour_chamfer_deg)}};
+              return metrics_json(v.coverage_error, v.wrong_surface, v.contour_chamfer_deg);
             };
             nlohmann::json vps = nlohmann::json::array();
             for (const auto& v : r.viewpoints) {
@@ -63,11 +93,12 @@ Command add_silhouette_command(CLI::App& app) {
               j["position"] = {v.position.x, v.position.y, v.position.z};
               vps.push_back(j);
             }
-            const nlohmann::json report = {{"dense", o->dense}, {"simple", o->simple}, {"width", o->s.width},
-                                           {"viewpoints", vps}, {"mean", row(r.mean)}, {"seconds", r.seconds}};
-            meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
+            nlohmann::json report = {{"dense", o->dense}, {"simple", o->simple}, {"width", o->s.width},
+                                     {"viewpoints", vps}, {"mean", row(r.mean)}, {"seconds", r.seconds}};
             std::printf("%zu viewpoints: coverage error %.4f, wrong surface %.4f, contour chamfer %.3f deg\n",
                         r.viewpoints.size(), r.mean.coverage_error, r.mean.wrong_surface, r.mean.contour_chamfer_deg);
+            if (o->s.by_piece) report_pieces(r, o->pieces, report);
+            meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
             const bool fail = (o->max_coverage >= 0 && r.mean.coverage_error > o->max_coverage) ||
                               (o->max_wrong >= 0 && r.mean.wrong_surface > o->max_wrong) ||
                               (o->max_chamfer >= 0 && r.mean.contour_chamfer_deg > o->max_chamfer);

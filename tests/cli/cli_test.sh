@@ -148,6 +148,15 @@ case "$case_name" in
       --width 64 --images "$DIR/sil" -q
     grep -q '"contour_chamfer_deg"' "$DIR/sil.json" || fail "silhouette report lacks contour_chamfer_deg"
     [[ -s "$DIR/sil/view0_diff.png" && -s "$DIR/sil/view0_contours.png" ]] || fail "silhouette images missing"
+    # Charged to pieces: the report lists the largest shares (at most 3).
+    run 0 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/pieces.json" \
+      --width 64 --pieces 3
+    grep -q '"unattributed"' "$DIR/pieces.json" || fail "silhouette --pieces report lacks unattributed"
+    [[ $(grep -c '"piece":' "$DIR/pieces.json") -ge 1 && $(grep -c '"piece":' "$DIR/pieces.json") -le 3 ]] ||
+      fail "silhouette --pieces 3 listed $(grep -c '"piece":' "$DIR/pieces.json") pieces"
+    grep -q '^  piece [0-9]* ([0-9]* faces, centre' "$DIR/stdout" || fail "silhouette --pieces printed no piece"
+    run 2 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/p0.json" \
+      --pieces 0
     run 0 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_dense.glb" --layout "$DIR/s/plaza.json" --report "$DIR/self.json" \
       --width 64 --max-wrong-surface 0 --max-coverage-error 0 --max-contour-chamfer-deg 0 -q
     run 1 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/sil2.json" \
