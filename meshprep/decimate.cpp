@@ -15,6 +15,7 @@ DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   DecimateResult r = d.run();
   r.vertices_split = d.split().vertices_split;
+  r.thin_pieces = d.thin_pieces();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

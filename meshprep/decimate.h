@@ -71,6 +71,14 @@ struct DecimateOptions {
   /// Whole connected pieces may vanish, at the cost of their area moving by
   /// the angle they subtend from the nearest viewing place.
   bool remove_pieces = true;
+  /// Metres (0: off). A piece thinner than this (thickness = its area /
+  /// (pi x its bounds' diagonal): 2r for a tube) has its faces' planes and
+  /// its removal weighted by thin_piece_size / thickness: the contour the
+  /// views see per unit of area grows as 1 / thickness, and the quadric
+  /// charges area. 0.6 was the best of 0.35/0.6/1 on the sample and the 5M
+  /// scene (docs/decimation.md): railings, balusters and cables keep their
+  /// cross-sections.
+  double thin_piece_size = 0.6;
 };
 
 struct DecimateResult {
@@ -80,6 +88,7 @@ struct DecimateResult {
   std::size_t pieces_removed = 0;  ///< connected pieces removed whole
   std::size_t passes = 0;          ///< passes over the mesh that collapsed something
   std::size_t vertices_split = 0;  ///< non-manifold vertices split first (split_non_manifold_vertices)
+  std::size_t thin_pieces = 0;     ///< pieces weighted as thin (DecimateOptions::thin_piece_size)
   /// "target faces reached", "error limit reached", "no valid collapse left" (with ", and removing the last
   /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
   std::string stop_reason;

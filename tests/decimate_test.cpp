@@ -169,6 +169,7 @@ TEST(Decimate, AMillimetreModelAndAKilometreOneDecimateAlike) {
     o.viewing.boxes = {{glm::dvec3(-4, -1, 3) * scale, glm::dvec3(4, 1, 5) * scale}};
     o.min_view_distance *= scale;
     o.contour_eye_spacing *= scale;
+    o.thin_piece_size *= scale;
     results.push_back(decimate(m, o));
     for (auto& p : m.positions) p /= scale;
     meshes.push_back(std::move(m));
@@ -455,6 +456,19 @@ TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
   EXPECT_GE(near_left, 150u) << "the near sphere should keep most of the budget";
   const MeshStats st = compute_stats(m);
   EXPECT_EQ(st.as_indexed.border_edges, 0u);
+  // Without piece removal every pebble stays (a tetrahedron at least) and
+  // the result stops above the target, saying so.
+  Mesh kept = sphere(32, 16, 1.0);
+  for (int i = 0; i < 30; ++i) {
+    glm::dmat4 xf(1.0);
+    xf[3] = glm::dvec4(60.0 + i, 0.0, 0.0, 1.0);
+    kept.append(sphere(8, 4, 0.05), xf, static_cast<std::uint32_t>(kept.face_count()));
+  }
+  o.remove_pieces = false;
+  const DecimateResult k = decimate(kept, o);
+  EXPECT_EQ(k.pieces_removed, 0u);
+  EXPECT_EQ(compute_stats(kept).welded.components, 31u);
+  EXPECT_GE(kept.face_count(), 31u * 4u);
 }
 
 #include "projector/cull.h"
@@ -495,4 +509,76 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   EXPECT_EQ(a_left, a_faces);
   EXPECT_EQ(tile_left, 2u);
   EXPECT_GT(r.found_by_face_rays, 0u);
+}
+
+namespace {
+
+/// An open tube of radius r along +Y from `base`, `around` x `rings` quads.
+Mesh open_tube(const glm::dvec3& base, double r, double length, int around, int rings) {
+  Mesh m;
+  for (int j = 0; j <= rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double a = 2 * M_PI * i / around;
+      m.positions.push_back(base + glm::dvec3(r * std::cos(a), length * j / rings, r * std::sin(a)));
+    }
+  auto at = [&](int j, int i) { return static_cast<std::uint32_t>(j * around + (i % around)); };
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.faces.emplace_back(at(j, i), at(j + 1, i), at(j + 1, i + 1));
+      m.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j, i + 1));
+    }
+  m.face_source.resize(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) m.face_source[f] = static_cast<std::uint32_t>(f);
+  return m;
+}
+
+}  // namespace
+
+TEST(Decimate, ThinPiecesKeepTheirCrossSection) {
+  // A 3 cm baluster beside a bumpy 2 m sphere, both 4 m from the walk
+  // volume. The sphere's faces are many and its error small; by area alone
+  // the tube is cheap to flatten, yet its whole surface is outline. Weighted
+  // as thin, it keeps more of its sides, and its width in every direction.
+  const double r = 0.015;
+  const glm::dvec3 c(0.5, 0.0, -4.0);
+  const Mesh tube = open_tube(c, r, 1.0, 24, 16);
+  Mesh ball = sphere(96, 48, 1.0);
+  for (auto& p : ball.positions) p = glm::dvec3(-2.0, 1.0, -5.0) + p * (1.0 + 0.01 * std::sin(9 * p.x + 4 * p.y));
+  auto run = [&](double thin_size, double* min_half_width) {
+    Mesh m = tube;
+    m.append(ball, glm::dmat4(1.0), static_cast<std::uint32_t>(tube.face_count()));
+    DecimateOptions o;
+    o.target_faces = 1000;
+    o.thin_piece_size = thin_size;
+    o.viewing.boxes = {{glm::dvec3(-3, 1.4, -1), glm::dvec3(3, 1.8, 1)}};
+    const DecimateResult res = decimate(m, o);
+    EXPECT_LE(m.face_count(), o.target_faces);
+    EXPECT_EQ(res.thin_pieces, thin_size > 0 ? 1u : 0u);
+    // The tube's half-width in each horizontal direction, at its middle
+    // faces' height range: its outline from a viewer at that bearing.
+    std::size_t faces = 0;
+    *min_half_width = 1e9;
+    for (int deg = 0; deg < 180; ++deg) {
+      const glm::dvec3 d(std::cos(deg * M_PI / 180), 0, std::sin(deg * M_PI / 180));
+      double lo = 1e9, hi = -1e9;
+      for (std::size_t f = 0; f < m.face_count(); ++f) {
+        if (m.face_source[f] >= tube.face_count()) continue;
+        for (int k = 0; k < 3; ++k) {
+          const double s = glm::dot(m.positions[m.faces[f][k]] - c, d);
+          lo = std::min(lo, s), hi = std::max(hi, s);
+        }
+      }
+      *min_half_width = std::min(*min_half_width, 0.5 * (hi - lo));
+    }
+    for (std::size_t f = 0; f < m.face_count(); ++f) faces += m.face_source[f] < tube.face_count();
+    return faces;
+  };
+  double weighted_width = 0, plain_width = 0;
+  const std::size_t weighted = run(DecimateOptions{}.thin_piece_size, &weighted_width);
+  const std::size_t plain = run(0.0, &plain_width);
+  EXPECT_GT(weighted, plain) << "weighted as thin, the tube keeps more faces";
+  EXPECT_GT(weighted_width, plain_width);
+  EXPECT_GT(weighted_width, 0.94 * r) << "its narrowest outline (an octagon's is 0.92 r)";
+  std::printf("tube faces %zu (weighted) / %zu (plain); narrowest half-width %.5f / %.5f of %.5f\n", weighted, plain,
+              weighted_width, plain_width, r);
 }

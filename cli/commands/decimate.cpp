@@ -159,6 +159,7 @@ Command add_decimate_command(CLI::App& app) {
                                   {"pieces_removed", r.pieces_removed},
                                   {"passes", r.passes},
                                   {"non_manifold_vertices_split", r.vertices_split},
+                                  {"thin_pieces", r.thin_pieces},
                                   {"stop_reason", r.stop_reason},
                                   {"seconds", r.seconds},
                                   {"clean", clean_json(c)}};

@@ -21,6 +21,7 @@
 namespace meshprep::decimation {
 
 constexpr double kRadToDeg = 57.29577951308232;
+constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kRemovePiece = 0xffffffffu;
 constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face removed with its piece
@@ -94,6 +95,8 @@ class Decimator {
   bool tracing() const { return trace_; }
   /// What the constructor split (split_non_manifold_vertices).
   const ManifoldSplit& split() const { return split_; }
+  /// Pieces weighted as thin (DecimateOptions::thin_piece_size).
+  std::size_t thin_pieces() const { return thin_pieces_; }
 
  private:
   /// 1 / D^2, D the distance to the nearest place of the viewing region
@@ -101,18 +104,23 @@ class Decimator {
   /// viewpoints was tried: lower chamfer at 0.2 %, more wrong surface.)
   double inv_d2(const glm::dvec3& p) const;
 
-  /// Each vertex's quadric: its faces' planes weighted by area / D^2, and
-  /// the planes of the open borders and contour edges at it. In parallel
-  /// over vertices, each summing in a fixed order: nothing depends on threads.
-  /// Returns each face's area (0: degenerate).
-  std::vector<double> build_quadrics();
+  /// Each vertex's quadric: its faces' planes weighted by area / D^2 (and
+  /// by their piece's weight), and the planes of the open borders and
+  /// contour edges at it. In parallel over vertices, each summing in a
+  /// fixed order: nothing depends on threads.
+  void build_quadrics();
 
-  /// Connected pieces (by shared vertices), each a candidate for removal at
-  /// the cost of its whole area moving by the angle it subtends from the
-  /// nearest viewing place: pieces too small to be seen at the error reached
-  /// vanish before larger ones are distorted (real scenes are thousands of
-  /// pieces that no topology-keeping collapse takes below a few faces).
+  /// Connected pieces (by shared vertices): their vertices, faces, area and
+  /// bounds, and the weight of thin ones (thin_piece_size). `face_area`: 0
+  /// for a degenerate face.
   void find_pieces(const std::vector<double>& face_area);
+
+  /// Each piece's cost of removal: its whole area moving by the angle it
+  /// subtends from the nearest viewing place (x its weight). Pieces too
+  /// small to be seen at the error reached vanish before larger ones are
+  /// distorted (real scenes are thousands of pieces that no
+  /// topology-keeping collapse takes below a few faces).
+  void price_pieces();
 
   /// Candidates [begin, end) by the blocks of vertices they lie in, each
   /// block walking its own in ranking order (in parallel: blocks touch
@@ -218,6 +226,9 @@ class Decimator {
   std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, then the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
   std::vector<double> piece_area_, piece_cost_;
+  std::vector<Box3> piece_box_;
+  std::vector<double> piece_weight_;  ///< of its faces' planes and its removal: above 1 for thin pieces
+  std::size_t thin_pieces_ = 0;
 };
 
 }  // namespace meshprep::decimation

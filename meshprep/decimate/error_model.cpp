@@ -47,9 +47,12 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // outweighed real errors and changed the result; tested.)
   tie_scale_ = 1e-18;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<double> face_area = build_quadrics();
+  build_quadrics();
   const auto t1 = std::chrono::steady_clock::now();
-  if (opt_.remove_pieces) find_pieces(face_area);
+  if (opt_.remove_pieces)
+    price_pieces();
+  else
+    piece_faces_.clear();  // no piece is a candidate (the passes count faces only when there are pieces)
   if (trace_)
     std::fprintf(stderr, "quadrics %.1f ms, pieces %.1f ms\n",
                  std::chrono::duration<double, std::milli>(t1 - t0).count(),
@@ -65,7 +68,7 @@ double Decimator::inv_d2(const glm::dvec3& p) const {
   return 1.0 / std::max(d2, opt_.min_view_distance * opt_.min_view_distance);
 }
 
-std::vector<double> Decimator::build_quadrics() {
+void Decimator::build_quadrics() {
   // No contour planes: no eyes to test faces against.
   const ContourEyes eyes(opt_.contour_weight > 0 ? viewing_ : ViewingRegion{}, opt_.contour_eye_spacing);
   const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
@@ -101,6 +104,7 @@ std::vector<double> Decimator::build_quadrics() {
       if (!facing.empty()) eyes.facing(n, a, &facing[f * words]);
     }
   });
+  find_pieces(area);
   q_.assign(nv, Quadric{});
   const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
   std::vector<std::size_t> edge_planes(blocks, 0);
@@ -114,8 +118,11 @@ std::vector<double> Decimator::build_quadrics() {
         const std::uint32_t f = adj_[j];
         const Plane& pl = plane[f];
         if (!(area[f] > 0)) continue;
-        Quadric q = Quadric::plane(pl.n, pl.d, pl.w);
-        q.area = area[f];
+        // The piece's weight scales the area too: errors stay angles (RMS
+        // over the area), only their rank against other pieces changes.
+        const double weight = piece_weight_[piece_of_[x]];
+        Quadric q = Quadric::plane(pl.n, pl.d, pl.w * weight);
+        q.area = area[f] * weight;
         qx += q;
         for (int k = 0; k < 3; ++k)
           if (m_.faces[f][k] != x) ring.emplace_back(m_.faces[f][k], f);
@@ -172,7 +179,6 @@ std::vector<double> Decimator::build_quadrics() {
   std::size_t n_edge_planes = 0;
   for (const std::size_t c : edge_planes) n_edge_planes += c;
   if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
-  return area;
 }
 
 void Decimator::find_pieces(const std::vector<double>& face_area) {
@@ -199,20 +205,40 @@ void Decimator::find_pieces(const std::vector<double>& face_area) {
   piece_vertices_ = std::move(by_piece.items);
   piece_faces_.assign(n, 0);
   piece_area_.assign(n, 0.0);
-  std::vector<Box3> box(n);
+  piece_box_.assign(n, Box3{});
   for (std::size_t f = 0; f < m_.face_count(); ++f) {
     const glm::uvec3 t = m_.faces[f];
     const std::uint32_t p = piece_of_[t.x];
     ++piece_faces_[p];
     piece_area_[p] += face_area[f];
-    for (int k = 0; k < 3; ++k) box[p].extend(m_.positions[t[k]]);
+    for (int k = 0; k < 3; ++k) piece_box_[p].extend(m_.positions[t[k]]);
   }
+  // A piece's outline is seen along its length and its surface over its
+  // area: the contour each view sees per unit of area (what the silhouette
+  // metrics count against what a quadric charges) grows as 1 / thickness.
+  // Thickness = area / (pi x the bounds' diagonal): 2r for a tube, the
+  // radius for a sphere, 1.1 sides for a cube, noise or curvature aside.
+  piece_weight_.assign(n, 1.0);
+  thin_pieces_ = 0;
+  if (opt_.thin_piece_size > 0)
+    for (std::uint32_t p = 0; p < n; ++p) {
+      const double length = piece_box_[p].diagonal();
+      if (!(length > 0 && piece_area_[p] > 0)) continue;
+      const double thickness = piece_area_[p] / (kPi * length);
+      if (thickness >= opt_.thin_piece_size) continue;
+      piece_weight_[p] = opt_.thin_piece_size / thickness;
+      ++thin_pieces_;
+    }
+}
+
+void Decimator::price_pieces() {
+  const std::size_t n = piece_faces_.size();
   piece_cost_.resize(n);
   for (std::uint32_t p = 0; p < n; ++p) {
-    const double radius = 0.5 * box[p].diagonal();
-    const double D = std::max(viewing_.distance(box[p].center()) - radius, opt_.min_view_distance);
+    const double radius = 0.5 * piece_box_[p].diagonal();
+    const double D = std::max(viewing_.distance(piece_box_[p].center()) - radius, opt_.min_view_distance);
     const double angle = std::atan(radius / D);
-    piece_cost_[p] = piece_area_[p] * angle * angle;
+    piece_cost_[p] = piece_weight_[p] * piece_area_[p] * angle * angle;
   }
 }
 

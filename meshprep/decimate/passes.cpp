@@ -291,7 +291,8 @@ void Decimator::gather_candidates() {
   });
   for (std::uint32_t p = 0; p < piece_faces_.size(); ++p)
     if (piece_faces_[p] > 0)
-      cands_.push_back({sort_key(piece_cost_[p]), float(rms_deg(piece_cost_[p], piece_area_[p])), kRemovePiece, p});
+      cands_.push_back({sort_key(piece_cost_[p]), float(rms_deg(piece_cost_[p], piece_weight_[p] * piece_area_[p])),
+                        kRemovePiece, p});
 }
 
 Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
