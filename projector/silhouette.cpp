@@ -233,24 +233,53 @@ ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView&
 
 namespace {
 
-/// Adds `scale` x each pixel's shares to the piece the dense view shows
-/// there, or at the first of its 8 neighbours that shows one (a contour of
-/// the simplified mesh over the dense mesh's background); else to
-/// `unattributed`.
-void charge_to_pieces(const DepthView& dense, const PixelShares& shares, const std::vector<std::uint32_t>& piece_of,
-                      double scale, std::vector<glm::dvec3>& piece_share, glm::dvec3& unattributed) {
+/// The dense face that erring pixel i is charged to. Where the simplified
+/// mesh stands nearer than the dense one (grown, or moved in front), the
+/// object that moved is the dense face nearby at the simplified mesh's
+/// depth (within `kNear` pixels and 5 % of that depth), not what the dense
+/// render shows behind it; elsewhere it is the dense face at the pixel, or
+/// at the first of its 8 neighbours that shows one. kNoFace: none.
+constexpr std::uint32_t kNoFace = 0xffffffffu;
+constexpr int kNear = 4;
+
+std::uint32_t charged_face(const DepthView& dense, const DepthView& simple, int x, int y) {
+  const int W = dense.width, H = dense.height;
+  const std::size_t i = std::size_t(y) * W + x;
+  auto at = [&](int dx, int dy) -> std::size_t {
+    const int ny = y + dy;
+    return ny < 0 || ny >= H ? ~std::size_t(0) : std::size_t(ny) * W + (x + dx + W) % W;
+  };
+  if (simple.hit(i) && !(dense.hit(i) && dense.dist[i] <= simple.dist[i] * 1.05f)) {
+    std::uint32_t best = kNoFace;
+    float best_d = 0.05f * simple.dist[i];
+    for (int dy = -kNear; dy <= kNear; ++dy)
+      for (int dx = -kNear; dx <= kNear; ++dx) {
+        const std::size_t j = at(dx, dy);
+        if (j == ~std::size_t(0) || !dense.hit(j)) continue;
+        const float d = std::abs(dense.dist[j] - simple.dist[i]);
+        if (d < best_d) best_d = d, best = dense.face[j];
+      }
+    if (best != kNoFace) return best;
+  }
+  for (int k = 4; k < 13; ++k) {  // the pixel first, then its 8 neighbours
+    const std::size_t j = at(k % 9 % 3 - 1, k % 9 / 3 - 1);
+    if (j != ~std::size_t(0) && dense.face[j] != kNoFace) return dense.face[j];
+  }
+  return kNoFace;
+}
+
+/// Adds `scale` x each pixel's shares to the piece of its charged_face(),
+/// or to `unattributed`.
+void charge_to_pieces(const DepthView& dense, const DepthView& simple, const PixelShares& shares,
+                      const std::vector<std::uint32_t>& piece_of, double scale, std::vector<glm::dvec3>& piece_share,
+                      glm::dvec3& unattributed) {
   const int W = dense.width, H = dense.height;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const std::size_t i = std::size_t(y) * W + x;
       if (shares[i] == glm::dvec3(0.0)) continue;
-      std::uint32_t face = dense.face[i];
-      for (int k = 0; k < 9 && face == 0xffffffffu; ++k) {
-        const int dx = k % 3 - 1, dy = k / 3 - 1, ny = y + dy;
-        if (ny < 0 || ny >= H) continue;
-        face = dense.face[std::size_t(ny) * W + (x + dx + W) % W];
-      }
-      (face == 0xffffffffu ? unattributed : piece_share[piece_of[face]]) += scale * shares[i];
+      const std::uint32_t face = charged_face(dense, simple, x, y);
+      (face == kNoFace ? unattributed : piece_share[piece_of[face]]) += scale * shares[i];
     }
 }
 
@@ -319,7 +348,7 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
     const bool images = !opt.images_dir.empty();
     ViewpointSilhouette r = compare_depth_views(a, b, opt, images ? &diff : nullptr, images ? &cont : nullptr,
                                                 opt.by_piece ? &shares : nullptr);
-    if (opt.by_piece) charge_to_pieces(a, shares, piece_of, 1.0 / vps.size(), piece_share, unattributed);
+    if (opt.by_piece) charge_to_pieces(a, b, shares, piece_of, 1.0 / vps.size(), piece_share, unattributed);
     r.name = vp.name;
     r.position = vp.position;
     if (images) {

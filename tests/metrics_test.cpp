@@ -286,14 +286,19 @@ TEST(Silhouette, ABoxTurnedByAKnownAngleGivesTheExpectedChamfer) {
 }
 
 TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
-  // Two spheres; the simplified mesh keeps the left one exactly, grows the
-  // right one and adds a box where the dense mesh shows nothing.
+  // Two spheres before a wall; the simplified mesh keeps the left sphere and
+  // the wall exactly, grows the right sphere and adds a box where the dense
+  // mesh shows nothing.
   const glm::dvec3 eye(0, 1.5, 0);
   meshprep::Mesh dense = uv_sphere({-3, 1.5, -6}, 1.0, 128, 64);
   dense.append(uv_sphere({3, 1.5, -6}, 1.0, 128, 64), glm::dmat4(1.0), 0);
+  const std::size_t sphere_faces = dense.face_count() / 2;
+  const meshprep::Mesh wall = rect(-8, 8, -2, 5, 9);
+  dense.append(wall, glm::dmat4(1.0), 0);
   meshprep::Mesh simple = uv_sphere({-3, 1.5, -6}, 1.0, 128, 64);
   simple.append(uv_sphere({3, 1.5, -6}, 1.1, 128, 64), glm::dmat4(1.0), 0);
-  simple.append(testutil::make_cube({-0.25, 4.0, -8}, 0.5), glm::dmat4(1.0), 0);
+  simple.append(wall, glm::dmat4(1.0), 0);
+  simple.append(testutil::make_cube({-0.25, 6.0, -8}, 0.5), glm::dmat4(1.0), 0);
   Layout l;
   Probe p0;
   p0.name = "p0";
@@ -304,20 +309,26 @@ TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
   o.by_piece = true;
   const SilhouetteReport r = silhouette(dense, simple, l, o);
   ASSERT_GT(r.mean.contour_chamfer_deg, 0.01);
-  // Only the right sphere (piece 1, after the left one's faces) has a share.
-  ASSERT_EQ(r.pieces.size(), 1u);
-  EXPECT_EQ(r.pieces[0].piece, 1u);
-  EXPECT_EQ(r.pieces[0].faces, dense.face_count() / 2);
-  EXPECT_NEAR(r.pieces[0].bounds.center().x, 3.0, 1e-9);
-  EXPECT_GT(r.pieces[0].coverage_error, 0.0);
-  // The box is charged to nothing; the shares add up to the means.
-  EXPECT_GT(r.unattributed.coverage_error, 0.0);
-  EXPECT_GT(r.unattributed.contour_chamfer_deg, 0.0);
+  ASSERT_GT(r.mean.wrong_surface, 0.0);
+  // The grown sphere (piece 1) carries the errors, though where it grew the
+  // dense render shows the wall (piece 2) behind it; the left one has none.
+  ASSERT_FALSE(r.pieces.empty());
   const PieceSilhouette& p = r.pieces[0];
+  EXPECT_EQ(p.piece, 1u);
+  EXPECT_EQ(p.faces, sphere_faces);
+  EXPECT_NEAR(p.bounds.center().x, 3.0, 1e-9);
+  EXPECT_NEAR(p.wrong_surface, r.mean.wrong_surface, 1e-12) << "the rim over the wall is the sphere's";
+  for (const PieceSilhouette& q : r.pieces) EXPECT_NE(q.piece, 0u) << "the left sphere did not change";
+  // The box is charged to nothing; the shares add up to the means.
   const ViewpointSilhouette& u = r.unattributed;
-  EXPECT_NEAR(p.coverage_error + u.coverage_error, r.mean.coverage_error, 1e-12);
-  EXPECT_NEAR(p.wrong_surface + u.wrong_surface, r.mean.wrong_surface, 1e-12);
-  EXPECT_NEAR(p.contour_chamfer_deg + u.contour_chamfer_deg, r.mean.contour_chamfer_deg, 1e-12);
+  EXPECT_GT(u.coverage_error, 0.0);
+  EXPECT_GT(u.contour_chamfer_deg, 0.0);
+  double cov = u.coverage_error, wrong = u.wrong_surface, chamfer = u.contour_chamfer_deg;
+  for (const PieceSilhouette& q : r.pieces)
+    cov += q.coverage_error, wrong += q.wrong_surface, chamfer += q.contour_chamfer_deg;
+  EXPECT_NEAR(cov, r.mean.coverage_error, 1e-12);
+  EXPECT_NEAR(wrong, r.mean.wrong_surface, 1e-12);
+  EXPECT_NEAR(chamfer, r.mean.contour_chamfer_deg, 1e-12);
   // Against itself nothing is charged to anything.
   const SilhouetteReport same = silhouette(dense, dense, l, o);
   EXPECT_TRUE(same.pieces.empty());
