@@ -21,7 +21,6 @@
 namespace meshprep::decimation {
 
 constexpr double kRadToDeg = 57.29577951308232;
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kRemovePiece = 0xffffffffu;
 constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face removed with its piece

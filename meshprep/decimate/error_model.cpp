@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/gtc/constants.hpp>
+
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/manifold.h"
 #include "meshprep/util/disjoint_sets.h"
@@ -54,7 +56,7 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   else
     piece_faces_.clear();  // no piece is a candidate (the passes count faces only when there are pieces)
   if (trace_)
-    std::fprintf(stderr, "quadrics %.1f ms, pieces %.1f ms\n",
+    std::fprintf(stderr, "quadrics (with the pieces) %.1f ms, piece prices %.1f ms\n",
                  std::chrono::duration<double, std::milli>(t1 - t0).count(),
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
   // A face is judged against the surface it stands for (stands_for_: the
@@ -120,6 +122,8 @@ void Decimator::build_quadrics() {
         if (!(area[f] > 0)) continue;
         // The piece's weight scales the area too: errors stay angles (RMS
         // over the area), only their rank against other pieces changes.
+        // (Border and contour planes are not weighted: a thin piece's
+        // reported angle counts them at 1 / weight.)
         const double weight = piece_weight_[piece_of_[x]];
         Quadric q = Quadric::plane(pl.n, pl.d, pl.w * weight);
         q.area = area[f] * weight;
@@ -224,7 +228,7 @@ void Decimator::find_pieces(const std::vector<double>& face_area) {
     for (std::uint32_t p = 0; p < n; ++p) {
       const double length = piece_box_[p].diagonal();
       if (!(length > 0 && piece_area_[p] > 0)) continue;
-      const double thickness = piece_area_[p] / (kPi * length);
+      const double thickness = piece_area_[p] / (glm::pi<double>() * length);
       if (thickness >= opt_.thin_piece_size) continue;
       piece_weight_[p] = opt_.thin_piece_size / thickness;
       ++thin_pieces_;
