@@ -49,8 +49,8 @@ struct SilhouetteOptions {
   int walk_samples = 0;  ///< extra viewpoints sampled in the walk volumes
   std::uint64_t seed = 1;
   std::string images_dir;  ///< when set: <name>_diff.png and <name>_contours.png
-  /// Also charge every erring pixel to the dense mesh's connected piece it
-  /// shows (SilhouetteReport::pieces).
+  /// Also charge every erring pixel to the dense mesh's connected piece that
+  /// made it (SilhouetteReport::pieces).
   bool by_piece = false;
 };
 
@@ -62,10 +62,11 @@ struct ViewpointSilhouette {
 
 /// The share of the mean metrics that one connected piece of the dense mesh
 /// carries: each erring pixel (uncovered, wrong, or a contour pixel at some
-/// distance from the other mesh's contours) is charged to the piece the
-/// dense mesh shows there, or at a neighbouring pixel (a contour of the
-/// simplified mesh where the dense one shows nothing). The pieces' shares
-/// and the unattributed one add up to the mean.
+/// distance from the other mesh's contours) is charged to the piece that
+/// made it. Where the simplified mesh stands nearer, that is the dense piece
+/// nearby at the simplified mesh's depth (not the one revealed behind it);
+/// elsewhere the piece the dense mesh shows there, or at a neighbouring
+/// pixel. The pieces' shares and the unattributed one add up to the mean.
 struct PieceSilhouette {
   std::uint32_t piece = 0;  ///< pieces are numbered by their first face in the dense mesh
   std::size_t faces = 0;    ///< dense faces in the piece
