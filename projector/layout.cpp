@@ -9,6 +9,7 @@
 
 #include "meshprep/error.h"
 #include "meshprep/util/file.h"
+#include "projector/json_input.h"
 
 namespace projector {
 
@@ -45,34 +46,10 @@ meshprep::ViewingRegion to_viewing_region(const Layout& l) {
 
 namespace {
 
-class Parser {
+/// The layout's fields, and its volumes.
+class Parser : public JsonInput {
  public:
-  explicit Parser(const std::string& path) : path_(path) {}
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw meshprep::InputError(path_, where + ": " + what);
-  }
-  void only_keys(const json& j, const std::string& where, std::initializer_list<const char*> keys) const {
-    if (!j.is_object()) fail(where, "must be an object");
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      bool known = false;
-      for (const char* k : keys) known = known || it.key() == k;
-      if (!known) fail(where, "unknown field '" + it.key() + "'");
-    }
-  }
-  double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) fail(where, "must be a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(where, "must be finite");
-    return v;
-  }
-  glm::dvec3 vec3(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 3) fail(where, "must be an array of 3 numbers");
-    return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
-  }
-  std::string string(const json& j, const std::string& where) const {
-    if (!j.is_string()) fail(where, "must be a string");
-    return j.get<std::string>();
-  }
+  using JsonInput::JsonInput;
   Volume volume(const json& j, const std::string& where, bool weighted) const {
     if (weighted)
       only_keys(j, where, {"min", "max", "weight"});
@@ -86,25 +63,12 @@ class Parser {
     if (j.contains("weight")) v.weight = number(j["weight"], where + ".weight");
     return v;
   }
-  std::string resolve(const std::string& p) const {
-    if (p.empty() || fs::path(p).is_absolute()) return p;
-    return (fs::path(path_).parent_path() / p).lexically_normal().string();
-  }
-
- private:
-  const std::string& path_;
 };
 
 }  // namespace
 
 Layout read_layout(const std::string& path) {
-  const std::string text = meshprep::read_file(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw meshprep::InputError(path, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = read_json_file(path);
   Parser p(path);
   p.only_keys(j, "layout", {"version", "probes", "global_probe", "fallback_color", "views", "walk_volumes"});
   if (!j.contains("version")) p.fail("layout", "missing 'version'");
