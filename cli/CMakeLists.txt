@@ -1,6 +1,7 @@
 add_executable(panoprep
   main.cpp
   commands/info.cpp
+  commands/check.cpp
   commands/convert.cpp
   commands/bake.cpp
   commands/render.cpp

@@ -15,6 +15,7 @@ add_library(projector
   image_metrics.cpp
   flip.cpp
   silhouette.cpp
+  art_drop.cpp
   score.cpp
   fallback_authoring.cpp
   cull.cpp

@@ -22,6 +22,7 @@ add_executable(panoprep_tests
   radix_sort_test.cpp
   manifold_test.cpp
   viewing_region_test.cpp
+  art_drop_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest
                                              GTest::gtest_main)

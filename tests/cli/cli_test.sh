@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample check; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -211,6 +211,33 @@ PY
     run 0 sample "$DIR/s" --detail 0.02
     run 0 info --json "$DIR/s/plaza_dense.glb"
     grep -q '"faces"' "$DIR/stdout" || fail "no faces in info"
+    # An art drop: one scene within its budgets, one over its face budget,
+    # one with a missing file; the others are checked all the same.
+    cat >"$DIR/s/drop3.json" <<'JSON'
+{"version": 1, "budgets": {"max_wrong_surface": 0.05, "max_contour_chamfer_deg": 1.0},
+ "scenes": [
+  {"name": "good", "dense": "plaza_dense.glb", "simple": "plaza_low.glb", "layout": "plaza.json",
+   "budgets": {"max_faces": 100000}},
+  {"name": "heavy", "dense": "plaza_dense.glb", "simple": "plaza_low.glb", "layout": "plaza.json",
+   "budgets": {"max_faces": 10}},
+  {"name": "lost", "dense": "plaza_dense.glb", "simple": "nope.glb", "layout": "plaza.json"}]}
+JSON
+    run 1 check "$DIR/s/drop3.json" --report-dir "$DIR/chk" --junit "$DIR/chk/junit.xml"
+    grep -q '^good: pass$' "$DIR/stdout" || fail "check: the good scene did not pass: $(cat "$DIR/stdout")"
+    grep -q '^heavy: fail; faces fail: faces is above the budget$' "$DIR/stdout" || fail "check: heavy did not fail on faces"
+    grep -q '^lost: fail; input fail: .*nope.glb' "$DIR/stdout" || fail "check: the missing file was not named"
+    [[ -s "$DIR/chk/report.json" && -s "$DIR/chk/report.html" ]] || fail "check wrote no report"
+    # Two scenes fail, one check each, and the drop.
+    [[ $(grep -c '"status": "fail"' "$DIR/chk/report.json") -eq 5 ]] || fail "check: report.json statuses"
+    grep -q '<testsuites name="panoprep check" tests="7" failures="2">' "$DIR/chk/junit.xml" || fail "check: junit"
+    run 0 check "$DIR/s/drop3.json" --report-dir "$DIR/chk1" --shard 1/3
+    grep -q '"shard": "1/3"' "$DIR/chk1/report.json" || fail "check: shard not reported"
+    [[ $(grep -c '"name":' "$DIR/chk1/report.json") -eq 1 ]] || fail "check --shard 1/3 checked other scenes"
+    run 2 check "$DIR/s/drop3.json" --shard 4/3
+    echo '{"version": 1, "scenes": [], "extra": 1}' >"$DIR/s/bad_drop.json"
+    run 3 check "$DIR/s/bad_drop.json" --report-dir "$DIR/chk2"
+    same_as check_bad_manifest.txt "$DIR/stderr"
+    [[ ! -e "$DIR/chk2" ]] || fail "a malformed manifest left a report"
     run 0 demo "$DIR/demo" --detail 0.03 --preview-width 64
     grep -q "report: $DIR/demo/report.html" "$DIR/stdout" || fail "demo did not say where the report is"
     [[ -s "$DIR/demo/report.html" ]] || fail "no report.html"

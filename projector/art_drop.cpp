@@ -1,0 +1,128 @@
+#include "projector/art_drop.h"
+
+#include <chrono>
+#include <set>
+
+#include "meshprep/error.h"
+#include "meshprep/io/mesh_io.h"
+#include "projector/json_input.h"
+#include "projector/layout.h"
+#include "projector/score.h"
+#include "projector/silhouette.h"
+
+namespace projector {
+
+namespace {
+
+using nlohmann::json;
+
+void read_budgets(const JsonInput& in, const json& j, const std::string& where, Budgets& b) {
+  in.only_keys(
+      j, where,
+      {"max_faces", "max_wrong_surface", "max_contour_chamfer_deg", "min_ws_psnr_db", "max_fallback_fraction"});
+  auto get = [&](const char* key, std::optional<double>& out) {
+    if (!j.contains(key)) return;
+    const double v = in.number(j[key], where + "." + key);
+    if (v < 0) in.fail(where + "." + key, "must not be negative");
+    out = v;
+  };
+  get("max_faces", b.max_faces);
+  get("max_wrong_surface", b.max_wrong_surface);
+  get("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
+  get("min_ws_psnr_db", b.min_ws_psnr_db);
+  get("max_fallback_fraction", b.max_fallback_fraction);
+}
+
+/// A budget's verdict: `upper` limits are maxima.
+DropCheck judge(const std::string& code, double value, double limit, bool upper, double margin,
+                const std::string& what) {
+  DropCheck c{code, "pass", value, limit, ""};
+  const bool met = upper ? value <= limit : value >= limit;
+  const bool close = upper ? value > limit * (1 - margin) : value < limit * (1 + margin);
+  c.status = !met ? "fail" : close ? "warn" : "pass";
+  c.message = what +
+              (met ? (close ? " is within " + std::to_string(int(margin * 100 + 0.5)) + " % of" : " meets")
+                   : (upper ? " is above" : " is below")) +
+              " the budget";
+  return c;
+}
+
+}  // namespace
+
+Manifest read_manifest(const std::string& path) {
+  const json j = read_json_file(path);
+  const JsonInput in(path);
+  in.only_keys(j, "manifest", {"version", "budgets", "scenes"});
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<long long>() != 1)
+    in.fail("version", "must be 1");
+  Budgets drop;
+  if (j.contains("budgets")) read_budgets(in, j["budgets"], "budgets", drop);
+  if (!j.contains("scenes") || !j["scenes"].is_array() || j["scenes"].empty())
+    in.fail("scenes", "missing, not an array, or empty");
+  Manifest m;
+  m.path = path;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < j["scenes"].size(); ++i) {
+    const json& sj = j["scenes"][i];
+    const std::string where = "scenes[" + std::to_string(i) + "]";
+    in.only_keys(sj, where, {"name", "dense", "simple", "layout", "budgets"});
+    for (const char* key : {"name", "dense", "simple", "layout"})
+      if (!sj.contains(key)) in.fail(where, std::string("has no ") + key);
+    DropScene s;
+    s.name = in.string(sj["name"], where + ".name");
+    if (s.name.empty()) in.fail(where + ".name", "is empty");
+    if (!names.insert(s.name).second) in.fail(where + ".name", "a second scene named '" + s.name + "'");
+    s.dense = in.resolve(in.string(sj["dense"], where + ".dense"));
+    s.simple = in.resolve(in.string(sj["simple"], where + ".simple"));
+    s.layout = in.resolve(in.string(sj["layout"], where + ".layout"));
+    s.budgets = drop;
+    if (sj.contains("budgets")) read_budgets(in, sj["budgets"], where + ".budgets", s.budgets);
+    m.scenes.push_back(std::move(s));
+  }
+  return m;
+}
+
+SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SceneVerdict v;
+  v.name = scene.name;
+  const Budgets& b = scene.budgets;
+  try {
+    const Layout layout = read_layout(scene.layout);
+    const meshprep::Mesh simple = meshprep::read_mesh(scene.simple);
+    if (b.max_faces)
+      v.checks.push_back(judge("faces", double(simple.face_count()), *b.max_faces, true, opt.warn_margin, "faces"));
+    if (b.max_wrong_surface || b.max_contour_chamfer_deg) {
+      const meshprep::Mesh dense = meshprep::read_mesh(scene.dense);
+      SilhouetteOptions so;
+      so.width = opt.silhouette_width;
+      const SilhouetteReport r = silhouette(dense, simple, layout, so);
+      if (b.max_wrong_surface)
+        v.checks.push_back(judge("wrong_surface", r.mean.wrong_surface, *b.max_wrong_surface, true, opt.warn_margin,
+                                 "wrong surface against the dense mesh"));
+      if (b.max_contour_chamfer_deg)
+        v.checks.push_back(judge("contour_chamfer_deg", r.mean.contour_chamfer_deg, *b.max_contour_chamfer_deg, true,
+                                 opt.warn_margin, "contour chamfer against the dense mesh"));
+    }
+    if (b.min_ws_psnr_db || b.max_fallback_fraction) {
+      ScoreOptions so;
+      so.leave_one_out = true;
+      const ScoreReport r = score(simple, scene.layout, layout, so);
+      if (b.min_ws_psnr_db)
+        v.checks.push_back(judge("ws_psnr_db", r.mean.ws_psnr_db, *b.min_ws_psnr_db, false, opt.warn_margin,
+                                 "WS-PSNR against the probes' images (leave one out)"));
+      if (b.max_fallback_fraction)
+        v.checks.push_back(judge("fallback_fraction", r.mean.fallback_fraction, *b.max_fallback_fraction, true,
+                                 opt.warn_margin, "fallback fraction (leave one out)"));
+    }
+  } catch (const meshprep::InputError& e) {
+    v.checks.push_back({"input", "fail", 0, 0, e.what()});
+  }
+  v.status = "pass";
+  for (const DropCheck& c : v.checks)
+    if (c.status == "fail" || (c.status == "warn" && v.status == "pass")) v.status = c.status;
+  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+}  // namespace projector

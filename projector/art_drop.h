@@ -1,0 +1,62 @@
+// Batch check of an art drop (CONTRACT.md `check`): the manifest, and each
+// scene's simplified mesh judged against its budgets. A scene whose files are
+// missing or malformed fails with that reason; it never stops the others.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace projector {
+
+/// Absent: not checked. A scene's budgets override the drop's one by one.
+struct Budgets {
+  std::optional<double> max_faces, max_wrong_surface, max_contour_chamfer_deg, min_ws_psnr_db, max_fallback_fraction;
+};
+
+struct DropScene {
+  std::string name, dense, simple, layout;  ///< paths resolved against the manifest's folder
+  Budgets budgets;                          ///< the drop's with the scene's overrides
+};
+
+struct Manifest {
+  std::string path;
+  std::vector<DropScene> scenes;
+};
+
+/// InputError (naming the manifest and the field) for anything malformed:
+/// not JSON, version not 1, unknown keys, wrong types, negative budgets,
+/// no scenes, two scenes of one name.
+Manifest read_manifest(const std::string& path);
+
+/// One budget's verdict. `status`: "pass", "warn" (met, but within
+/// `warn_margin` of the limit) or "fail"; code "input" for a scene that could
+/// not be read (value and limit 0, the reason in the message).
+struct DropCheck {
+  std::string code;  ///< faces, wrong_surface, contour_chamfer_deg, ws_psnr_db, fallback_fraction, input
+  std::string status;
+  double value = 0, limit = 0;
+  std::string message;
+};
+
+struct SceneVerdict {
+  std::string name;
+  std::string status;  ///< the worst of its checks
+  std::vector<DropCheck> checks;
+  double seconds = 0;
+};
+
+struct DropCheckOptions {
+  /// A met budget within this fraction of its limit warns (0.1: faces above
+  /// 90 % of max_faces, PSNR below 110 % of its minimum).
+  double warn_margin = 0.1;
+  int silhouette_width = 1024;  ///< as `panoprep silhouette`
+};
+
+/// Reads the scene's meshes and layout and judges every budget it has:
+/// faces by counting, wrong surface and chamfer by silhouette() from the
+/// layout's probes and views, WS-PSNR and fallback by score() with leave one
+/// out (which needs the probes' colour images).
+SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt);
+
+}  // namespace projector
