@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
                                          add_author_fallback_command(app),
                                          add_generate_sample_command(app),
                                          add_demo_command(app),
-                                         add_check_command(app)};
+                                         add_check_command(app),
+                                         add_merge_command(app)};
 
   try {
     app.parse(argc, argv);

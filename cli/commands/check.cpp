@@ -2,6 +2,7 @@
 // check of an art drop; report.json, report.html and JUnit XML.
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "cli/command.h"
 #include "meshprep/util/file.h"
 #include "projector/art_drop.h"
+#include "projector/json_input.h"
 
 namespace panoprep::cli {
 
@@ -136,6 +138,56 @@ Command add_check_command(CLI::App& app) {
                                         report_json(o->manifest, shard, verdicts, failed).dump(2) + "\n");
             meshprep::write_file_atomic((dir / "report.html").string(), report_html(o->manifest, verdicts));
             if (!o->junit.empty()) meshprep::write_file_atomic(o->junit, report_junit(verdicts));
+            return failed ? kCheckFailed : kOk;
+          }};
+}
+
+Command add_merge_command(CLI::App& app) {
+  struct Opts {
+    std::vector<std::string> reports;
+    std::string out;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("merge", "Merges the shard reports of panoprep check into one");
+  sub->add_option("REPORTS", o->reports, "report.json of each shard")->required();
+  sub->add_option("-o,--out", o->out, "The merged report.json")->required();
+  add_verbosity_flags(sub);
+  return {sub, [o]() {
+            nlohmann::json scenes = nlohmann::json::array();
+            std::set<std::string> names;
+            std::string manifest;
+            bool failed = false;
+            for (const std::string& path : o->reports) {
+              const nlohmann::json r = projector::read_json_file(path);
+              const projector::JsonInput in(path);
+              in.only_keys(r, "report", {"manifest", "shard", "status", "scenes"});
+              if (!r.contains("scenes") || !r["scenes"].is_array()) in.fail("scenes", "missing or not an array");
+              if (r.contains("manifest")) {
+                const std::string m = in.string(r["manifest"], "manifest");
+                if (manifest.empty()) manifest = m;
+                if (m != manifest) in.fail("manifest", "'" + m + "', not the first report's '" + manifest + "'");
+              }
+              for (std::size_t i = 0; i < r["scenes"].size(); ++i) {
+                const nlohmann::json& sc = r["scenes"][i];
+                const std::string where = "scenes[" + std::to_string(i) + "]";
+                in.only_keys(sc, where, {"name", "status", "checks", "seconds"});
+                if (!sc.contains("name") || !sc.contains("status")) in.fail(where, "needs a name and a status");
+                const std::string name = in.string(sc["name"], where + ".name");
+                const std::string status = in.string(sc["status"], where + ".status");
+                if (status != "pass" && status != "warn" && status != "fail")
+                  in.fail(where + ".status", "must be pass, warn or fail");
+                if (!names.insert(name).second) in.fail(where + ".name", "scene '" + name + "' is in two reports");
+                failed |= status == "fail";
+                scenes.push_back(sc);
+              }
+            }
+            const nlohmann::json merged = {{"manifest", manifest},
+                                           {"shard", "merged from " + std::to_string(o->reports.size())},
+                                           {"status", failed ? "fail" : "pass"},
+                                           {"scenes", scenes}};
+            meshprep::write_file_atomic(o->out, merged.dump(2) + "\n");
+            std::printf("%zu scenes from %zu reports: %s\n", scenes.size(), o->reports.size(),
+                        failed ? "fail" : "pass");
             return failed ? kCheckFailed : kOk;
           }};
 }

@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample check; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample check merge; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -234,6 +234,15 @@ JSON
     grep -q '"shard": "1/3"' "$DIR/chk1/report.json" || fail "check: shard not reported"
     [[ $(grep -c '"name":' "$DIR/chk1/report.json") -eq 1 ]] || fail "check --shard 1/3 checked other scenes"
     run 2 check "$DIR/s/drop3.json" --shard 4/3
+    # The other shards, merged with the first: the whole drop again.
+    run 1 check "$DIR/s/drop3.json" --report-dir "$DIR/chk2of3" --shard 2/3
+    run 1 check "$DIR/s/drop3.json" --report-dir "$DIR/chk3of3" --shard 3/3
+    run 1 merge "$DIR/chk1/report.json" "$DIR/chk2of3/report.json" "$DIR/chk3of3/report.json" -o "$DIR/merged.json"
+    [[ $(grep -c '"name":' "$DIR/merged.json") -eq 3 ]] || fail "merge: not three scenes"
+    grep -q '^  "status": "fail"' "$DIR/merged.json" || fail "merge: the drop's status"
+    run 3 merge "$DIR/chk1/report.json" "$DIR/chk1/report.json" -o "$DIR/merged2.json"
+    grep -q "scene 'good' is in two reports" "$DIR/stderr" || fail "merge: a scene twice was not refused"
+    [[ ! -e "$DIR/merged2.json" ]] || fail "a refused merge left a report"
     echo '{"version": 1, "scenes": [], "extra": 1}' >"$DIR/s/bad_drop.json"
     run 3 check "$DIR/s/bad_drop.json" --report-dir "$DIR/chk2"
     same_as check_bad_manifest.txt "$DIR/stderr"
