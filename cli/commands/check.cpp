@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "cli/json_number.h"
 #include "meshprep/util/file.h"
 #include "projector/art_drop.h"
 #include "projector/json_input.h"
@@ -46,8 +47,11 @@ nlohmann::json report_json(const std::string& manifest, const std::string& shard
   for (const auto& s : scenes) {
     nlohmann::json checks = nlohmann::json::array();
     for (const auto& c : s.checks)
-      checks.push_back(
-          {{"code", c.code}, {"status", c.status}, {"value", c.value}, {"limit", c.limit}, {"message", c.message}});
+      checks.push_back({{"code", c.code},
+                        {"status", c.status},
+                        {"value", json_number(c.value)},
+                        {"limit", json_number(c.limit)},
+                        {"message", c.message}});
     js.push_back({{"name", s.name}, {"status", s.status}, {"checks", checks}, {"seconds", s.seconds}});
   }
   return {{"manifest", manifest}, {"shard", shard}, {"status", failed ? "fail" : "pass"}, {"scenes", js}};

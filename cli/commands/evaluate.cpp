@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "cli/json_number.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
 #include "projector/score.h"
@@ -14,16 +15,10 @@
 namespace panoprep::cli {
 
 namespace {
-/// JSON has no infinity: +inf is written as the string "inf", NaN as null.
-nlohmann::json number(double v) {
-  if (std::isnan(v)) return nullptr;
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
-
 nlohmann::json metrics_json(double coverage, double wrong, double chamfer) {
-  return {
-      {"coverage_error", number(coverage)}, {"wrong_surface", number(wrong)}, {"contour_chamfer_deg", number(chamfer)}};
+  return {{"coverage_error", json_number(coverage)},
+          {"wrong_surface", json_number(wrong)},
+          {"contour_chamfer_deg", json_number(chamfer)}};
 }
 
 /// `--pieces N`: the N largest shares into the report, and printed.
@@ -137,10 +132,10 @@ Command add_score_command(CLI::App& app) {
             const projector::ScoreReport r = projector::score(mesh, o->layout, layout, o->s);
             auto row = [](const projector::ProbeScore& p) {
               return nlohmann::json{{"name", p.name},
-                                    {"ws_psnr_db", number(p.ws_psnr_db)},
-                                    {"ssim", number(p.ssim)},
-                                    {"fallback_fraction", number(p.fallback_fraction)},
-                                    {"flip", number(p.flip)}};
+                                    {"ws_psnr_db", json_number(p.ws_psnr_db)},
+                                    {"ssim", json_number(p.ssim)},
+                                    {"fallback_fraction", json_number(p.fallback_fraction)},
+                                    {"flip", json_number(p.flip)}};
             };
             nlohmann::json probes = nlohmann::json::array();
             for (const auto& p : r.probes) probes.push_back(row(p));
