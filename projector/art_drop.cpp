@@ -90,30 +90,27 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
   try {
     const Layout layout = read_layout(scene.layout);
     const meshprep::Mesh simple = meshprep::read_mesh(scene.simple);
-    if (b.max_faces)
-      v.checks.push_back(judge("faces", double(simple.face_count()), *b.max_faces, true, opt.warn_margin, "faces"));
+    auto add = [&](const char* code, const std::optional<double>& budget, double value, bool upper, const char* what) {
+      if (budget) v.checks.push_back(judge(code, value, *budget, upper, opt.warn_margin, what));
+    };
+    add("faces", b.max_faces, double(simple.face_count()), true, "faces");
     if (b.max_wrong_surface || b.max_contour_chamfer_deg) {
       const meshprep::Mesh dense = meshprep::read_mesh(scene.dense);
       SilhouetteOptions so;
       so.width = opt.silhouette_width;
       const SilhouetteReport r = silhouette(dense, simple, layout, so);
-      if (b.max_wrong_surface)
-        v.checks.push_back(judge("wrong_surface", r.mean.wrong_surface, *b.max_wrong_surface, true, opt.warn_margin,
-                                 "wrong surface against the dense mesh"));
-      if (b.max_contour_chamfer_deg)
-        v.checks.push_back(judge("contour_chamfer_deg", r.mean.contour_chamfer_deg, *b.max_contour_chamfer_deg, true,
-                                 opt.warn_margin, "contour chamfer against the dense mesh"));
+      add("wrong_surface", b.max_wrong_surface, r.mean.wrong_surface, true, "wrong surface against the dense mesh");
+      add("contour_chamfer_deg", b.max_contour_chamfer_deg, r.mean.contour_chamfer_deg, true,
+          "contour chamfer against the dense mesh");
     }
     if (b.min_ws_psnr_db || b.max_fallback_fraction) {
       ScoreOptions so;
       so.leave_one_out = true;
       const ScoreReport r = score(simple, scene.layout, layout, so);
-      if (b.min_ws_psnr_db)
-        v.checks.push_back(judge("ws_psnr_db", r.mean.ws_psnr_db, *b.min_ws_psnr_db, false, opt.warn_margin,
-                                 "WS-PSNR against the probes' images (leave one out)"));
-      if (b.max_fallback_fraction)
-        v.checks.push_back(judge("fallback_fraction", r.mean.fallback_fraction, *b.max_fallback_fraction, true,
-                                 opt.warn_margin, "fallback fraction (leave one out)"));
+      add("ws_psnr_db", b.min_ws_psnr_db, r.mean.ws_psnr_db, false,
+          "WS-PSNR against the probes' images (leave one out)");
+      add("fallback_fraction", b.max_fallback_fraction, r.mean.fallback_fraction, true,
+          "fallback fraction (leave one out)");
     }
   } catch (const meshprep::InputError& e) {
     v.checks.push_back({"input", "fail", 0, 0, e.what()});
