@@ -2,6 +2,7 @@ add_executable(panoprep
   main.cpp
   commands/info.cpp
   commands/check.cpp
+  commands/sweep.cpp
   commands/convert.cpp
   commands/bake.cpp
   commands/render.cpp

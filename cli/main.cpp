@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
                                          add_generate_sample_command(app),
                                          add_demo_command(app),
                                          add_check_command(app),
-                                         add_merge_command(app)};
+                                         add_merge_command(app),
+                                         add_sweep_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -16,6 +16,7 @@ add_library(projector
   flip.cpp
   silhouette.cpp
   art_drop.cpp
+  sweep.cpp
   score.cpp
   fallback_authoring.cpp
   cull.cpp

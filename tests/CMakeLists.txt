@@ -23,6 +23,7 @@ add_executable(panoprep_tests
   manifold_test.cpp
   viewing_region_test.cpp
   art_drop_test.cpp
+  sweep_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest
                                              GTest::gtest_main)

@@ -87,7 +87,7 @@ case "$case_name" in
   help)
     run 0 --help
     grep -q "info" "$DIR/stdout" || fail "--help does not list info"
-    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample check merge; do run 0 "$c" --help; done
+    for c in info convert bake-depth bake-reference render silhouette score author-fallback clean decimate demo sample check merge sweep; do run 0 "$c" --help; done
     ;;
   quiet)
     cube_obj "$DIR/cube.obj"
@@ -168,6 +168,18 @@ case "$case_name" in
       --min-ws-psnr 99 -q
     run 3 score "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/score3.json"
     grep -q "plaza.json: no probe has a colour image" "$DIR/stderr" || fail "score without images: $(cat "$DIR/stderr")"
+    # A sweep: 2 x 2 settings, a row each, the last parameter varying fastest.
+    run 0 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --dense "$DIR/s/plaza_dense.glb" \
+      --param probes=2,3 --param depth-res=32,64 --out "$DIR/sw" -q
+    [[ "$(head -1 "$DIR/sw/sweep.csv")" == "probes,depth-res,seconds,peak_mb,faces,ws_psnr_db,wrong_surface,contour_chamfer_deg,fallback_fraction" ]] ||
+      fail "sweep.csv header: $(head -1 "$DIR/sw/sweep.csv")"
+    [[ "$(cut -d, -f1,2 "$DIR/sw/sweep.csv" | tail -4 | tr '\n' ' ')" == "2,32 2,64 3,32 3,64 " ]] || fail "sweep rows: $(cat "$DIR/sw/sweep.csv")"
+    [[ $(grep -c '<circle' "$DIR/sw/sweep.svg") -eq 4 ]] || fail "sweep.svg: not 4 settings"
+    run 2 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --param probe=2 --out "$DIR/sw2"
+    grep -q "unknown parameter 'probe'" "$DIR/stderr" || fail "sweep: unknown parameter not named"
+    run 2 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --param probes=1 --out "$DIR/sw2"
+    [[ ! -e "$DIR/sw2" ]] || fail "a refused sweep left output"
+    run 3 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --param spp=1 --out "$DIR/sw3"
     ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
     ;;
   clean_and_decimate)
