@@ -35,6 +35,8 @@ const char* to_string(DepthEncoding e);
 /// Parses "latlong"/"cubemap" and "f32"/"f16"/"u16"/"rgba8"; false if unknown.
 bool parse_depth_kind(const std::string& s, DepthKind& out);
 bool parse_depth_encoding(const std::string& s, DepthEncoding& out);
+/// The default resolution of a kind: 2048 wide lat-long, 512 a cube face.
+inline int default_depth_res(DepthKind k) { return k == DepthKind::LatLong ? 2048 : 512; }
 
 struct DepthMap {
   DepthKind kind = DepthKind::LatLong;

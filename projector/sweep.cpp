@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +94,12 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
   validate_sweep(params);
   std::vector<SweepRow> rows;
   std::vector<std::size_t> at(params.size(), 0);
+  struct Decimated {
+    meshprep::Mesh mesh;
+    double seconds;
+  };
+  std::map<std::size_t, Decimated> decimated;
+  std::map<std::pair<std::size_t, std::size_t>, ViewpointSilhouette> silhouettes;
   while (true) {
     SweepRow row;
     Setting s;
@@ -100,14 +107,23 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
       row.values.push_back(params[i].values[at[i]]);
       apply(params[i].name, row.values.back(), s);
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    meshprep::Mesh m = mesh;
-    if (s.faces > 0 && s.faces < m.face_count()) {
-      meshprep::DecimateOptions d;
-      d.target_faces = s.faces;
-      d.viewing = to_viewing_region(layout);
-      meshprep::decimate(m, d);
+    // Settings that share a face count share its decimation (its time
+    // counted in each), and with the same probes its silhouette.
+    auto dec = decimated.find(s.faces);
+    if (dec == decimated.end()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      Decimated d{mesh, 0.0};
+      if (s.faces > 0 && s.faces < d.mesh.face_count()) {
+        meshprep::DecimateOptions o;
+        o.target_faces = s.faces;
+        o.viewing = to_viewing_region(layout);
+        meshprep::decimate(d.mesh, o);
+      }
+      d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      dec = decimated.emplace(s.faces, std::move(d)).first;
     }
+    const meshprep::Mesh& m = dec->second.mesh;
+    const auto t0 = std::chrono::steady_clock::now();
     Layout l = layout;
     if (s.probes > 0 && s.probes < l.probes.size()) l.probes.resize(s.probes);
     if (l.find(l.global_probe) < 0) l.global_probe.clear();
@@ -118,17 +134,21 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     so.render.spp = s.spp;
     so.render.bake_kind = s.kind;
     so.render.bake_encoding = s.encoding;
-    so.render.bake_res = s.depth_res > 0 ? s.depth_res : (s.kind == DepthKind::LatLong ? 2048 : 512);
+    so.render.bake_res = s.depth_res > 0 ? s.depth_res : default_depth_res(s.kind);
     const ScoreReport r = score(m, layout_path, l, so);
-    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row.seconds = dec->second.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.peak_mb = meshprep::peak_memory_mb();
     row.faces = m.face_count();
     row.ws_psnr_db = r.mean.ws_psnr_db;
     row.fallback_fraction = r.mean.fallback_fraction;
     if (dense) {
-      const SilhouetteReport sr = silhouette(*dense, m, l, SilhouetteOptions{});
-      row.wrong_surface = sr.mean.wrong_surface;
-      row.contour_chamfer_deg = sr.mean.contour_chamfer_deg;
+      auto sil = silhouettes.find({s.faces, s.probes});
+      if (sil == silhouettes.end()) {
+        const SilhouetteReport sr = silhouette(*dense, m, l, SilhouetteOptions{});
+        sil = silhouettes.emplace(std::make_pair(s.faces, s.probes), sr.mean).first;
+      }
+      row.wrong_surface = sil->second.wrong_surface;
+      row.contour_chamfer_deg = sil->second.contour_chamfer_deg;
     }
     rows.push_back(std::move(row));
     std::size_t i = params.size();

@@ -25,7 +25,7 @@ void validate_sweep(const std::vector<SweepParam>& params);
 
 struct SweepRow {
   std::vector<std::string> values;  ///< one per parameter, in order
-  double seconds = 0;               ///< decimation (with `faces`) and the leave-one-out renders
+  double seconds = 0;               ///< decimation (with `faces`, done once a count) and the leave-one-out renders
   double peak_mb = 0;               ///< the process's peak so far (VmHWM): a bound, rising row by row
   std::size_t faces = 0;            ///< of the mesh projected
   double ws_psnr_db = 0, fallback_fraction = 0;

@@ -30,7 +30,7 @@ Command add_bake_depth_command(CLI::App& app) {
             projector::BakeDepthOptions opt;
             projector::parse_depth_kind(o->kind, opt.kind);
             projector::parse_depth_encoding(o->encoding, opt.encoding);
-            opt.res = o->res > 0 ? o->res : (opt.kind == projector::DepthKind::LatLong ? 2048 : 512);
+            opt.res = o->res > 0 ? o->res : projector::default_depth_res(opt.kind);
             if (opt.kind == projector::DepthKind::LatLong && opt.res % 2)
               throw UsageError("--res must be even for latlong");
             const projector::Layout layout = projector::read_layout(o->layout);
