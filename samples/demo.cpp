@@ -76,6 +76,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::log::info("[1/7] sample scene");
   SampleOptions so;
   so.detail = opt.detail;
+  so.reference_width = 0;  // baked below, with the views, at the preview width
   SampleFiles files;
   meshprep::Mesh dense, simple;
   projector::Layout layout;

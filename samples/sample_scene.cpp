@@ -9,6 +9,7 @@
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
+#include "projector/bake.h"
 #include "samples/builder.h"
 
 namespace samples {
@@ -281,10 +282,12 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
   f.manifest = (fs::path(dir) / "drop.json").string();
   const std::string stamp_path = (fs::path(dir) / ".sample-stamp").string();
   std::ostringstream stamp;
-  stamp << "generator " << kGeneratorVersion << " detail " << opt.detail << " seed " << opt.seed << "\n";
+  stamp << "generator " << kGeneratorVersion << " detail " << opt.detail << " seed " << opt.seed << " references "
+        << opt.reference_width << "\n";
   std::error_code ec;
   if (!force && fs::exists(stamp_path, ec) && fs::exists(f.dense, ec) && fs::exists(f.simple, ec) &&
-      fs::exists(f.layout, ec) && fs::exists(f.manifest, ec)) {
+      fs::exists(f.layout, ec) && fs::exists(f.manifest, ec) &&
+      (opt.reference_width == 0 || fs::exists(fs::path(dir) / "ref" / "layout.json", ec))) {
     try {
       if (meshprep::read_file(stamp_path) == stamp.str()) return f;
     } catch (...) {
@@ -297,20 +300,32 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
   const SampleScene simple = build_sample_scene(low);
   meshprep::write_mesh(dense.mesh, f.dense);
   meshprep::write_mesh(simple.mesh, f.simple);
-  projector::write_layout(f.layout, dense.layout);
+  projector::Layout layout = dense.layout;
+  nlohmann::json budgets = {{"max_faces", 20000}, {"max_wrong_surface", 0.02}, {"max_contour_chamfer_deg", 0.3}};
+  if (opt.reference_width > 0) {
+    // The offline renders' stand-in: without colour images at the probes
+    // the manifest's score budgets cannot be judged (check fails the scene).
+    projector::BakeReferenceOptions ref;
+    ref.width = opt.reference_width;
+    ref.views = false;  // the budgets score at the probes (leave one out)
+    layout = projector::bake_references(dense.mesh, dense.layout, (fs::path(dir) / "ref").string(), ref);
+    budgets["min_ws_psnr_db"] = 25.0;
+    budgets["max_fallback_fraction"] = 0.02;
+  }
+  nlohmann::json plaza_budgets = {{"max_faces", 5000}};
+  // Leave-one-out WS-PSNR is bounded by projection itself here: the dense
+  // mesh scores 24.7 dB against its own references at detail 1 (parallax and
+  // shading between probes), so the drop's 25 dB is out of this scene's reach.
+  if (opt.reference_width > 0) plaza_budgets["min_ws_psnr_db"] = 22.0;
+  projector::write_layout(f.layout, layout);  // image paths relative to plaza.json
   nlohmann::json manifest = {{"version", 1},
-                             {"budgets",
-                              {{"max_faces", 20000},
-                               {"max_wrong_surface", 0.02},
-                               {"max_contour_chamfer_deg", 0.3},
-                               {"min_ws_psnr_db", 25.0},
-                               {"max_fallback_fraction", 0.02}}},
+                             {"budgets", budgets},
                              {"scenes",
                               {{{"name", "plaza"},
                                 {"dense", "plaza_dense.glb"},
                                 {"simple", "plaza_low.glb"},
                                 {"layout", "plaza.json"},
-                                {"budgets", {{"max_faces", 5000}}}}}}};
+                                {"budgets", plaza_budgets}}}}};
   meshprep::write_file_atomic(f.manifest, manifest.dump(2) + "\n");
   meshprep::write_file_atomic(stamp_path, stamp.str());
   f.generated = true;

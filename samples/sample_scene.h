@@ -20,6 +20,11 @@ namespace samples {
 struct SampleOptions {
   double detail = 1.0;     ///< tessellation multiplier (1: ~1.3M triangles, 0.02: a hand-made low-poly)
   std::uint64_t seed = 7;  ///< noise and colour variation
+  /// write_sample only: the width of the probes' reference 360 images it
+  /// bakes from the dense mesh (what `score` and the manifest's score
+  /// budgets compare against); 0: none, and the manifest then has only the
+  /// face and silhouette budgets, so that it can pass.
+  int reference_width = 1024;
 };
 
 struct SampleScene {
@@ -35,8 +40,10 @@ struct SampleFiles {
 };
 
 /// Writes `dir`/plaza_dense.glb, plaza_low.glb (detail 0.02), plaza.json
-/// (layout) and drop.json (art-drop manifest). Reuses files written by the
-/// same generator version with the same options unless `force`.
+/// (layout), drop.json (art-drop manifest) and, with a reference width,
+/// ref/<probe>.exr (the dense mesh's colour at each probe, which plaza.json
+/// names). Reuses files written by the same generator version with the same
+/// options unless `force`.
 SampleFiles write_sample(const std::string& dir, const SampleOptions& opt = {}, bool force = false);
 
 }  // namespace samples

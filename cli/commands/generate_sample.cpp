@@ -1,4 +1,4 @@
-// panoprep sample OUT_DIR [--detail D]
+// panoprep sample OUT_DIR [--detail D] [--seed S] [--reference-width W] [--force]
 #include <cstdio>
 
 #include "cli/command.h"
@@ -19,6 +19,10 @@ Command add_generate_sample_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.005, 4.0));
   sub->add_option("--seed", o->sample.seed, "Noise seed")->capture_default_str();
+  sub->add_option("--reference-width", o->sample.reference_width,
+                  "Width of the probes' reference images baked from the dense mesh (0: none, and no score budgets)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 16384));
   sub->add_flag("--force", o->force, "Rewrite even if an up-to-date copy exists");
   add_verbosity_flags(sub);
   return {sub, [o]() {

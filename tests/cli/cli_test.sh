@@ -110,7 +110,7 @@ case "$case_name" in
     grep -q "out.glb: cannot write" "$DIR/stderr" || fail "unwritable output not named: $(cat "$DIR/stderr")"
     ;;
   bake_and_render)
-    run 0 sample "$DIR/s" --detail 0.02 -q
+    run 0 sample "$DIR/s" --detail 0.02 --reference-width 0 -q  # its own references below; plaza.json has none
     run 0 bake-reference "$DIR/s/plaza_dense.glb" --layout "$DIR/s/plaza.json" --out-dir "$DIR/ref" --width 64 --spp 1 --ao-rays 1 -q
     [[ -s "$DIR/ref/p0.exr" && -s "$DIR/ref/views/view_0.exr" && -s "$DIR/ref/layout.json" ]] || fail "bake-reference outputs missing"
     for enc in f32 f16 u16 rgba8; do
@@ -223,6 +223,11 @@ PY
     run 0 sample "$DIR/s" --detail 0.02
     run 0 info --json "$DIR/s/plaza_dense.glb"
     grep -q '"faces"' "$DIR/stdout" || fail "no faces in info"
+    # The sample's own drop passes as it is written: its layout has the
+    # probes' reference images that the score budgets need.
+    run 0 check "$DIR/s/drop.json" --report-dir "$DIR/chk0"
+    grep -Eq '^plaza: (pass|warn)' "$DIR/stdout" || fail "the sample's own drop did not pass: $(cat "$DIR/stdout")"
+    grep -q '"ws_psnr_db"' "$DIR/chk0/report.json" || fail "the sample's drop was not scored"
     # An art drop: one scene within its budgets, one over its face budget,
     # one with a missing file; the others are checked all the same.
     cat >"$DIR/s/drop3.json" <<'JSON'
