@@ -302,6 +302,7 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
   meshprep::write_mesh(simple.mesh, f.simple);
   projector::Layout layout = dense.layout;
   nlohmann::json budgets = {{"max_faces", 20000}, {"max_wrong_surface", 0.02}, {"max_contour_chamfer_deg", 0.3}};
+  nlohmann::json plaza_budgets = {{"max_faces", 5000}};
   if (opt.reference_width > 0) {
     // The offline renders' stand-in: without colour images at the probes
     // the manifest's score budgets cannot be judged (check fails the scene).
@@ -311,12 +312,11 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
     layout = projector::bake_references(dense.mesh, dense.layout, (fs::path(dir) / "ref").string(), ref);
     budgets["min_ws_psnr_db"] = 25.0;
     budgets["max_fallback_fraction"] = 0.02;
+    // Leave-one-out WS-PSNR is bounded by projection itself here: the dense
+    // mesh scores 24.7 dB against its own references at detail 1 (parallax
+    // and shading between probes), out of reach of the drop's 25 dB.
+    plaza_budgets["min_ws_psnr_db"] = 22.0;
   }
-  nlohmann::json plaza_budgets = {{"max_faces", 5000}};
-  // Leave-one-out WS-PSNR is bounded by projection itself here: the dense
-  // mesh scores 24.7 dB against its own references at detail 1 (parallax and
-  // shading between probes), so the drop's 25 dB is out of this scene's reach.
-  if (opt.reference_width > 0) plaza_budgets["min_ws_psnr_db"] = 22.0;
   projector::write_layout(f.layout, layout);  // image paths relative to plaza.json
   nlohmann::json manifest = {{"version", 1},
                              {"budgets", budgets},
