@@ -175,27 +175,20 @@ ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView&
       const bool a = dense.hit(i), b = simple.hit(i);
       if (!a && !b) continue;
       uni += w;
-      if (a != b)
+      if (a != b) {
         one += w;
-      else if (std::abs(simple.dist[i] - dense.dist[i]) > opt.depth_tolerance * dense.dist[i])
+        if (shares) (*shares)[i].x = w;
+      } else if (std::abs(simple.dist[i] - dense.dist[i]) > opt.depth_tolerance * dense.dist[i]) {
         wrong += w;
+        if (shares) (*shares)[i].y = w;
+      }
     }
   }
   ViewpointSilhouette r;
   r.coverage_error = uni > 0 ? one / uni : 0.0;
   r.wrong_surface = uni > 0 ? wrong / uni : 0.0;
-  if (shares && uni > 0)
-    for (int y = 0; y < H; ++y) {
-      const double w = latlong_pixel_solid_angle(y, W, H) / uni;
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = std::size_t(y) * W + x;
-        const bool a = dense.hit(i), b = simple.hit(i);
-        if (a != b)
-          (*shares)[i].x = w;
-        else if (a && std::abs(simple.dist[i] - dense.dist[i]) > opt.depth_tolerance * dense.dist[i])
-          (*shares)[i].y = w;
-      }
-    }
+  if (shares && uni > 0)  // each pixel's solid angle as a share of the union's
+    for (glm::dvec3& v : *shares) v.x /= uni, v.y /= uni;
   const std::vector<char> ca = contour_pixels(dense, opt.contour_threshold),
                           cb = contour_pixels(simple, opt.contour_threshold);
   r.contour_chamfer_deg = chamfer_with_shares(ca, cb, W, H, shares);

@@ -6,6 +6,7 @@
 
 namespace samples {
 
+/// Text for HTML or XML, in elements and quoted attributes: & < > " ' escaped.
 std::string html_escape(const std::string& s);
 
 class HtmlReport {

@@ -12,34 +12,11 @@
 #include "meshprep/util/file.h"
 #include "projector/art_drop.h"
 #include "projector/json_input.h"
+#include "samples/html_report.h"
 
 namespace panoprep::cli {
 
 namespace {
-
-std::string escape_xml(const std::string& s) {
-  std::string out;
-  for (const char c : s) switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  return out;
-}
 
 nlohmann::json report_json(const std::string& manifest, const std::string& shard,
                            const std::vector<projector::SceneVerdict>& scenes, bool failed) {
@@ -62,14 +39,14 @@ std::string report_html(const std::string& manifest, const std::vector<projector
   h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>panoprep check</title><style>"
        "body{font-family:sans-serif}td,th{padding:2px 8px;text-align:left}"
        ".pass{background:#cfc}.warn{background:#ffc}.fail{background:#fcc}</style></head><body>\n"
-    << "<h1>Art-drop check</h1><p>" << escape_xml(manifest) << "</p>\n"
+    << "<h1>Art-drop check</h1><p>" << samples::html_escape(manifest) << "</p>\n"
     << "<table><tr><th>scene</th><th>check</th><th>status</th><th>value</th><th>limit</th><th>message</th></tr>\n";
   for (const auto& s : scenes)
     for (std::size_t i = 0; i < s.checks.size(); ++i) {
       const auto& c = s.checks[i];
-      h << "<tr class=\"" << c.status << "\"><td>" << (i == 0 ? escape_xml(s.name) : "") << "</td><td>" << c.code
-        << "</td><td>" << c.status << "</td><td>" << c.value << "</td><td>" << c.limit << "</td><td>"
-        << escape_xml(c.message) << "</td></tr>\n";
+      h << "<tr class=\"" << c.status << "\"><td>" << (i == 0 ? samples::html_escape(s.name) : "") << "</td><td>"
+        << c.code << "</td><td>" << c.status << "</td><td>" << c.value << "</td><td>" << c.limit << "</td><td>"
+        << samples::html_escape(c.message) << "</td></tr>\n";
     }
   h << "</table></body></html>\n";
   return h.str();
@@ -86,13 +63,13 @@ std::string report_junit(const std::vector<projector::SceneVerdict>& scenes) {
   for (const auto& s : scenes) {
     std::size_t f = 0;
     for (const auto& c : s.checks) f += c.status == "fail";
-    x << "  <testsuite name=\"" << escape_xml(s.name) << "\" tests=\"" << s.checks.size() << "\" failures=\"" << f
-      << "\" time=\"" << s.seconds << "\">\n";
+    x << "  <testsuite name=\"" << samples::html_escape(s.name) << "\" tests=\"" << s.checks.size() << "\" failures=\""
+      << f << "\" time=\"" << s.seconds << "\">\n";
     for (const auto& c : s.checks) {
-      x << "    <testcase classname=\"" << escape_xml(s.name) << "\" name=\"" << c.code << "\"";
+      x << "    <testcase classname=\"" << samples::html_escape(s.name) << "\" name=\"" << c.code << "\"";
       if (c.status == "fail")
-        x << ">\n      <failure message=\"" << escape_xml(c.message) << "\">value " << c.value << ", limit " << c.limit
-          << "</failure>\n    </testcase>\n";
+        x << ">\n      <failure message=\"" << samples::html_escape(c.message) << "\">value " << c.value << ", limit "
+          << c.limit << "</failure>\n    </testcase>\n";
       else
         x << "/>\n";
     }
