@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
       meshprep::write_mesh(m, file + "_" + std::to_string(percent) + ".glb");
     }
     const projector::SilhouetteReport r = projector::silhouette(scene.mesh, m, views_only, sopt);
-    std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.5f  wrong-surface %.5f  chamfer %.4f deg\n", name,
+    std::printf("%-34s faces %7zu  %7.3f s  peak %6.0f MB  coverage %.6f  wrong-surface %.6f  chamfer %.5f deg\n", name,
                 m.face_count(), seconds, meshprep::peak_memory_mb(), r.mean.coverage_error, r.mean.wrong_surface,
                 r.mean.contour_chamfer_deg);
   };

@@ -19,9 +19,10 @@
 // collapse at them.
 //
 // Collapses are made in passes over the whole mesh (as meshoptimizer does):
-// each pass ranks every edge by error and takes, in that order, collapses
-// whose ends no earlier collapse of the pass touched, up to what the target
-// needs and 1.5 x the error at which the pass would meet it. Within a pass,
+// each pass ranks every edge by error and takes collapses in that order, up
+// to what the target needs and 1.5 x the error at which the pass would meet
+// it; a survivor may collapse again in the pass, priced again, while an edge
+// at a vertex it absorbed waits for the next pass. Within a pass,
 // fixed blocks of vertices take their own collapses in parallel; collapses
 // reaching across blocks wait for a serial walk. Results do not depend on
 // the number of threads. Quadrics are of positions about the centre of the

@@ -16,6 +16,7 @@
 #include "meshprep/decimate.h"
 #include "meshprep/manifold.h"
 #include "meshprep/quadric.h"
+#include "meshprep/util/check.h"
 #include "meshprep/viewing_region.h"
 
 namespace meshprep::decimation {
@@ -29,6 +30,15 @@ constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face rem
 /// pass does not reach far past the error order a one-at-a-time decimator
 /// would keep (meshoptimizer uses the same bound).
 constexpr double kPassErrorBound = 1.5;
+/// A survivor's edge, priced again after its collapse, is taken in the same
+/// pass only at up to this many times the cost it was ranked at (and under
+/// the pass's bound); dearer, it waits for the next pass's ranking. 1.5
+/// (as kPassErrorBound) made 400k faces to 1 % in 13 passes instead of 14,
+/// 7 % faster, with the errors of one collapse a vertex a pass on the sample
+/// and the 5M scene; 1 gave no gain, 2 and no bound but the pass's 12
+/// passes, the latter with 5 % more wrong surface at 5M and 0.2 %
+/// (docs/decimation.md).
+constexpr double kRepriceBound = 1.5;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 /// Vertices per block of a pass's parallel part: large, as a collapse
@@ -65,6 +75,7 @@ struct Walk {
   double max_error = 0;
   bool over_limit = false, kept_last_piece = false;
   std::vector<std::uint32_t> deferred;  ///< candidates left to the serial part
+  std::vector<std::uint32_t> fu, fv;    ///< valid()'s live faces at u and at v (collapse() reads fu)
   /// The last collapse valid() accepted: the faces on its edge, and the
   /// faces that take over their areas (kNone: none is left around).
   std::uint32_t dying[2] = {kNone, kNone}, heir[2] = {kNone, kNone};
@@ -76,14 +87,16 @@ struct Walk {
   }
 };
 
-/// Collapses in passes (as meshoptimizer does): each pass ranks every edge
-/// by its quadric error, then takes collapses in that order as long as
-/// neither end took part in a collapse of the pass already. The pass works
-/// on the vertex-to-face adjacency built at its start: faces keep their
-/// index when a collapse moves them from u to v, so the lists stay complete
-/// for every vertex but the (locked) survivors, and dead faces are skipped.
-/// Checks read the faces' and positions' current state. The adjacency is
-/// rebuilt between passes.
+/// Collapses in passes (after meshoptimizer's): each pass ranks every edge
+/// by its quadric error, then takes collapses in that order. An edge at a
+/// vertex a collapse of the pass absorbed waits for the next pass; one at a
+/// survivor is priced again and taken when that is under the pass's bound
+/// and near the cost it was ranked at (kRepriceBound). The pass
+/// works on the vertex-to-face adjacency built at its start: faces keep
+/// their index when a collapse moves them from u to v, so a survivor's faces
+/// are in its list and those of the vertices it absorbed (chain_next_), and
+/// dead faces are skipped. Checks read the faces' and positions' current
+/// state. The adjacency is rebuilt between passes.
 class Decimator {
  public:
   Decimator(Mesh& m, const DecimateOptions& opt);
@@ -135,7 +148,7 @@ class Decimator {
   /// a candidate a few places ahead.
   void prefetch(const Candidate& n) const;
 
-  bool piece_locked(std::uint32_t p) const;
+  bool piece_touched(std::uint32_t p) const;
 
   /// Returns the faces removed.
   std::size_t remove_piece(std::uint32_t p);
@@ -187,7 +200,19 @@ class Decimator {
 
   /// The live face across edge (u, x), else across (v, x), else any live
   /// face around u or v that the collapse keeps; kNone when there is none.
-  std::uint32_t survivor(std::uint32_t u, std::uint32_t v, std::uint32_t x, const std::uint32_t dying[2]) const;
+  std::uint32_t survivor(const Walk& w, std::uint32_t x, const std::uint32_t dying[2]) const;
+
+  /// The live faces at x (this pass's lists of x and of the vertices it
+  /// absorbed) into `out`.
+  void faces_at(std::uint32_t x, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    for (std::uint32_t y = x; y != kNone; y = chain_next_[y])
+      for (std::uint32_t j = adj_start_[y]; j < adj_start_[y + 1]; ++j)
+        if (face_alive_[adj_[j]]) {
+          PANOPREP_DCHECK(has_vertex(m_.faces[adj_[j]], x));  // the chain holds x's faces only
+          out.push_back(adj_[j]);
+        }
+  }
 
   /// Debug builds: every live face has three distinct live vertices.
   void check_faces() const;
@@ -208,7 +233,8 @@ class Decimator {
   std::vector<Quadric> q_;
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
   std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
-  std::vector<char> face_alive_, vert_alive_, locked_;
+  std::vector<char> face_alive_, vert_alive_;
+  std::vector<char> touched_;  ///< per vertex: took part in a collapse this pass (its ranking is stale)
   /// Per vertex, at the pass's start: every vertex of its faces is in its
   /// block of the parallel part (kOwnBlock). Collapses inside a block keep
   /// it so, and no other collapse runs during the parallel part.
@@ -218,6 +244,10 @@ class Decimator {
   std::vector<std::uint32_t> adj_start_, adj_, fill_;
   std::vector<Candidate> cands_, scratch_;
   std::vector<std::vector<Candidate>> per_block_, prev_block_;
+  /// Within a pass: the vertices a survivor absorbed, as a chain from it
+  /// (their lists hold its faces now).
+  std::vector<std::uint32_t> chain_next_, chain_tail_;
+  std::uint32_t key_goal_ = 0;             ///< the pass's bound: a collapse re-priced above it waits for the next pass
   std::vector<std::uint32_t> changed_at_;  ///< per vertex: the last pass that moved it (or changed its quadric)
   std::uint32_t pass_ = 0;
   std::size_t rejected_ = 0;           ///< collapses the last pass tried and found invalid

@@ -22,11 +22,13 @@ DecimateResult Decimator::run() {
   r.input_faces = live_.size();
   r.stop_reason = "no valid collapse left";
   bool kept_last_piece = false;
-  locked_.assign(m_.vertex_count(), 0);
+  touched_.assign(m_.vertex_count(), 0);
   mark_.assign(m_.vertex_count(), 0);
   PANOPREP_CHECK(m_.vertex_count() / kOwnBlock + 1 < kSerialWalk);
   epochs_.assign(m_.vertex_count() / kOwnBlock + 2, 1);  // blocks, then the serial part
   changed_at_.assign(m_.vertex_count(), kNone);
+  chain_next_.assign(m_.vertex_count(), kNone);
+  chain_tail_.resize(m_.vertex_count());
   while (true) {
     if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
     const auto t0 = std::chrono::steady_clock::now();
@@ -47,7 +49,10 @@ DecimateResult Decimator::run() {
     const std::uint32_t key_goal = opt_.target_faces > 0 && rank < cands_.size()
                                        ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
                                        : 0xffffffffu;
-    std::fill(locked_.begin(), locked_.end(), 0);
+    key_goal_ = key_goal;
+    std::fill(touched_.begin(), touched_.end(), 0);
+    std::fill(chain_next_.begin(), chain_next_.end(), kNone);
+    for (std::uint32_t x = 0; x < chain_tail_.size(); ++x) chain_tail_[x] = x;
 
     // The parallel part, in rounds over the ranking: each candidate of a
     // round is taken by the block of vertices it lies in, in ranking
@@ -173,39 +178,52 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
       w.over_limit = true;
       return;
     }
-    if (piece_locked(piece)) return;  // a collapse in it this pass: next pass
+    if (piece_touched(piece)) return;  // a collapse in it this pass: next pass
     w.removed_faces += remove_piece(piece);
     w.max_error = std::max(w.max_error, double(c.error_deg));
     ++w.pieces;
     return;
   }
   if (c.a < lo || c.b >= hi) return w.deferred.push_back(ci);  // a < b
-  if (locked_[c.a] || locked_[c.b]) return;
-  if (opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+  // An end absorbed by a collapse of this pass (or removed with its piece):
+  // the edge is now another one, ranked in the next pass. A survivor may
+  // collapse again, at its new price (its ranking is stale), when that is
+  // under the pass's bound and near its place in the ranking: with one
+  // collapse a vertex a pass, passes ended where neighbours locked each
+  // other, not where the errors rose.
+  if (!vert_alive_[c.a] || !vert_alive_[c.b]) return;
+  const bool stale = touched_[c.a] || touched_[c.b];
+  if (!stale && opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
     w.over_limit = true;
     return;
   }
   if (block && !(inside_[c.a] && inside_[c.b])) return w.deferred.push_back(ci);
   const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
+  double err = c.error_deg;
+  if (stale) {
+    if (sort_key(pl.cost) > key_goal_ || pl.cost > kRepriceBound * key_cost(c.key)) return;
+    err = error_deg(pl.error, c.a, c.b);
+    if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) return;
+  }
   ++w.tried;
   if (!valid(pl.u, pl.v, pl.target, w)) return;
-  locked_[c.a] = locked_[c.b] = 1;
+  touched_[c.a] = touched_[c.b] = 1;
   w.removed_faces += collapse(pl.u, pl.v, pl.target, w);
-  w.max_error = std::max(w.max_error, double(c.error_deg));
+  w.max_error = std::max(w.max_error, err);
   ++w.collapses;
 }
 
 void Decimator::prefetch(const Candidate& n) const {
   if (n.a == kRemovePiece) return;
-  __builtin_prefetch(&locked_[n.a]), __builtin_prefetch(&locked_[n.b]);
+  __builtin_prefetch(&touched_[n.a]), __builtin_prefetch(&touched_[n.b]);
   __builtin_prefetch(&adj_start_[n.a]), __builtin_prefetch(&adj_start_[n.b]);
   __builtin_prefetch(&q_[n.a]), __builtin_prefetch(&q_[n.b]);
   __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
 }
 
-bool Decimator::piece_locked(std::uint32_t p) const {
+bool Decimator::piece_touched(std::uint32_t p) const {
   for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i)
-    if (locked_[piece_vertices_[i]]) return true;
+    if (touched_[piece_vertices_[i]]) return true;
   return false;
 }
 
@@ -222,7 +240,7 @@ std::size_t Decimator::remove_piece(std::uint32_t p) {
         ++removed;
       }
     vert_alive_[v] = 0;
-    locked_[v] = 1;
+    touched_[v] = 1;
   }
   piece_faces_[p] = 0;
   return removed;
@@ -324,19 +342,19 @@ Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
 }
 
 bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk) {
-  const std::uint32_t* fu = adj_.data() + adj_start_[u];
-  const std::uint32_t* fu_end = adj_.data() + adj_start_[u + 1];
-  const std::uint32_t* fv = adj_.data() + adj_start_[v];
-  const std::uint32_t* fv_end = adj_.data() + adj_start_[v + 1];
+  faces_at(u, walk.fu);
+  faces_at(v, walk.fv);
+  const std::uint32_t* fu = walk.fu.data();
+  const std::uint32_t* fu_end = fu + walk.fu.size();
+  const std::uint32_t* fv = walk.fv.data();
+  const std::uint32_t* fv_end = fv + walk.fv.size();
   const std::uint64_t seen = (walk.counter++ << 20) | walk.id, common_seen = (walk.counter++ << 20) | walk.id;
   // Vertices: the common neighbours of u and v are exactly the third
   // vertices of the faces on edge (u, v) (one on a border, two inside).
-  std::size_t valence = 0;
+  if (walk.fu.size() + walk.fv.size() > kMaxValence) return false;  // keep fans bounded (faces on the edge twice)
   std::uint32_t opposite[2], dying[2] = {kNone, kNone};
   int n_opposite = 0;
   for (const std::uint32_t* f = fu; f != fu_end; ++f) {
-    if (!face_alive_[*f]) continue;
-    ++valence;
     const glm::uvec3 t = m_.faces[*f];
     const bool has_v = has_vertex(t, v);
     for (int k = 0; k < 3; ++k) {
@@ -354,22 +372,18 @@ bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Wal
   if (n_opposite == 2 && opposite[0] == opposite[1]) return false;  // a doubled face on the edge
   std::size_t common = 0;
   for (const std::uint32_t* f = fv; f != fv_end; ++f) {
-    if (!face_alive_[*f]) continue;
-    ++valence;
     const glm::uvec3 t = m_.faces[*f];
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t w = t[k];
       if (w != u && w != v && mark_[w] == seen) mark_[w] = common_seen, ++common;
     }
   }
-  if (valence > kMaxValence) return false;  // keep fans bounded
   if (common != std::size_t(n_opposite)) return false;
   // Edges: with opposites x and y, faces (u, x, y) and (v, x, y) both
   // there would collapse onto one face (a tetrahedron's worth).
   if (n_opposite == 2) {
     auto has_face = [&](const std::uint32_t* b, const std::uint32_t* e, std::uint32_t w) {
       for (const std::uint32_t* f = b; f != e; ++f) {
-        if (!face_alive_[*f]) continue;
         const glm::uvec3 t = m_.faces[*f];
         if (has_vertex(t, w) && has_vertex(t, opposite[0]) && has_vertex(t, opposite[1])) return true;
       }
@@ -380,10 +394,9 @@ bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Wal
   // Faces that stay: no flip, no degenerate one. The faces that take over
   // the dying ones' areas are judged by what they will stand for.
   std::uint32_t heir[2] = {kNone, kNone};
-  for (int k = 0; k < n_opposite; ++k) heir[k] = survivor(u, v, opposite[k], dying);
+  for (int k = 0; k < n_opposite; ++k) heir[k] = survivor(walk, opposite[k], dying);
   for (const std::uint32_t w : {u, v})
     for (const std::uint32_t* f = w == u ? fu : fv; f != (w == u ? fu_end : fv_end); ++f) {
-      if (!face_alive_[*f]) continue;
       const glm::uvec3 t = m_.faces[*f];
       const bool has_u = has_vertex(t, u), has_v = has_vertex(t, v);
       if (has_u && has_v) continue;  // removed by the collapse
@@ -414,9 +427,7 @@ std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dve
     merged_into_[w.dying[d]] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
     if (g != kNone) stands_for_[g] += stands_for_[w.dying[d]];
   }
-  for (std::uint32_t j = adj_start_[u]; j < adj_start_[u + 1]; ++j) {
-    const std::uint32_t f = adj_[j];
-    if (!face_alive_[f]) continue;
+  for (const std::uint32_t f : w.fu) {
     glm::uvec3& t = m_.faces[f];
     if (has_vertex(t, v)) {
       face_alive_[f] = 0;
@@ -430,19 +441,19 @@ std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dve
     }
   }
   vert_alive_[u] = 0;
+  chain_next_[chain_tail_[v]] = u;  // u's lists hold faces of v now
+  chain_tail_[v] = chain_tail_[u];
   m_.positions[v] = p;
   q_[v] += q_[u];
   changed_at_[v] = pass_;
   return removed;
 }
 
-std::uint32_t Decimator::survivor(std::uint32_t u, std::uint32_t v, std::uint32_t x,
-                                  const std::uint32_t dying[2]) const {
+std::uint32_t Decimator::survivor(const Walk& w, std::uint32_t x, const std::uint32_t dying[2]) const {
   std::uint32_t any = kNone;
-  for (const std::uint32_t w : {u, v})
-    for (std::uint32_t j = adj_start_[w]; j < adj_start_[w + 1]; ++j) {
-      const std::uint32_t g = adj_[j];
-      if (!face_alive_[g] || g == dying[0] || g == dying[1]) continue;
+  for (const auto* list : {&w.fu, &w.fv})
+    for (const std::uint32_t g : *list) {
+      if (g == dying[0] || g == dying[1]) continue;
       const glm::uvec3 t = m_.faces[g];
       if (has_vertex(t, x)) return g;
       if (any == kNone) any = g;
