@@ -18,7 +18,7 @@
 // first (meshprep/manifold.h): the link condition would refuse every
 // collapse at them.
 //
-// Collapses are made in passes over the whole mesh (as meshoptimizer does):
+// Collapses are made in passes over the whole mesh (after meshoptimizer):
 // each pass ranks every edge by error and takes collapses in that order, up
 // to what the target needs and 1.5 x the error at which the pass would meet
 // it; a survivor may collapse again in the pass, priced again, while an edge

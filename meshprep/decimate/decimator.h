@@ -234,7 +234,7 @@ class Decimator {
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
   std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
   std::vector<char> face_alive_, vert_alive_;
-  std::vector<char> touched_;  ///< per vertex: took part in a collapse this pass (its ranking is stale)
+  std::vector<char> touched_;  ///< per vertex: in a collapse (its ranking is stale) or a removal this pass
   /// Per vertex, at the pass's start: every vertex of its faces is in its
   /// block of the parallel part (kOwnBlock). Collapses inside a block keep
   /// it so, and no other collapse runs during the parallel part.
