@@ -247,7 +247,7 @@ class Decimator {
   /// Within a pass: the vertices a survivor absorbed, as a chain from it
   /// (their lists hold its faces now).
   std::vector<std::uint32_t> chain_next_, chain_tail_;
-  std::uint32_t key_goal_ = 0;             ///< the pass's bound: a collapse re-priced above it waits for the next pass
+  std::uint32_t key_goal_ = 0;             ///< the pass's bound (a sort key) on collapses, as ranked or re-priced
   std::vector<std::uint32_t> changed_at_;  ///< per vertex: the last pass that moved it (or changed its quadric)
   std::uint32_t pass_ = 0;
   std::size_t rejected_ = 0;           ///< collapses the last pass tried and found invalid

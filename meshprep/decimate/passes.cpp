@@ -46,10 +46,8 @@ DecimateResult Decimator::run() {
     // The goal's rank counts past the collapses the last pass found
     // invalid: near the end they are the cheapest, and ranked first again.
     const std::size_t rank = edge_goal + rejected_;
-    const std::uint32_t key_goal = opt_.target_faces > 0 && rank < cands_.size()
-                                       ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
-                                       : 0xffffffffu;
-    key_goal_ = key_goal;
+    key_goal_ = opt_.target_faces > 0 && rank < cands_.size() ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
+                                                              : 0xffffffffu;
     std::fill(touched_.begin(), touched_.end(), 0);
     std::fill(chain_next_.begin(), chain_next_.end(), kNone);
     for (std::uint32_t x = 0; x < chain_tail_.size(); ++x) chain_tail_[x] = x;
@@ -60,7 +58,7 @@ DecimateResult Decimator::run() {
     // faces; the others (and piece removals) wait for the serial part,
     // which then goes on in ranking order. A round has at most half as
     // many candidates as faces are still to go: it cannot pass the target.
-    const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal,
+    const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal_,
                                                  [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
                                 cands_.begin();
     const auto t_sorted = std::chrono::steady_clock::now();
@@ -85,7 +83,7 @@ DecimateResult Decimator::run() {
     auto take_serial = [&](std::size_t ci) {
       const Candidate& c = cands_[ci];
       if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) return false;
-      if (c.key > key_goal && alive_before - alive_ > goal / 10) return false;
+      if (c.key > key_goal_ && alive_before - alive_ > goal / 10) return false;
       take(c, std::uint32_t(ci), serial, 0, 0xffffffffu);
       alive_ -= serial.removed_faces;
       serial.removed_faces = 0;
