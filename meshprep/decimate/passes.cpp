@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/util/check.h"
@@ -50,7 +51,7 @@ DecimateResult Decimator::run() {
                                                               : 0xffffffffu;
     std::fill(touched_.begin(), touched_.end(), 0);
     std::fill(chain_next_.begin(), chain_next_.end(), kNone);
-    for (std::uint32_t x = 0; x < chain_tail_.size(); ++x) chain_tail_[x] = x;
+    std::iota(chain_tail_.begin(), chain_tail_.end(), 0u);  // every chain is its vertex alone
 
     // The parallel part, in rounds over the ranking: each candidate of a
     // round is taken by the block of vertices it lies in, in ranking
@@ -183,8 +184,9 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
     return;
   }
   if (c.a < lo || c.b >= hi) return w.deferred.push_back(ci);  // a < b
-  // An end absorbed by a collapse of this pass (or removed with its piece):
-  // the edge is now another one, ranked in the next pass. A survivor may
+  // An end absorbed by a collapse of this pass: the edge is now another
+  // one, ranked in the next pass (an end removed with its piece: no edge
+  // at all). A survivor may
   // collapse again, at its new price (its ranking is stale), when that is
   // under the pass's bound and near its place in the ranking: with one
   // collapse a vertex a pass, passes ended where neighbours locked each
