@@ -13,7 +13,7 @@
 
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/manifold.h"
-#include "meshprep/util/disjoint_sets.h"
+#include "meshprep/stats.h"
 #include "meshprep/util/group_by.h"
 
 namespace meshprep::decimation {
@@ -187,21 +187,13 @@ void Decimator::build_quadrics() {
 
 void Decimator::find_pieces(const std::vector<double>& face_area) {
   const std::size_t nv = m_.vertex_count();
-  DisjointSets sets(nv);
-  std::vector<char> used(nv, 0);
-  for (const auto& f : m_.faces) {
-    sets.unite(f.x, f.y);
-    sets.unite(f.x, f.z);
-    used[f.x] = used[f.y] = used[f.z] = 1;
-  }
-  piece_of_.assign(nv, kNone);
-  std::vector<std::uint32_t> id(nv, kNone);
-  std::uint32_t n = 0;
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (!used[v]) continue;
-    const std::uint32_t r = sets.find(v);
-    if (id[r] == kNone) id[r] = n++;
-    piece_of_[v] = id[r];
+  std::size_t pieces = 0;
+  const std::vector<std::uint32_t> face_piece = face_pieces(m_.faces, nv, {}, &pieces);
+  const std::uint32_t n = static_cast<std::uint32_t>(pieces);
+  piece_of_.assign(nv, kNone);  // unreferenced vertices are in no piece
+  for (std::size_t f = 0; f < m_.face_count(); ++f) {
+    const glm::uvec3 t = m_.faces[f];
+    piece_of_[t.x] = piece_of_[t.y] = piece_of_[t.z] = face_piece[f];
   }
   // Vertices of each piece, grouped.
   Groups by_piece = group_by(nv, n, [&](std::size_t v) { return piece_of_[v]; });
@@ -212,7 +204,7 @@ void Decimator::find_pieces(const std::vector<double>& face_area) {
   piece_box_.assign(n, Box3{});
   for (std::size_t f = 0; f < m_.face_count(); ++f) {
     const glm::uvec3 t = m_.faces[f];
-    const std::uint32_t p = piece_of_[t.x];
+    const std::uint32_t p = face_piece[f];
     ++piece_faces_[p];
     piece_area_[p] += face_area[f];
     for (int k = 0; k < 3; ++k) piece_box_[p].extend(m_.positions[t[k]]);
