@@ -7,7 +7,9 @@
 // min_view_distance, PANOPREP_REGULARISATION placement_regularisation (for sweeps); PANOPREP_FRACTIONS=0.002,0.02 picks
 // the targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone; PANOPREP_SAVE_DIR=D writes each result to
 // D/<method>_<percent>.glb (and the dense mesh and layout) for `panoprep silhouette --images`; PANOPREP_SCORE_WIDTH
-// sets the renders' width (1024: 0.35 deg a pixel, coarse for the 2 % budgets' sub-pixel contour shifts).
+// sets the renders' width (1024: 0.35 deg a pixel, coarse for the 2 % budgets' sub-pixel contour shifts);
+// PANOPREP_SHUFFLES=K adds K rows of panoprep (layout) on copies of the input with vertices and faces in
+// another order: decimations as good as the first but not the same, whose spread is the scores' own noise.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -15,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "bench/cgal_peer.h"
@@ -40,6 +43,32 @@ meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsi
     m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
   }
   return m;
+}
+
+/// `m` with its vertices and faces in a seeded random order (the same
+/// surface: each face keeps its corners' positions and its source id).
+meshprep::Mesh shuffled(const meshprep::Mesh& m, std::uint64_t seed) {
+  std::uint64_t s = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto next = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return s;
+  };
+  auto permutation = [&](std::size_t n) {
+    std::vector<std::uint32_t> p(n);
+    for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = n; i > 1; --i) std::swap(p[i - 1], p[next() % i]);
+    return p;
+  };
+  const std::vector<std::uint32_t> vp = permutation(m.vertex_count()), fp = permutation(m.face_count());
+  meshprep::Mesh o;
+  o.positions.resize(m.vertex_count());
+  for (std::size_t v = 0; v < m.vertex_count(); ++v) o.positions[vp[v]] = m.positions[v];
+  for (const std::uint32_t f : fp) {
+    const glm::uvec3 t = m.faces[f];
+    o.faces.emplace_back(vp[t.x], vp[t.y], vp[t.z]);
+    o.face_source.push_back(m.face_source[f]);
+  }
+  return o;
 }
 
 }  // namespace
@@ -110,6 +139,14 @@ int main(int argc, char** argv) {
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));
+      const int shuffles = std::getenv("PANOPREP_SHUFFLES") ? std::atoi(std::getenv("PANOPREP_SHUFFLES")) : 0;
+      for (int k = 1; k <= shuffles; ++k) {
+        meshprep::Mesh sm = shuffled(welded, std::uint64_t(k));
+        const auto ts = Clock::now();
+        meshprep::decimate(sm, d);
+        const std::string name = "panoprep (layout, shuffle " + std::to_string(k) + ")";
+        score(name.c_str(), sm, since(ts));
+      }
     }
     if (std::getenv("PANOPREP_ONLY_LAYOUT")) continue;
     {
