@@ -8,8 +8,8 @@
 // the targets; PANOPREP_ONLY_LAYOUT=1 runs panoprep with the layout alone; PANOPREP_SAVE_DIR=D writes each result to
 // D/<method>_<percent>.glb (and the dense mesh and layout) for `panoprep silhouette --images`; PANOPREP_SCORE_WIDTH
 // sets the renders' width (1024: 0.35 deg a pixel, coarse for the 2 % budgets' sub-pixel contour shifts);
-// PANOPREP_SHUFFLES=K adds K rows of panoprep (layout) on copies of the input with vertices and faces in
-// another order: decimations as good as the first but not the same, whose spread is the scores' own noise.
+// PANOPREP_SHUFFLES=K adds K rows of panoprep (layout), and of CGAL, on copies of the input with vertices and faces
+// in another order: decimations as good as the first but not the same, whose spread is the scores' own noise.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
       p = *end ? end + 1 : end;
     }
   }
+  const int shuffles = std::getenv("PANOPREP_SHUFFLES") ? std::atoi(std::getenv("PANOPREP_SHUFFLES")) : 0;
   for (const double fraction : fractions) {
     const std::size_t target = static_cast<std::size_t>(fraction * nf);
     std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
@@ -139,7 +140,6 @@ int main(int argc, char** argv) {
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));
-      const int shuffles = std::getenv("PANOPREP_SHUFFLES") ? std::atoi(std::getenv("PANOPREP_SHUFFLES")) : 0;
       for (int k = 1; k <= shuffles; ++k) {
         meshprep::Mesh sm = shuffled(welded, std::uint64_t(k));
         const auto ts = Clock::now();
@@ -182,6 +182,10 @@ int main(int argc, char** argv) {
       const bench::PeerResult r = bench::cgal_lindstrom_turk(welded, target);
       score("CGAL Lindstrom-Turk", r.mesh, r.seconds);
       std::printf("  (CGAL: %s)\n", r.note.c_str());
+      for (int k = 1; k <= shuffles; ++k) {
+        const bench::PeerResult rs = bench::cgal_lindstrom_turk(shuffled(welded, std::uint64_t(k)), target);
+        score(("CGAL Lindstrom-Turk (shuffle " + std::to_string(k) + ")").c_str(), rs.mesh, rs.seconds);
+      }
     }
   }
   return 0;
