@@ -39,6 +39,15 @@ constexpr double kPassErrorBound = 1.5;
 /// passes, the latter with 5 % more wrong surface at 5M and 0.2 %
 /// (docs/decimation.md).
 constexpr double kRepriceBound = 1.5;
+/// A thin piece's contour planes weigh its weight (thin_piece_size /
+/// thickness) to this power; its face planes weigh the whole weight. Its
+/// outline is held where it is seen, which the face planes weigh only
+/// through the area. Measured against 0 and 1 (docs/decimation.md):
+/// with 0.5, the sample's wrong surface / chamfer fell 12 % / 6 % at 2 %,
+/// the 0.2 % chamfer 7 %, the 5M scene's 0.2 % wrong surface 9 %, and the
+/// coverage error 15-55 % everywhere. 1 gave 25 % more wrong surface at
+/// 0.2 % on the sample.
+constexpr double kThinContourPower = 0.5;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 /// Vertices per block of a pass's parallel part: large, as a collapse

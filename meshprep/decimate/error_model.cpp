@@ -116,15 +116,18 @@ void Decimator::build_quadrics() {
     for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
       Quadric qx;
       ring.clear();
+      if (piece_of_[x] == kNone) continue;  // in no face
+      const double weight = piece_weight_[piece_of_[x]];
+      const double contour_weight = opt_.contour_weight * std::pow(weight, kThinContourPower);
       for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
         const std::uint32_t f = adj_[j];
         const Plane& pl = plane[f];
         if (!(area[f] > 0)) continue;
         // The piece's weight scales the area too: errors stay angles (RMS
         // over the area), only their rank against other pieces changes.
-        // (Border and contour planes are not weighted: a thin piece's
-        // reported angle counts them at 1 / weight.)
-        const double weight = piece_weight_[piece_of_[x]];
+        // (Border planes are not weighted and contour planes by its square
+        // root, kThinContourPower: a thin piece's reported angle counts them
+        // at 1 / weight and 1 / sqrt(weight).)
         Quadric q = Quadric::plane(pl.n, pl.d, pl.w * weight);
         q.area = area[f] * weight;
         qx += q;
@@ -170,7 +173,7 @@ void Decimator::build_quadrics() {
               if (!(len > 0)) continue;
               n /= len;
               const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-              const double w = eyes.weight[ei] * opt_.contour_weight * el * el / (D * D);
+              const double w = eyes.weight[ei] * contour_weight * el * el / (D * D);
               qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
               ++count;
             }
