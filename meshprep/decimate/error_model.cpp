@@ -107,6 +107,9 @@ void Decimator::build_quadrics() {
     }
   });
   find_pieces(area);
+  std::vector<double> contour_weight(piece_weight_.size());  // per piece (kThinContourPower)
+  for (std::size_t p = 0; p < piece_weight_.size(); ++p)
+    contour_weight[p] = opt_.contour_weight * std::pow(piece_weight_[p], kThinContourPower);
   q_.assign(nv, Quadric{});
   const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
   std::vector<std::size_t> edge_planes(blocks, 0);
@@ -117,8 +120,7 @@ void Decimator::build_quadrics() {
       Quadric qx;
       ring.clear();
       if (piece_of_[x] == kNone) continue;  // in no face
-      const double weight = piece_weight_[piece_of_[x]];
-      const double contour_weight = opt_.contour_weight * std::pow(weight, kThinContourPower);
+      const double weight = piece_weight_[piece_of_[x]], contour_w = contour_weight[piece_of_[x]];
       for (std::uint32_t j = adj_start_[x]; j < adj_start_[x + 1]; ++j) {
         const std::uint32_t f = adj_[j];
         const Plane& pl = plane[f];
@@ -173,7 +175,7 @@ void Decimator::build_quadrics() {
               if (!(len > 0)) continue;
               n /= len;
               const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
-              const double w = eyes.weight[ei] * contour_weight * el * el / (D * D);
+              const double w = eyes.weight[ei] * contour_w * el * el / (D * D);
               qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
               ++count;
             }
