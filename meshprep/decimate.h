@@ -76,8 +76,9 @@ struct DecimateOptions {
   /// (pi x its bounds' diagonal): 2r for a tube) has its faces' planes and
   /// its removal weighted by thin_piece_size / thickness (its contour
   /// planes by the square root of that): the contour the views see per
-  /// unit of area grows as 1 / thickness, and the quadric charges area. 0.6 was the best of 0.35/0.6/1 on the sample and the 5M
-  /// scene (docs/decimation.md): railings, balusters and cables keep their
+  /// unit of area grows as 1 / thickness, and the quadric charges area.
+  /// 0.6 was the best of 0.35/0.6/1 on the sample and the 5M scene
+  /// (docs/decimation.md): railings, balusters and cables keep their
   /// cross-sections.
   double thin_piece_size = 0.6;
 };

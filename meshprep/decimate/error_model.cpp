@@ -196,24 +196,21 @@ void Decimator::find_pieces(const std::vector<double>& face_area) {
   const std::vector<std::uint32_t> face_piece = face_pieces(m_.faces, nv, {}, &pieces);
   const std::uint32_t n = static_cast<std::uint32_t>(pieces);
   piece_of_.assign(nv, kNone);  // unreferenced vertices are in no piece
-  for (std::size_t f = 0; f < m_.face_count(); ++f) {
-    const glm::uvec3 t = m_.faces[f];
-    piece_of_[t.x] = piece_of_[t.y] = piece_of_[t.z] = face_piece[f];
-  }
-  // Vertices of each piece, grouped.
-  Groups by_piece = group_by(nv, n, [&](std::size_t v) { return piece_of_[v]; });
-  piece_start_ = std::move(by_piece.start);
-  piece_vertices_ = std::move(by_piece.items);
   piece_faces_.assign(n, 0);
   piece_area_.assign(n, 0.0);
   piece_box_.assign(n, Box3{});
   for (std::size_t f = 0; f < m_.face_count(); ++f) {
     const glm::uvec3 t = m_.faces[f];
     const std::uint32_t p = face_piece[f];
+    piece_of_[t.x] = piece_of_[t.y] = piece_of_[t.z] = p;
     ++piece_faces_[p];
     piece_area_[p] += face_area[f];
     for (int k = 0; k < 3; ++k) piece_box_[p].extend(m_.positions[t[k]]);
   }
+  // Vertices of each piece, grouped.
+  Groups by_piece = group_by(nv, n, [&](std::size_t v) { return piece_of_[v]; });
+  piece_start_ = std::move(by_piece.start);
+  piece_vertices_ = std::move(by_piece.items);
   // A piece's outline is seen along its length and its surface over its
   // area: the contour each view sees per unit of area (what the silhouette
   // metrics count against what a quadric charges) grows as 1 / thickness.

@@ -186,11 +186,10 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   if (c.a < lo || c.b >= hi) return w.deferred.push_back(ci);  // a < b
   // An end absorbed by a collapse of this pass: the edge is now another
   // one, ranked in the next pass (an end removed with its piece: no edge
-  // at all). A survivor may
-  // collapse again, at its new price (its ranking is stale), when that is
-  // under the pass's bound and near its place in the ranking: with one
-  // collapse a vertex a pass, passes ended where neighbours locked each
-  // other, not where the errors rose.
+  // at all). A survivor may collapse again, at its new price (its ranking
+  // is stale), when that is under the pass's bound and near its place in
+  // the ranking: with one collapse a vertex a pass, passes ended where
+  // neighbours locked each other, not where the errors rose.
   if (!vert_alive_[c.a] || !vert_alive_[c.b]) return;
   const bool stale = touched_[c.a] || touched_[c.b];
   if (!stale && opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
