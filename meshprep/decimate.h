@@ -25,7 +25,8 @@
 // at a vertex it absorbed waits for the next pass. Within a pass,
 // fixed blocks of vertices take their own collapses in parallel; collapses
 // reaching across blocks wait for a serial walk. Results do not depend on
-// the number of threads. Quadrics are of positions about the centre of the
+// the number of threads. A mesh whose order keeps near vertices apart is
+// put in spatial order first. Quadrics are of positions about the centre of the
 // bounds (far from the origin they keep their digits); positions that do
 // not move keep their exact input values.
 //
@@ -81,6 +82,14 @@ struct DecimateOptions {
   /// (docs/decimation.md): railings, balusters and cables keep their
   /// cross-sections.
   double thin_piece_size = 0.6;
+  /// When more than this fraction of the faces spans more than one of the
+  /// parallel part's blocks of consecutive vertices, the mesh is first put
+  /// in spatial order (meshprep/spatial_order.h; 1: never, 0: always).
+  /// Files keep near vertices near in their order (the sample: 1.3 % of the
+  /// faces span blocks; in Morton order 2.7 %), but not all of them:
+  /// shuffled, nearly every collapse waits for the serial walk, and misses
+  /// cache (3-4x the time).
+  double sort_above_spanning = 0.1;
 };
 
 struct DecimateResult {
@@ -91,6 +100,10 @@ struct DecimateResult {
   std::size_t passes = 0;          ///< passes over the mesh that collapsed something
   std::size_t vertices_split = 0;  ///< non-manifold vertices split first (split_non_manifold_vertices)
   std::size_t thin_pieces = 0;     ///< pieces weighted as thin (DecimateOptions::thin_piece_size)
+  /// The fraction of the input's faces that spanned blocks, and whether the
+  /// mesh was put in spatial order for it (DecimateOptions::sort_above_spanning).
+  double spanning_faces = 0;
+  bool sorted_spatially = false;
   /// "target faces reached", "error limit reached", "no valid collapse left" (with ", and removing the last
   /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
   std::string stop_reason;

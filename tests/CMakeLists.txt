@@ -20,6 +20,7 @@ add_executable(panoprep_tests
   metrics_test.cpp
   decimate_test.cpp
   radix_sort_test.cpp
+  spatial_order_test.cpp
   manifold_test.cpp
   viewing_region_test.cpp
   art_drop_test.cpp

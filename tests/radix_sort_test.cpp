@@ -38,6 +38,34 @@ TEST(RadixSort, MatchesAStableSortOnRandomKeys) {
   }
 }
 
+TEST(RadixSort, SortsByWideKeysToTheBitsAsked) {
+  struct Wide {
+    std::uint64_t key;
+    std::uint32_t id;
+  };
+  std::uint64_t s = 7;
+  std::vector<Wide> items(100000), scratch;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    items[i] = {s & ((std::uint64_t(1) << 48) - 1), std::uint32_t(i)};
+    if (i % 3 == 0) items[i].key = items[i / 2].key;  // ties
+  }
+  std::vector<Wide> expect = items;
+  std::stable_sort(expect.begin(), expect.end(), [](const Wide& a, const Wide& b) { return a.key < b.key; });
+  radix_sort(
+      items, scratch, [](const Wide& w) { return w.key; }, 48);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ASSERT_EQ(items[i].key, expect[i].key) << i;
+    ASSERT_EQ(items[i].id, expect[i].id) << i;
+  }
+  // Only the low 32 bits asked for: the high ones do not count (ties keep their order).
+  std::vector<Wide> low = {{(std::uint64_t(5) << 40) | 2, 0}, {(std::uint64_t(1) << 40) | 1, 1}, {3, 2}};
+  radix_sort(low, scratch, [](const Wide& w) { return w.key; });
+  EXPECT_EQ(low[0].id, 1u);
+  EXPECT_EQ(low[1].id, 0u);
+  EXPECT_EQ(low[2].id, 2u);
+}
+
 TEST(RadixSort, TheSameOnOneThreadAsOnTwo) {
   std::vector<Item> one(200000), two, scratch;
   for (std::size_t i = 0; i < one.size(); ++i)

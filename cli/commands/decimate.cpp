@@ -160,6 +160,8 @@ Command add_decimate_command(CLI::App& app) {
                                   {"passes", r.passes},
                                   {"non_manifold_vertices_split", r.vertices_split},
                                   {"thin_pieces", r.thin_pieces},
+                                  {"spanning_faces", r.spanning_faces},
+                                  {"sorted_spatially", r.sorted_spatially},
                                   {"stop_reason", r.stop_reason},
                                   {"seconds", r.seconds},
                                   {"clean", clean_json(c)}};

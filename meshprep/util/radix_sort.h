@@ -1,6 +1,7 @@
-// Stable least-significant-digit radix sort by 32-bit keys: O(n), three
-// passes of 11 bits, each over fixed chunks in parallel (so the result does
-// not depend on the number of threads; it is the stable order anyway).
+// Stable least-significant-digit radix sort by 32-bit (or wider) keys: O(n),
+// a pass per 11 bits (three for 32), each over fixed chunks in parallel (so
+// the result does not depend on the number of threads; it is the stable
+// order anyway).
 #pragma once
 
 #include <tbb/parallel_for.h>
@@ -10,11 +11,12 @@
 
 namespace meshprep {
 
-/// Sorts `items` stably by `key(item)` (32 bits), moving the items
-/// themselves (in sorted order afterwards, a loop over them reads memory in
-/// sequence); `scratch` is reused storage of the same type.
+/// Sorts `items` stably by `key(item)` (an unsigned integer; its lowest
+/// `key_bits` bits count, at most 64), moving the items themselves (in
+/// sorted order afterwards, a loop over them reads memory in sequence);
+/// `scratch` is reused storage of the same type.
 template <class T, class Key>
-void radix_sort(std::vector<T>& items, std::vector<T>& scratch, Key key) {
+void radix_sort(std::vector<T>& items, std::vector<T>& scratch, Key key, int key_bits = 32) {
   const std::size_t n = items.size();
   if (n == 0) return;
   scratch.resize(n);
@@ -24,8 +26,8 @@ void radix_sort(std::vector<T>& items, std::vector<T>& scratch, Key key) {
   // count[c][b]: items of chunk c in bucket b, then where chunk c's first
   // item of bucket b goes (buckets in order, chunks in order within one).
   std::vector<std::size_t> count(chunks * kBuckets);
-  for (int shift = 0; shift < 32; shift += kBits) {
-    auto digit = [&](const T& t) { return (key(t) >> shift) & (kBuckets - 1); };
+  for (int shift = 0; shift < key_bits; shift += kBits) {
+    auto digit = [&](const T& t) { return (std::uint64_t(key(t)) >> shift) & (kBuckets - 1); };
     auto each_chunk = [&](auto body) {
       if (chunks < 2)
         for (std::size_t c = 0; c < chunks; ++c) body(c);
