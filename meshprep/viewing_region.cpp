@@ -47,8 +47,20 @@ ContourEyes::ContourEyes(const ViewingRegion& region, double spacing) : boxes(re
           add(lo + t * (hi - lo), 9.0 / (n.x * n.y * n.z));
         }
     box_start.push_back(size());
+    grid.push_back(n);
   }
 }
+
+namespace {
+/// Sets bits [from, to) of `words`.
+void set_bits(std::uint64_t* words, std::size_t from, std::size_t to) {
+  while (from < to) {
+    const std::size_t w = from / 64, b = from % 64, n = std::min<std::size_t>(64 - b, to - from);
+    words[w] |= (n == 64 ? ~std::uint64_t(0) : ((std::uint64_t(1) << n) - 1)) << b;
+    from += n;
+  }
+}
+}  // namespace
 
 void ContourEyes::facing(const glm::dvec3& n, const glm::dvec3& a, std::uint64_t* words) const {
   const double na = glm::dot(n, a);
@@ -63,9 +75,29 @@ void ContourEyes::facing(const glm::dvec3& n, const glm::dvec3& a, std::uint64_t
     const double c = glm::dot(n, 0.5 * (lo + hi)), r = 0.5 * glm::dot(glm::abs(n), hi - lo);
     const double margin = 1e-9 * (std::abs(na) + std::abs(c) + r);
     if (c + r < na - margin) {
-      for (std::size_t i = box_start[b]; i < box_start[b + 1]; ++i) words[i / 64] |= std::uint64_t(1) << (i % 64);
+      set_bits(words, box_start[b], box_start[b + 1]);
     } else if (!(c - r > na + margin)) {
-      for (std::size_t i = box_start[b]; i < box_start[b + 1]; ++i) test(i);
+      // Along a row of the grid only z changes, and each step of the test
+      // (n.x x + n.y y, then + n.z z, then < na) is monotone in z, rounding
+      // included: the eyes on the near side are a prefix or a suffix of
+      // the row, found by bisection with the test itself.
+      const std::size_t len = std::size_t(grid[b].z);
+      for (std::size_t row = box_start[b]; row < box_start[b + 1]; row += len) {
+        const double c_row = n.x * x[row] + n.y * y[row];  // the same for the whole row
+        auto near = [&](std::size_t i) { return c_row + n.z * z[i] < na; };
+        const std::size_t last = row + len - 1;
+        const bool first_near = near(row), last_near = near(last);
+        std::size_t lo_i = row, hi_i = last;  // near(lo_i) == first_near, near(hi_i) == last_near
+        if (first_near != last_near)
+          while (hi_i - lo_i > 1) {
+            const std::size_t mid = lo_i + (hi_i - lo_i) / 2;
+            (near(mid) == first_near ? lo_i : hi_i) = mid;
+          }
+        if (first_near)
+          set_bits(words, row, first_near == last_near ? last + 1 : hi_i);
+        else if (last_near)
+          set_bits(words, hi_i, last + 1);
+      }
     }
   }
 }

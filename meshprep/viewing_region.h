@@ -38,14 +38,17 @@ struct ContourEyes {
   glm::dvec3 eye(std::size_t i) const { return {x[i], y[i], z[i]}; }
   /// Sets bit i (of words[i / 64], which start zeroed) when eye i is on the
   /// side of the plane through `a` that normal `n` points away from (the
-  /// face is turned towards it). Same answer as testing every eye; a box's
-  /// eyes are decided at once when the plane misses the box.
+  /// face is turned towards it). Same answer as testing every eye: a box's
+  /// eyes are decided at once when the plane misses the box, and a row of
+  /// its grid by a bisection when the plane cuts it.
   void facing(const glm::dvec3& n, const glm::dvec3& a, std::uint64_t* words) const;
 
   std::vector<double> x, y, z;         ///< the eyes, by coordinate
   std::vector<double> weight;          ///< of each eye's contour planes
   std::vector<std::size_t> box_start;  ///< eyes of box b: [box_start[b], box_start[b + 1]); box_start[0]: the points'
   std::vector<std::pair<glm::dvec3, glm::dvec3>> boxes;
+  /// Eyes of each box along x, y, z; eye (i, j, k) is box_start[b] + (i n.y + j) n.z + k.
+  std::vector<glm::ivec3> grid;
 };
 
 }  // namespace meshprep

@@ -27,11 +27,11 @@ TEST(ContourEyes, AWalkVolumeIsSampledOnAGridThatSharesTheWeightOfNine) {
   EXPECT_EQ(e.words(), 1u);
 }
 
-TEST(ContourEyes, FacingBitsEqualEachEyesOwnTestForPlanesMissingOrCuttingTheBoxes) {
+TEST(ContourEyes, FacingBitsEqualEachEyesOwnTestForPlanesMissingCuttingOrThroughTheEyes) {
   ViewingRegion r;
   r.points = {{0.5, 0.5, 0.5}, {-4, 1, 2}};
-  r.boxes = {{{-10, 1, -10}, {10, 2, 10}}, {{20, 0, 20}, {21, 1, 60}}};
-  const ContourEyes e(r, 1.5);  // > 64 eyes: several words
+  r.boxes = {{{-10, 1, -10}, {10, 2, 10}}, {{20, 0, 20}, {21, 1, 60}}, {{-3, 0, -3}, {3, 6, 3}}};
+  const ContourEyes e(r, 1.5);  // > 64 eyes: several words; the last box has layers in y
   ASSERT_GT(e.words(), 1u);
   std::uint64_t s = 7;
   auto rnd = [&] {
@@ -41,11 +41,15 @@ TEST(ContourEyes, FacingBitsEqualEachEyesOwnTestForPlanesMissingOrCuttingTheBoxe
   for (int trial = 0; trial < 2000; ++trial) {
     // Planes through random points, some through the boxes, some far off;
     // a third axis-aligned, exactly through a layer of eyes (ties).
+    // Others through an eye itself, or parallel to the grid's rows (no z)
+    // or nearly along them (the rows are bisected).
     glm::dvec3 n(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
     if (trial % 3 == 0) n = glm::dvec3(0, 1, 0);
+    if (trial % 5 == 1) n.z = 0;
+    if (trial % 5 == 2) n.z = 50 * n.z;
     n = glm::normalize(n);
-    const glm::dvec3 a =
-        trial % 3 == 0 ? glm::dvec3(0, 1.5, 0) : glm::dvec3(80 * rnd() - 40, 4 * rnd() - 1, 80 * rnd() - 20);
+    glm::dvec3 a = trial % 3 == 0 ? glm::dvec3(0, 1.5, 0) : glm::dvec3(80 * rnd() - 40, 4 * rnd() - 1, 80 * rnd() - 20);
+    if (trial % 7 == 3) a = e.eye(std::size_t(rnd() * double(e.size())) % e.size());
     std::vector<std::uint64_t> words(e.words(), 0);
     e.facing(n, a, words.data());
     for (std::size_t i = 0; i < e.size(); ++i) {
