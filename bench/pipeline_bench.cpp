@@ -4,14 +4,17 @@
 // writing the result, as a child process too (this program with --peer:
 // both start, fault in their memory and exit alike; the time of the same
 // work inside this process is printed beside it). One line a case: seconds of each
-// (the fastest of three runs: this VM's timings vary by up to 40 %), their
-// ratio, each child's own peak memory, and panoprep's stage times.
-//   build/bin/panoprep_bench_pipeline [DETAIL...]   (default: 0.527 = ~400k faces, 1.863 = ~5M)
+// (the fastest of PANOPREP_RUNS runs, 3 unless set: this VM's timings vary
+// by up to 2x, mostly in the kernel's page faults), their ratio and the
+// ratio of the medians, each child's own peak memory, and panoprep's stage
+// times.
+//   [PANOPREP_RUNS=N] build/bin/panoprep_bench_pipeline [DETAIL...]   (default: 0.527 = ~400k faces, 1.863 = ~5M)
 #include <fcntl.h>
 #include <meshoptimizer.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +36,11 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
 
 /// Load, meshopt_simplify to `target` faces, write: the peer's whole process.
 double peer_pipeline(const std::string& in, const std::string& out, std::size_t target, std::size_t* faces) {
@@ -100,6 +108,7 @@ int main(int argc, char** argv) {
     std::printf("%zu %.1f\n", faces, meshprep::peak_memory_mb());
     return 0;
   }
+  const int runs = std::max(1, std::getenv("PANOPREP_RUNS") ? std::atoi(std::getenv("PANOPREP_RUNS")) : 3);
   std::vector<double> details;
   for (int i = 1; i < argc; ++i) details.push_back(std::atof(argv[i]));
   if (details.empty()) details = {0.527, 1.863};
@@ -129,7 +138,8 @@ int main(int argc, char** argv) {
           layout, "--report", report, "-q"};
       const std::vector<std::string> peer_argv = {self.string(), "--peer", obj, (dir / "peer.obj").string(),
                                                   std::to_string(target)};
-      for (int run = 0; run < 3; ++run) {
+      std::vector<double> peer_times, our_times;
+      for (int run = 0; run < runs; ++run) {
         peer_in_process =
             std::min(peer_in_process, peer_pipeline(obj, (dir / "peer.obj").string(), target, &peer_faces));
         const ChildRun p = run_child(peer_argv, faces_file);
@@ -138,12 +148,14 @@ int main(int argc, char** argv) {
           std::printf("  the peer process failed (%d)\n", p.status);
           return 1;
         }
+        peer_times.push_back(p.seconds);
         if (p.seconds < peer.seconds) peer = p, peer_peak_mb = peak_mb;  // the fastest run's, like panoprep's report
         const ChildRun o = run_child(ours_argv, "/dev/null");
         if (o.status != 0) {
           std::printf("  panoprep decimate failed (%d)\n", o.status);
           return 1;
         }
+        our_times.push_back(o.seconds);
         if (o.seconds < ours.seconds) {
           ours = o;
           std::ifstream(report) >> j;  // the stage times of the fastest run
@@ -153,11 +165,12 @@ int main(int argc, char** argv) {
       std::printf(
           "  %.1f %% = %zu faces: panoprep %.2f s (read %.2f, clean %.2f, decimate %.2f, write %.2f; peak %.0f MB, "
           "%zu faces) | load+meshopt_simplify+write %.2f s as a process (peak %.0f MB; %.2f s in this one; %zu "
-          "faces) | ratio %.2f\n",
+          "faces) | ratio %.2f (of the medians of %d runs: %.2f s / %.2f s = %.2f)\n",
           100 * ratio, target, ours.seconds, st["read"].get<double>(), st["clean"].get<double>(),
           st["decimate"].get<double>(), st["write"].get<double>(), j["peak_memory_mb"].get<double>(),
           j["output_faces"].get<std::size_t>(), peer.seconds, peer_peak_mb, peer_in_process, peer_faces,
-          ours.seconds / peer.seconds);
+          ours.seconds / peer.seconds, runs, median(our_times), median(peer_times),
+          median(our_times) / median(peer_times));
     }
   }
   fs::remove_all(dir);
