@@ -137,6 +137,8 @@ int main(int argc, char** argv) {
       if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_MIN_VIEW_DISTANCE")) d.min_view_distance = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_REGULARISATION")) d.placement_regularisation = std::atof(w);
+      if (const char* w = std::getenv("PANOPREP_EYE_SPACING")) d.contour_eye_spacing = std::atof(w);
+      if (const char* w = std::getenv("PANOPREP_THIN_SIZE")) d.thin_piece_size = std::atof(w);
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));
