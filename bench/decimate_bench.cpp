@@ -9,7 +9,9 @@
 // D/<method>_<percent>.glb (and the dense mesh and layout) for `panoprep silhouette --images`; PANOPREP_SCORE_WIDTH
 // sets the renders' width (1024: 0.35 deg a pixel, coarse for the 2 % budgets' sub-pixel contour shifts);
 // PANOPREP_SHUFFLES=K adds K rows of panoprep (layout), and of CGAL, on copies of the input with vertices and faces
-// in another order: decimations as good as the first but not the same, whose spread is the scores' own noise.
+// in another order: decimations as good as the first but not the same, whose spread is the scores' own noise
+// (panoprep's rows are decimated in that order, not put in spatial order first, and take 3-4x the time for it).
+// PANOPREP_EYE_SPACING and PANOPREP_THIN_SIZE override contour_eye_spacing and thin_piece_size.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -144,8 +146,10 @@ int main(int argc, char** argv) {
       score("panoprep decimate (layout)", m, since(t));
       for (int k = 1; k <= shuffles; ++k) {
         meshprep::Mesh sm = shuffled(welded, std::uint64_t(k));
+        meshprep::DecimateOptions ds = d;
+        ds.sort_above_spanning = 1.0;  // left shuffled: sorted, every shuffle would be nearly the same decimation
         const auto ts = Clock::now();
-        meshprep::decimate(sm, d);
+        meshprep::decimate(sm, ds);
         const std::string name = "panoprep (layout, shuffle " + std::to_string(k) + ")";
         score(name.c_str(), sm, since(ts));
       }
