@@ -24,7 +24,8 @@
 // it; a survivor may collapse again in the pass, priced again, while an edge
 // at a vertex it absorbed waits for the next pass. Within a pass,
 // fixed blocks of vertices take their own collapses in parallel; collapses
-// reaching across blocks wait for a serial walk. Results do not depend on
+// reaching across blocks go to a second grid of blocks, shifted by half a
+// block, and those reaching across both wait for a serial walk. Results do not depend on
 // the number of threads. A mesh whose order keeps near vertices apart is
 // put in spatial order first. Quadrics are of positions about the centre of the
 // bounds (far from the origin they keep their digits); positions that do

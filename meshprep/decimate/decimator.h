@@ -51,8 +51,9 @@ constexpr double kThinContourPower = 0.5;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 /// Vertices per block of a pass's parallel part: large, as a collapse
-/// reaching across blocks waits for the serial part.
+/// reaching across blocks waits for the shifted blocks or the serial part.
 constexpr std::uint32_t kOwnBlock = 16384;
+constexpr std::uint32_t kHalfBlock = kOwnBlock / 2;    ///< the shift of the second grid of blocks (shifted_part)
 constexpr std::uint32_t kSerialWalk = (1u << 20) - 1;  ///< the serial part's walk id (block ids are below)
 constexpr std::size_t kMinRound = 1024;                ///< fewer candidates than this: the serial part takes them
 
@@ -78,12 +79,16 @@ struct Candidate {
 /// What one walk over a pass's candidates did: a block's in the parallel
 /// part, or the serial part's.
 struct Walk {
-  std::uint32_t id = 0;       ///< the block, or kSerialWalk
+  std::uint32_t id = 0;  ///< the block (primary, then shifted), or kSerialWalk
+  /// A shifted block's walk (shifted_part): each candidate's reach is
+  /// checked when it comes up, as the vertices' inside_ flags are of the
+  /// primary blocks.
+  bool shifted = false;
   std::uint64_t counter = 0;  ///< valid()'s marks are (counter << 20 | id): unique over all walks and passes
   std::size_t collapses = 0, pieces = 0, removed_faces = 0, tried = 0, scanned = 0;
   double max_error = 0;
   bool over_limit = false, kept_last_piece = false;
-  std::vector<std::uint32_t> deferred;  ///< candidates left to the serial part
+  std::vector<std::uint32_t> deferred;  ///< candidates left to the next part
   std::vector<std::uint32_t> fu, fv;    ///< valid()'s live faces at u and at v (collapse() reads fu)
   /// The last collapse valid() accepted: the faces on its edge, and the
   /// faces that take over their areas (kNone: none is left around).
@@ -148,9 +153,23 @@ class Decimator {
   /// disjoint vertices and faces, so results do not depend on threads).
   std::vector<Walk> parallel_part(std::size_t begin, std::size_t end);
 
+  /// The first `count` of the candidates the blocks left (indices into
+  /// cands_, in ranking order) are taken in parallel by the blocks of a
+  /// grid shifted by half a block, when their reach lies inside one: they
+  /// had crossed a primary block's boundary, which is a shifted block's
+  /// middle. The rest stay in `deferred`, in ranking order, for the serial
+  /// walk. Adds what the walks did to `total`.
+  void shifted_part(std::vector<std::uint32_t>& deferred, std::size_t count, Walk& total);
+
+  /// Whether every vertex of the live faces at a and at b is in [lo, hi)
+  /// (w.fu is the scratch). It reads only faces that have a or b, which no
+  /// other block's collapse can change.
+  bool reach_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi, Walk& w) const;
+
   /// Takes candidate c (index ci) when it is valid. A block's walk
-  /// (vertices [lo, hi)) leaves to the serial part the collapses whose faces
-  /// reach outside the block, and piece removals.
+  /// (vertices [lo, hi)) leaves to the next part (the shifted blocks, then
+  /// the serial walk) the collapses whose faces reach outside the block,
+  /// and piece removals.
   void take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_t lo, std::uint32_t hi);
 
   /// The walk is bound by memory latency: start loading the vertex data of
@@ -261,7 +280,7 @@ class Decimator {
   std::uint32_t pass_ = 0;
   std::size_t rejected_ = 0;           ///< collapses the last pass tried and found invalid
   std::vector<std::uint64_t> mark_;    ///< per vertex: the mark of the valid() call that saw it
-  std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, then the serial part): its mark counter
+  std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, shifted blocks, the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
   std::vector<double> piece_area_, piece_cost_;
   std::vector<Box3> piece_box_;

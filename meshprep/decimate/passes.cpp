@@ -3,12 +3,14 @@
 // survivor, the checks a collapse must pass, and the collapse itself. One
 // translation unit: the walks call placement and checks in their hot loop.
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 
 #include "meshprep/decimate/decimator.h"
@@ -25,8 +27,9 @@ DecimateResult Decimator::run() {
   bool kept_last_piece = false;
   touched_.assign(m_.vertex_count(), 0);
   mark_.assign(m_.vertex_count(), 0);
-  PANOPREP_CHECK(m_.vertex_count() / kOwnBlock + 1 < kSerialWalk);
-  epochs_.assign(m_.vertex_count() / kOwnBlock + 2, 1);  // blocks, then the serial part
+  PANOPREP_CHECK(2 * (m_.vertex_count() / kOwnBlock + 2) < kSerialWalk);
+  // Mark counters: the primary blocks, the shifted blocks, then the serial part.
+  epochs_.assign(2 * (m_.vertex_count() / kOwnBlock + 2) + 1, 1);
   changed_at_.assign(m_.vertex_count(), kNone);
   chain_next_.assign(m_.vertex_count(), kNone);
   chain_tail_.resize(m_.vertex_count());
@@ -56,8 +59,8 @@ DecimateResult Decimator::run() {
     // The parallel part, in rounds over the ranking: each candidate of a
     // round is taken by the block of vertices it lies in, in ranking
     // order, when it reads and writes only that block's vertices and
-    // faces; the others (and piece removals) wait for the serial part,
-    // which then goes on in ranking order. A round has at most half as
+    // faces; the others (and piece removals) wait for the shifted blocks
+    // and the serial part, which then goes on in ranking order. A round has at most half as
     // many candidates as faces are still to go: it cannot pass the target.
     const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal_,
                                                  [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
@@ -77,10 +80,17 @@ DecimateResult Decimator::run() {
       }
       split = end;
     }
+    // What reached across blocks goes to the shifted blocks, as much as
+    // cannot pass the target; what reaches across theirs too, to the
+    // serial walk.
+    std::sort(deferred.begin(), deferred.end());
+    const std::size_t left_by_blocks = deferred.size();
+    const std::size_t shifted_room =
+        opt_.target_faces > 0 ? std::min(deferred.size(), (alive_ - opt_.target_faces) / 2) : deferred.size();
+    if (shifted_room >= kMinRound) shifted_part(deferred, shifted_room, serial);
     const auto t_parallel = std::chrono::steady_clock::now();
     serial.id = kSerialWalk;
     serial.counter = epochs_.back();
-    std::sort(deferred.begin(), deferred.end());
     auto take_serial = [&](std::size_t ci) {
       const Candidate& c = cands_[ci];
       if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) return false;
@@ -116,9 +126,11 @@ DecimateResult Decimator::run() {
       auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
       std::fprintf(stderr,
                    "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done, %zu waited for the "
-                   "serial part; adjacency %.1f ms, candidates %.1f ms, sort %.1f ms, parallel %.1f ms, rest %.1f ms\n",
-                   r.passes, alive_before, alive_, cands_.size(), serial.scanned, serial.tried, done, deferred.size(),
-                   ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel), ms(t_parallel, t3));
+                   "shifted blocks, %zu of them for the serial part; adjacency %.1f ms, candidates %.1f ms, sort %.1f "
+                   "ms, parallel %.1f ms, rest %.1f ms\n",
+                   r.passes, alive_before, alive_, cands_.size(), serial.scanned, serial.tried, done, left_by_blocks,
+                   deferred.size(), ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel),
+                   ms(t_parallel, t3));
     }
     if (done == 0) {
       if (over_limit) r.stop_reason = "error limit reached";
@@ -160,6 +172,52 @@ std::vector<Walk> Decimator::parallel_part(std::size_t begin, std::size_t end) {
   return walks;
 }
 
+void Decimator::shifted_part(std::vector<std::uint32_t>& deferred, std::size_t count, Walk& total) {
+  const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
+  const std::uint32_t primary = (nv + kOwnBlock - 1) / kOwnBlock;  // the primary blocks' ids come first
+  const std::uint32_t blocks = (nv + kHalfBlock + kOwnBlock - 1) / kOwnBlock;
+  Groups by_block = group_by(count, blocks, [&](std::size_t i) {
+    const Candidate& c = cands_[deferred[i]];
+    return c.a == kRemovePiece ? kNoGroup : (c.a + kHalfBlock) / kOwnBlock;
+  });
+  std::vector<Walk> walks(blocks);
+  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+    Walk& w = walks[b];
+    w.id = primary + b, w.counter = epochs_[primary + b], w.shifted = true;
+    const std::uint32_t lo = b == 0 ? 0 : b * kOwnBlock - kHalfBlock,
+                        hi = std::min(nv, (b + 1) * kOwnBlock - kHalfBlock);
+    const std::uint32_t* items = by_block.items.data() + by_block.start[b];
+    const std::size_t n = by_block.start[b + 1] - by_block.start[b];
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k + 8 < n) prefetch(cands_[deferred[items[k + 8]]]);
+      take(cands_[deferred[items[k]]], deferred[items[k]], w, lo, hi);
+    }
+    epochs_[primary + b] = w.counter;
+  });
+  std::vector<std::uint32_t> left;
+  for (std::size_t i = count; i < deferred.size(); ++i) left.push_back(deferred[i]);
+  for (std::size_t i = 0; i < count; ++i)
+    if (cands_[deferred[i]].a == kRemovePiece) left.push_back(deferred[i]);
+  for (const Walk& w : walks) {
+    alive_ -= w.removed_faces;
+    left.insert(left.end(), w.deferred.begin(), w.deferred.end());
+    total.add(w);
+  }
+  std::sort(left.begin(), left.end());
+  deferred.swap(left);
+}
+
+bool Decimator::reach_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi, Walk& w) const {
+  for (const std::uint32_t x : {a, b}) {
+    faces_at(x, w.fu);
+    for (const std::uint32_t f : w.fu) {
+      const glm::uvec3 t = m_.faces[f];
+      if (t.x < lo || t.x >= hi || t.y < lo || t.y >= hi || t.z < lo || t.z >= hi) return false;
+    }
+  }
+  return true;
+}
+
 void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_t lo, std::uint32_t hi) {
   const bool block = w.id != kSerialWalk;
   ++w.scanned;
@@ -196,7 +254,8 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
     w.over_limit = true;
     return;
   }
-  if (block && !(inside_[c.a] && inside_[c.b])) return w.deferred.push_back(ci);
+  if (w.shifted ? !reach_inside(c.a, c.b, lo, hi, w) : block && !(inside_[c.a] && inside_[c.b]))
+    return w.deferred.push_back(ci);
   const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
   double err = c.error_deg;
   if (stale) {
