@@ -36,7 +36,7 @@ DecimateResult Decimator::run() {
   while (true) {
     if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
     const auto t0 = std::chrono::steady_clock::now();
-    build_adjacency();
+    if (r.passes > 0) build_adjacency();  // the first pass has the constructor's
     const auto t1 = std::chrono::steady_clock::now();
     pass_ = static_cast<std::uint32_t>(r.passes);
     gather_candidates();
