@@ -22,14 +22,14 @@
 // each pass ranks every edge by error and takes collapses in that order, up
 // to what the target needs and 1.5 x the error at which the pass would meet
 // it; a survivor may collapse again in the pass, priced again, while an edge
-// at a vertex it absorbed waits for the next pass. Within a pass,
-// fixed blocks of vertices take their own collapses in parallel; collapses
+// at a vertex it absorbed waits for the next pass. Within a pass, fixed
+// blocks of vertices take their own collapses in parallel; collapses
 // reaching across blocks go to a second grid of blocks, shifted by half a
-// block, and those reaching across both wait for a serial walk. Results do not depend on
-// the number of threads. A mesh whose order keeps near vertices apart is
-// put in spatial order first. Quadrics are of positions about the centre of the
-// bounds (far from the origin they keep their digits); positions that do
-// not move keep their exact input values.
+// block, and those reaching across both wait for a serial walk. Results do
+// not depend on the number of threads. A mesh whose order keeps near
+// vertices apart is put in spatial order first. Quadrics are of positions
+// about the centre of the bounds (far from the origin they keep their
+// digits); positions that do not move keep their exact input values.
 //
 // Returns what it achieved: faces, the largest error of the collapses made,
 // and why it stopped.
@@ -85,7 +85,8 @@ struct DecimateOptions {
   double thin_piece_size = 0.6;
   /// When more than this fraction of the faces spans more than one of the
   /// parallel part's blocks of consecutive vertices, the mesh is first put
-  /// in spatial order (meshprep/spatial_order.h; 1: never, 0: always).
+  /// in spatial order (meshprep/spatial_order.h; 1: never, 0: whenever a
+  /// face spans blocks).
   /// Files keep near vertices near in their order (the sample: 1.3 % of the
   /// faces span blocks; in Morton order 2.7 %), but not all of them:
   /// shuffled, nearly every collapse waits for the serial walk, and misses

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numeric>
 
 #include "meshprep/decimate/decimator.h"
@@ -60,8 +59,9 @@ DecimateResult Decimator::run() {
     // round is taken by the block of vertices it lies in, in ranking
     // order, when it reads and writes only that block's vertices and
     // faces; the others (and piece removals) wait for the shifted blocks
-    // and the serial part, which then goes on in ranking order. A round has at most half as
-    // many candidates as faces are still to go: it cannot pass the target.
+    // and the serial part, which then goes on in ranking order. A round
+    // has at most half as many candidates as faces are still to go: it
+    // cannot pass the target.
     const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal_,
                                                  [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
                                 cands_.begin();
