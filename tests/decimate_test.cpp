@@ -34,29 +34,6 @@ Mesh tessellated_cube(int n) {
   return m;
 }
 
-Mesh sphere(int nu, int nv, double r) {
-  Mesh m;
-  m.positions.push_back({0, r, 0});
-  for (int j = 1; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
-      m.positions.push_back(r * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
-    }
-  m.positions.push_back({0, -r, 0});
-  auto at = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * nu + (i % nu)); };
-  for (int i = 0; i < nu; ++i) m.faces.emplace_back(0, at(1, i + 1), at(1, i));
-  for (int j = 1; j < nv - 1; ++j)
-    for (int i = 0; i < nu; ++i) {
-      m.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
-      m.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
-    }
-  const auto last = static_cast<std::uint32_t>(m.positions.size() - 1);
-  for (int i = 0; i < nu; ++i) m.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
-  m.face_source.resize(m.faces.size());
-  for (std::size_t f = 0; f < m.faces.size(); ++f) m.face_source[f] = static_cast<std::uint32_t>(f);
-  return m;
-}
-
 double signed_volume(const Mesh& m) {
   double v = 0;
   for (const auto& f : m.faces) v += glm::dot(m.positions[f.x], glm::cross(m.positions[f.y], m.positions[f.z])) / 6.0;
@@ -137,7 +114,7 @@ TEST(Decimate, FarFromTheOriginCornersStayExactAndErrorsStayTheSame) {
     for (int k = 0; k < 3; ++k)
       EXPECT_TRUE(p[k] == offset[k] || p[k] == offset[k] + 1.0) << "a corner moved: " << p[k] - offset[k];
 
-  Mesh near = sphere(64, 32, 1.0);
+  Mesh near = testutil::make_sphere(64, 32, 1.0);
   for (auto& p : near.positions) p *= 1.0 + 0.05 * std::sin(5 * p.x) * std::cos(3 * p.z);
   Mesh far = near;
   for (auto& p : far.positions) p += offset;
@@ -156,7 +133,7 @@ TEST(Decimate, AMillimetreModelAndAKilometreOneDecimateAlike) {
   // relative, and errors are angles, so the same scene at 1e-3 and 1e3
   // times the size, seen from viewpoints scaled with it, gives the same
   // result scaled.
-  Mesh base = sphere(64, 32, 1.0);
+  Mesh base = testutil::make_sphere(64, 32, 1.0);
   for (auto& p : base.positions) p *= 1.0 + 0.05 * std::sin(5 * p.x) * std::cos(3 * p.z);
   std::vector<DecimateResult> results;
   std::vector<Mesh> meshes;
@@ -225,9 +202,9 @@ TEST(Decimate, ProvenanceListsEveryInputFaceOnceUnderTheOutputFaceThatCoversIt) 
 }
 
 TEST(Decimate, ProvenanceLeavesOutTheFacesOfRemovedPieces) {
-  Mesh m = sphere(24, 12, 1.0);
+  Mesh m = testutil::make_sphere(24, 12, 1.0);
   const std::size_t big = m.face_count();
-  Mesh far = sphere(6, 4, 0.01);  // a tiny piece far away: removed whole first
+  Mesh far = testutil::make_sphere(6, 4, 0.01);  // a tiny piece far away: removed whole first
   for (auto& p : far.positions) p += glm::dvec3(50, 0, 0);
   m.append(far, glm::dmat4(1.0), static_cast<std::uint32_t>(big));
   DecimateOptions o;
@@ -242,7 +219,7 @@ TEST(Decimate, ProvenanceLeavesOutTheFacesOfRemovedPieces) {
 
 TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
   for (std::size_t target : {2000u, 500u, 120u, 40u, 12u}) {
-    Mesh m = sphere(64, 32, 1.0);
+    Mesh m = testutil::make_sphere(64, 32, 1.0);
     DecimateOptions o;
     o.target_faces = target;
     const DecimateResult r = decimate(m, o);
@@ -280,7 +257,7 @@ static std::pair<Mesh, DecimateResult> decimate_on_one_thread_and_two(const Mesh
 TEST(Decimate, ManyBlocksGiveTheSameResultOnOneThreadOrTwoAndStayClosed) {
   // 80k vertices: several blocks of the passes' parallel part, and collapses
   // reaching across blocks. A bumpy radius makes the ranking uneven.
-  Mesh base = sphere(400, 200, 1.0);
+  Mesh base = testutil::make_sphere(400, 200, 1.0);
   for (auto& p : base.positions) p *= 1.0 + 0.02 * std::sin(7 * p.x) * std::cos(5 * p.y + 3 * p.z);
   DecimateOptions o;
   o.target_faces = 3000;
@@ -299,13 +276,13 @@ TEST(Decimate, ManyBlocksWithManyPiecesGiveTheSameResultOnOneThreadOrTwo) {
   // A field of 600 pebbles (each its own piece, across all blocks) around a
   // bumpy sphere: piece removals wait for the serial part, collapses inside
   // pebbles run in the blocks, and both count the faces of one piece.
-  Mesh base = sphere(160, 80, 1.0);
+  Mesh base = testutil::make_sphere(160, 80, 1.0);
   for (auto& p : base.positions) p *= 1.0 + 0.03 * std::sin(9 * p.x) * std::cos(4 * p.z);
   for (int i = 0; i < 600; ++i) {
     glm::dmat4 at(1.0);
     const double a = 0.37 * i, r = 3.0 + 0.05 * i;
     at[3] = glm::dvec4(r * std::cos(a), 0.1 * (i % 7), r * std::sin(a), 1.0);
-    base.append(sphere(12, 6, 0.05 + 0.0002 * i), at, static_cast<std::uint32_t>(base.face_count()));
+    base.append(testutil::make_sphere(12, 6, 0.05 + 0.0002 * i), at, static_cast<std::uint32_t>(base.face_count()));
   }
   ASSERT_GT(base.vertex_count(), 3u * 16384u);
   DecimateOptions o;
@@ -324,7 +301,7 @@ TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
   // A closed sphere cannot go below a tetrahedron; a budget of 2 faces is
   // met only by deleting everything, which is no answer: the result stays
   // above the budget, closed, and the report says why.
-  Mesh m = sphere(16, 8, 1.0);
+  Mesh m = testutil::make_sphere(16, 8, 1.0);
   DecimateOptions o;
   o.target_faces = 2;
   const DecimateResult r = decimate(m, o);
@@ -333,10 +310,10 @@ TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
   EXPECT_NE(r.stop_reason.find("last piece"), std::string::npos) << r.stop_reason;
   EXPECT_EQ(compute_stats(m).as_indexed.border_edges, 0u);
   // With a second, far piece, that one goes and the near one stays.
-  Mesh two = sphere(16, 8, 1.0);
+  Mesh two = testutil::make_sphere(16, 8, 1.0);
   glm::dmat4 far(1.0);
   far[3] = glm::dvec4(80.0, 0.0, 0.0, 1.0);
-  two.append(sphere(16, 8, 1.0), far, static_cast<std::uint32_t>(two.face_count()));
+  two.append(testutil::make_sphere(16, 8, 1.0), far, static_cast<std::uint32_t>(two.face_count()));
   o.viewing.points = {{0.0, 0.0, 3.0}};
   const DecimateResult r2 = decimate(two, o);
   EXPECT_GE(two.face_count(), 4u);
@@ -345,7 +322,7 @@ TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
 }
 
 TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {
-  Mesh m = sphere(64, 32, 1.0);
+  Mesh m = testutil::make_sphere(64, 32, 1.0);
   DecimateOptions o;
   o.max_error_deg = 0.5;
   const DecimateResult r = decimate(m, o);
@@ -437,10 +414,10 @@ TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
   // A near sphere and 30 small far pebbles (closed, so no collapse takes
   // them below 4 faces): at a budget below what the pebbles alone need,
   // pebbles go whole and the near sphere keeps its shape.
-  Mesh m = sphere(32, 16, 1.0);
+  Mesh m = testutil::make_sphere(32, 16, 1.0);
   const std::size_t near_faces = m.face_count();
   for (int i = 0; i < 30; ++i) {
-    Mesh p = sphere(8, 4, 0.05);
+    Mesh p = testutil::make_sphere(8, 4, 0.05);
     glm::dmat4 xf(1.0);
     xf[3] = glm::dvec4(60.0 + i, 0.0, 0.0, 1.0);
     m.append(p, xf, static_cast<std::uint32_t>(m.face_count()));
@@ -458,11 +435,11 @@ TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
   EXPECT_EQ(st.as_indexed.border_edges, 0u);
   // Without piece removal every pebble stays (a tetrahedron at least) and
   // the result stops above the target, saying so.
-  Mesh kept = sphere(32, 16, 1.0);
+  Mesh kept = testutil::make_sphere(32, 16, 1.0);
   for (int i = 0; i < 30; ++i) {
     glm::dmat4 xf(1.0);
     xf[3] = glm::dvec4(60.0 + i, 0.0, 0.0, 1.0);
-    kept.append(sphere(8, 4, 0.05), xf, static_cast<std::uint32_t>(kept.face_count()));
+    kept.append(testutil::make_sphere(8, 4, 0.05), xf, static_cast<std::uint32_t>(kept.face_count()));
   }
   o.remove_pieces = false;
   const DecimateResult k = decimate(kept, o);
@@ -542,7 +519,7 @@ TEST(Decimate, ThinPiecesKeepTheirCrossSection) {
   const double r = 0.015;
   const glm::dvec3 c(0.5, 0.0, -4.0);
   const Mesh tube = open_tube(c, r, 1.0, 24, 16);
-  Mesh ball = sphere(96, 48, 1.0);
+  Mesh ball = testutil::make_sphere(96, 48, 1.0);
   for (auto& p : ball.positions) p = glm::dvec3(-2.0, 1.0, -5.0) + p * (1.0 + 0.01 * std::sin(9 * p.x + 4 * p.y));
   auto run = [&](double thin_size, double* min_half_width) {
     Mesh m = tube;

@@ -59,27 +59,8 @@ std::map<std::uint32_t, std::array<glm::dvec3, 3>> faces_by_source(const Mesh& m
 
 /// A bumpy sphere: 80k vertices, many blocks of 16384.
 Mesh bumpy_sphere() {
-  Mesh m;
-  const int nu = 400, nv = 200;
-  m.positions.push_back({0, 1, 0});
-  for (int j = 1; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
-      glm::dvec3 p(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      m.positions.push_back(p * (1.0 + 0.02 * std::sin(7 * p.x) * std::cos(5 * p.y + 3 * p.z)));
-    }
-  m.positions.push_back({0, -1, 0});
-  auto at = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * nu + (i % nu)); };
-  for (int i = 0; i < nu; ++i) m.faces.emplace_back(0, at(1, i + 1), at(1, i));
-  for (int j = 1; j < nv - 1; ++j)
-    for (int i = 0; i < nu; ++i) {
-      m.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
-      m.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
-    }
-  const auto last = static_cast<std::uint32_t>(m.positions.size() - 1);
-  for (int i = 0; i < nu; ++i) m.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
-  m.face_source.resize(m.faces.size());
-  std::iota(m.face_source.begin(), m.face_source.end(), 0u);
+  Mesh m = testutil::make_sphere(400, 200, 1.0);
+  for (auto& p : m.positions) p *= 1.0 + 0.02 * std::sin(7 * p.x) * std::cos(5 * p.y + 3 * p.z);
   return m;
 }
 

@@ -48,6 +48,29 @@ meshprep::Mesh make_cube(const glm::dvec3& lo, double s) {
   return m;
 }
 
+meshprep::Mesh make_sphere(int nu, int nv, double r) {
+  meshprep::Mesh m;
+  m.positions.push_back({0, r, 0});
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
+      m.positions.push_back(r * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+    }
+  m.positions.push_back({0, -r, 0});
+  auto at = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * nu + (i % nu)); };
+  for (int i = 0; i < nu; ++i) m.faces.emplace_back(0, at(1, i + 1), at(1, i));
+  for (int j = 1; j < nv - 1; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
+      m.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
+    }
+  const auto last = static_cast<std::uint32_t>(m.positions.size() - 1);
+  for (int i = 0; i < nu; ++i) m.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
+  m.face_source.resize(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) m.face_source[f] = static_cast<std::uint32_t>(f);
+  return m;
+}
+
 meshprep::Mesh make_grid(int n, double size) {
   meshprep::Mesh m;
   for (int j = 0; j <= n; ++j)

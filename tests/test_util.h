@@ -32,6 +32,10 @@ std::string read_text(const std::string& path);
 /// A closed unit cube [0,1]^3, 8 shared vertices, 12 outward faces.
 meshprep::Mesh make_cube(const glm::dvec3& lo = glm::dvec3(0.0), double size = 1.0);
 
+/// A closed UV sphere of radius r about the origin: nu around, nv from pole
+/// to pole, outward faces; face_source is each face's index.
+meshprep::Mesh make_sphere(int nu, int nv, double r);
+
 /// A quad grid in the XZ plane (y = 0), n x n quads over [0, size]^2.
 meshprep::Mesh make_grid(int n, double size = 1.0);
 
