@@ -6,6 +6,7 @@
 
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
+#include "meshprep/spatial_order.h"
 #include "meshprep/stats.h"
 #include "test_util.h"
 
@@ -384,6 +385,7 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
     }
     const Mesh raw = m;
     clean(m);
+    if (trial % 2 == 1) sort_spatially(m);  // what decimate() does to a file out of order
     DecimateOptions o;
     o.target_faces = 1 + static_cast<std::size_t>(rnd() * m.face_count());
     if (trial % 3 == 0) o.max_error_deg = 0.01 + rnd();
