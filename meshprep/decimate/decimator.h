@@ -161,8 +161,8 @@ class Decimator {
   /// walk. Adds what the walks did to `total`.
   void shifted_part(std::vector<std::uint32_t>& deferred, std::size_t count, Walk& total);
 
-  /// Whether every vertex of the live faces at a and at b is in [lo, hi)
-  /// (w.fu is the scratch). It reads only faces that have a or b, which no
+  /// Whether every vertex of the live faces at a and at b (left in w.fu and
+  /// w.fv) is in [lo, hi). It reads only faces that have a or b, which no
   /// other block's collapse can change.
   bool reach_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi, Walk& w) const;
 
@@ -218,7 +218,8 @@ class Decimator {
   /// The link condition (the collapse keeps the mesh a manifold, and makes
   /// no duplicate face), no vertex of more than kMaxValence faces, no face
   /// flipped, turned too far from its input face, or made degenerate.
-  bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk);
+  /// `have_faces`: walk.fu and walk.fv hold the live faces at u and at v already.
+  bool valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk, bool have_faces = false);
 
   /// Faces around u move to v (keeping their index); the one or two on the
   /// edge die, merging into the faces valid() found for them (`w` is the

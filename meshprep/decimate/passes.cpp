@@ -208,13 +208,13 @@ void Decimator::shifted_part(std::vector<std::uint32_t>& deferred, std::size_t c
 }
 
 bool Decimator::reach_inside(std::uint32_t a, std::uint32_t b, std::uint32_t lo, std::uint32_t hi, Walk& w) const {
-  for (const std::uint32_t x : {a, b}) {
-    faces_at(x, w.fu);
-    for (const std::uint32_t f : w.fu) {
+  faces_at(a, w.fu);
+  faces_at(b, w.fv);
+  for (const auto* list : {&w.fu, &w.fv})
+    for (const std::uint32_t f : *list) {
       const glm::uvec3 t = m_.faces[f];
       if (t.x < lo || t.x >= hi || t.y < lo || t.y >= hi || t.z < lo || t.z >= hi) return false;
     }
-  }
   return true;
 }
 
@@ -256,6 +256,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   }
   if (w.shifted ? !reach_inside(c.a, c.b, lo, hi, w) : block && !(inside_[c.a] && inside_[c.b]))
     return w.deferred.push_back(ci);
+  const bool have_faces = w.shifted;        // reach_inside() found the faces at a and b (w.fu, w.fv)
   const Placement pl = evaluate(c.a, c.b);  // as in the ranking: the same arithmetic, the same answer
   double err = c.error_deg;
   if (stale) {
@@ -264,7 +265,8 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
     if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) return;
   }
   ++w.tried;
-  if (!valid(pl.u, pl.v, pl.target, w)) return;
+  if (have_faces && pl.u != c.a) std::swap(w.fu, w.fv);  // valid() wants u's first
+  if (!valid(pl.u, pl.v, pl.target, w, have_faces)) return;
   touched_[c.a] = touched_[c.b] = 1;
   w.removed_faces += collapse(pl.u, pl.v, pl.target, w);
   w.max_error = std::max(w.max_error, err);
@@ -408,9 +410,11 @@ Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
   return {std::max(best, 0.0) + tie_scale_ * glm::dot(e, e), std::max(best, 0.0), from, to, best_p};
 }
 
-bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk) {
-  faces_at(u, walk.fu);
-  faces_at(v, walk.fv);
+bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk, bool have_faces) {
+  if (!have_faces) {
+    faces_at(u, walk.fu);
+    faces_at(v, walk.fv);
+  }
   const std::uint32_t* fu = walk.fu.data();
   const std::uint32_t* fu_end = fu + walk.fu.size();
   const std::uint32_t* fv = walk.fv.data();
