@@ -153,6 +153,14 @@ class Decimator {
   /// disjoint vertices and faces, so results do not depend on threads).
   std::vector<Walk> parallel_part(std::size_t begin, std::size_t end);
 
+  /// The candidates index(0 .. n) (indices into cands_, in ranking order),
+  /// each walked in parallel by the block of `kOwnBlock` vertices its a lies
+  /// in, the blocks' grid shifted down by `shift` vertices (0: the primary
+  /// grid; walk ids from `first_id`). The last walk holds the piece
+  /// removals, untaken; each walk's `deferred`, what it left.
+  template <class Index>
+  std::vector<Walk> walk_blocks(std::size_t n, Index index, std::uint32_t shift, std::uint32_t first_id);
+
   /// The first `count` of the candidates the blocks left (indices into
   /// cands_, in ranking order) are taken in parallel by the blocks of a
   /// grid shifted by half a block, when their reach lies inside one: they

@@ -147,57 +147,44 @@ DecimateResult Decimator::run() {
   return r;
 }
 
-std::vector<Walk> Decimator::parallel_part(std::size_t begin, std::size_t end) {
+template <class Index>
+std::vector<Walk> Decimator::walk_blocks(std::size_t n, Index index, std::uint32_t shift, std::uint32_t first_id) {
   const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
-  const std::uint32_t blocks = (nv + kOwnBlock - 1) / kOwnBlock;
-  Groups by_block = group_by(end - begin, blocks + 1, [&](std::size_t i) {
-    const Candidate& c = cands_[begin + i];
-    return c.a == kRemovePiece ? blocks : c.a / kOwnBlock;
+  const std::uint32_t blocks = (nv + shift + kOwnBlock - 1) / kOwnBlock;
+  const Groups by_block = group_by(n, blocks + 1, [&](std::size_t i) {
+    const Candidate& c = cands_[index(i)];
+    return c.a == kRemovePiece ? blocks : (c.a + shift) / kOwnBlock;
   });
-  for (std::uint32_t& i : by_block.items) i += static_cast<std::uint32_t>(begin);
   std::vector<Walk> walks(blocks + 1);
   tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
     Walk& w = walks[b];
-    w.id = b, w.counter = epochs_[b];
-    const std::uint32_t lo = b * kOwnBlock, hi = std::min(nv, lo + kOwnBlock);
+    w.id = first_id + b, w.counter = epochs_[first_id + b], w.shifted = shift > 0;
+    const std::uint32_t lo = b * kOwnBlock < shift ? 0 : b * kOwnBlock - shift,
+                        hi = std::min(nv, (b + 1) * kOwnBlock - shift);
     const std::uint32_t* items = by_block.items.data() + by_block.start[b];
-    const std::size_t n = by_block.start[b + 1] - by_block.start[b];
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i + 8 < n) prefetch(cands_[items[i + 8]]);
-      take(cands_[items[i]], items[i], w, lo, hi);
+    const std::size_t m = by_block.start[b + 1] - by_block.start[b];
+    for (std::size_t k = 0; k < m; ++k) {
+      if (k + 8 < m) prefetch(cands_[index(items[k + 8])]);
+      const std::uint32_t ci = static_cast<std::uint32_t>(index(items[k]));
+      take(cands_[ci], ci, w, lo, hi);
     }
-    epochs_[b] = w.counter;
+    epochs_[first_id + b] = w.counter;
   });
-  walks[blocks].deferred.assign(by_block.items.begin() + by_block.start[blocks], by_block.items.end());
+  for (std::uint32_t k = by_block.start[blocks]; k < by_block.start[blocks + 1]; ++k)
+    walks[blocks].deferred.push_back(static_cast<std::uint32_t>(index(by_block.items[k])));
   return walks;
 }
 
+std::vector<Walk> Decimator::parallel_part(std::size_t begin, std::size_t end) {
+  return walk_blocks(
+      end - begin, [begin](std::size_t i) { return begin + i; }, 0, 0);
+}
+
 void Decimator::shifted_part(std::vector<std::uint32_t>& deferred, std::size_t count, Walk& total) {
-  const std::uint32_t nv = static_cast<std::uint32_t>(m_.vertex_count());
-  const std::uint32_t primary = (nv + kOwnBlock - 1) / kOwnBlock;  // the primary blocks' ids come first
-  const std::uint32_t blocks = (nv + kHalfBlock + kOwnBlock - 1) / kOwnBlock;
-  Groups by_block = group_by(count, blocks, [&](std::size_t i) {
-    const Candidate& c = cands_[deferred[i]];
-    return c.a == kRemovePiece ? kNoGroup : (c.a + kHalfBlock) / kOwnBlock;
-  });
-  std::vector<Walk> walks(blocks);
-  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
-    Walk& w = walks[b];
-    w.id = primary + b, w.counter = epochs_[primary + b], w.shifted = true;
-    const std::uint32_t lo = b == 0 ? 0 : b * kOwnBlock - kHalfBlock,
-                        hi = std::min(nv, (b + 1) * kOwnBlock - kHalfBlock);
-    const std::uint32_t* items = by_block.items.data() + by_block.start[b];
-    const std::size_t n = by_block.start[b + 1] - by_block.start[b];
-    for (std::size_t k = 0; k < n; ++k) {
-      if (k + 8 < n) prefetch(cands_[deferred[items[k + 8]]]);
-      take(cands_[deferred[items[k]]], deferred[items[k]], w, lo, hi);
-    }
-    epochs_[primary + b] = w.counter;
-  });
-  std::vector<std::uint32_t> left;
-  for (std::size_t i = count; i < deferred.size(); ++i) left.push_back(deferred[i]);
-  for (std::size_t i = 0; i < count; ++i)
-    if (cands_[deferred[i]].a == kRemovePiece) left.push_back(deferred[i]);
+  const std::uint32_t primary = static_cast<std::uint32_t>((m_.vertex_count() + kOwnBlock - 1) / kOwnBlock);
+  const std::vector<Walk> walks = walk_blocks(
+      count, [&](std::size_t i) { return deferred[i]; }, kHalfBlock, primary);  // ids after the primary blocks'
+  std::vector<std::uint32_t> left(deferred.begin() + std::ptrdiff_t(count), deferred.end());
   for (const Walk& w : walks) {
     alive_ -= w.removed_faces;
     left.insert(left.end(), w.deferred.begin(), w.deferred.end());
