@@ -26,6 +26,7 @@
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
 #include "meshprep/io/mesh_io.h"
+#include "meshprep/spatial_order.h"
 #include "meshprep/util/memory.h"
 #include "projector/layout.h"
 #include "projector/silhouette.h"
@@ -61,15 +62,16 @@ meshprep::Mesh shuffled(const meshprep::Mesh& m, std::uint64_t seed) {
     for (std::size_t i = n; i > 1; --i) std::swap(p[i - 1], p[next() % i]);
     return p;
   };
-  const std::vector<std::uint32_t> vp = permutation(m.vertex_count()), fp = permutation(m.face_count());
+  const std::vector<std::uint32_t> vp = permutation(m.vertex_count());  // old vertex v becomes vp[v]
+  meshprep::SpatialOrder order;
+  order.old_vertex.resize(vp.size());
+  for (std::size_t v = 0; v < vp.size(); ++v) order.old_vertex[vp[v]] = static_cast<std::uint32_t>(v);
+  order.old_face = permutation(m.face_count());
   meshprep::Mesh o;
-  o.positions.resize(m.vertex_count());
-  for (std::size_t v = 0; v < m.vertex_count(); ++v) o.positions[vp[v]] = m.positions[v];
-  for (const std::uint32_t f : fp) {
-    const glm::uvec3 t = m.faces[f];
-    o.faces.emplace_back(vp[t.x], vp[t.y], vp[t.z]);
-    o.face_source.push_back(m.face_source[f]);
-  }
+  o.positions = m.positions;
+  o.faces = m.faces;
+  o.face_source = m.face_source;
+  meshprep::apply_order(o, order);
   return o;
 }
 

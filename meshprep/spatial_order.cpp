@@ -21,6 +21,8 @@ std::ostream& operator<<(std::ostream& os, const SpatialOrder& o) {
 
 namespace {
 
+constexpr std::uint32_t kNone = 0xffffffffu;
+
 /// The 16 low bits of x spread to every third bit (bit i to bit 3i).
 std::uint64_t spread3(std::uint64_t x) {
   x &= 0xffff;
@@ -71,28 +73,37 @@ SpatialOrder sort_spatially(Mesh& m) {
     o.old_vertex[i] = items[i].index;
     new_of_old[items[i].index] = std::uint32_t(i);
   }
-  permute(m.positions, o.old_vertex);
-  permute(m.normals, o.old_vertex);
-  permute(m.uv0, o.old_vertex);
-  permute(m.colors, o.old_vertex);
-
   struct FaceKeyed {
     std::uint32_t key, index;
   };
   std::vector<FaceKeyed> fitems(nf), fscratch;
   for (std::size_t f = 0; f < nf; ++f) {
-    glm::uvec3& t = m.faces[f];
-    t = glm::uvec3(new_of_old[t.x], new_of_old[t.y], new_of_old[t.z]);
-    fitems[f] = {std::min({t.x, t.y, t.z}), std::uint32_t(f)};
+    const glm::uvec3 t = m.faces[f];
+    fitems[f] = {std::min({new_of_old[t.x], new_of_old[t.y], new_of_old[t.z]}), std::uint32_t(f)};
   }
   radix_sort(fitems, fscratch, [](const FaceKeyed& k) { return k.key; });
   o.old_face.resize(nf);
   for (std::size_t f = 0; f < nf; ++f) o.old_face[f] = fitems[f].index;
+  apply_order(m, o);
+  return o;
+}
+
+void apply_order(Mesh& m, const SpatialOrder& o) {
+  const std::size_t nv = m.vertex_count(), nf = m.face_count();
+  PANOPREP_CHECK_EQ(o.old_vertex.size(), nv);
+  PANOPREP_CHECK_EQ(o.old_face.size(), nf);
+  std::vector<std::uint32_t> new_of_old(nv, kNone);
+  for (std::size_t i = 0; i < nv; ++i) new_of_old[o.old_vertex[i]] = std::uint32_t(i);
+  for (std::size_t i = 0; i < nv; ++i) PANOPREP_CHECK(new_of_old[i] != kNone);  // a permutation
+  permute(m.positions, o.old_vertex);
+  permute(m.normals, o.old_vertex);
+  permute(m.uv0, o.old_vertex);
+  permute(m.colors, o.old_vertex);
+  for (glm::uvec3& t : m.faces) t = glm::uvec3(new_of_old[t.x], new_of_old[t.y], new_of_old[t.z]);
   permute(m.faces, o.old_face);
   permute(m.face_source, o.old_face);
   permute(m.face_material, o.old_face);
   PANOPREP_DCHECK_MESH(m);
-  return o;
 }
 
 double spanning_faces(const Mesh& m, std::uint32_t block) {

@@ -14,7 +14,8 @@
 
 namespace meshprep {
 
-/// What sort_spatially() did: for each new vertex and face, its old index.
+/// An order of a mesh's vertices and faces: for each new vertex and face,
+/// its old index (what sort_spatially() applied; apply_order() applies one).
 struct SpatialOrder {
   std::vector<std::uint32_t> old_vertex, old_face;
 };
@@ -27,6 +28,11 @@ std::ostream& operator<<(std::ostream& os, const SpatialOrder& o);
 /// keeps each face's provenance, and corners keep their winding. The
 /// surface is unchanged. Returns the permutations applied.
 SpatialOrder sort_spatially(Mesh& m);
+
+/// Puts `m` in the order `o` gives (each new vertex and face from its old
+/// index; both must be permutations), with every per-vertex and per-face
+/// array and the corners' indices following: the surface is unchanged.
+void apply_order(Mesh& m, const SpatialOrder& o);
 
 /// The fraction of the faces of `m` whose vertices lie in more than one
 /// block of `block` consecutive vertex indices (0 for no faces).

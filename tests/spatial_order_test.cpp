@@ -21,23 +21,15 @@ namespace {
 /// `m` with its vertices and faces in a random order (the same surface).
 Mesh shuffled(const Mesh& m, std::uint32_t seed) {
   std::mt19937 rng(seed);
-  std::vector<std::uint32_t> vold(m.vertex_count()), fold(m.face_count());
-  std::iota(vold.begin(), vold.end(), 0u);
-  std::iota(fold.begin(), fold.end(), 0u);
-  std::shuffle(vold.begin(), vold.end(), rng);
-  std::shuffle(fold.begin(), fold.end(), rng);
-  std::vector<std::uint32_t> vnew(vold.size());
-  for (std::uint32_t i = 0; i < vold.size(); ++i) vnew[vold[i]] = i;
+  SpatialOrder o;
+  o.old_vertex.resize(m.vertex_count());
+  o.old_face.resize(m.face_count());
+  std::iota(o.old_vertex.begin(), o.old_vertex.end(), 0u);
+  std::iota(o.old_face.begin(), o.old_face.end(), 0u);
+  std::shuffle(o.old_vertex.begin(), o.old_vertex.end(), rng);
+  std::shuffle(o.old_face.begin(), o.old_face.end(), rng);
   Mesh s = m;
-  for (std::size_t i = 0; i < vold.size(); ++i) {
-    s.positions[i] = m.positions[vold[i]];
-    if (m.has_colors()) s.colors[i] = m.colors[vold[i]];
-  }
-  for (std::size_t f = 0; f < fold.size(); ++f) {
-    const glm::uvec3 t = m.faces[fold[f]];
-    s.faces[f] = {vnew[t.x], vnew[t.y], vnew[t.z]};
-    s.face_source[f] = m.face_source[fold[f]];
-  }
+  apply_order(s, o);
   return s;
 }
 
