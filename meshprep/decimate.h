@@ -106,8 +106,10 @@ struct DecimateResult {
   /// mesh was put in spatial order for it (DecimateOptions::sort_above_spanning).
   double spanning_faces = 0;
   bool sorted_spatially = false;
-  /// "target faces reached", "error limit reached", "no valid collapse left" (with ", and removing the last
-  /// piece would leave nothing" when only that would have met the target: the last piece is never removed)
+  /// "target faces reached" (with ", passed by K faces: ..." when the last step removed a whole piece that
+  /// cost less than any collapse left), "error limit reached", "no valid collapse left" (with ", and removing
+  /// the last piece would leave nothing" when only that would have met the target: the last piece is never
+  /// removed)
   std::string stop_reason;
   double seconds = 0;
   /// Provenance: output face i stands for the input faces whose face_source

@@ -322,6 +322,38 @@ TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
   for (const auto& p : two.positions) EXPECT_LT(p.x, 40.0) << "the far sphere should be the one removed";
 }
 
+TEST(Decimate, PassingTheBudgetByAWholePieceIsReported) {
+  // A coarse near sphere and a small far tetrahedron, which no collapse
+  // can reduce: removing it costs less than any collapse of the sphere,
+  // though it takes 4 faces where the budget asks for 1. The result is
+  // below the budget by more than a collapse's two faces, and says so.
+  Mesh m = testutil::make_sphere(8, 4, 1.0);
+  const std::size_t near_faces = m.face_count();
+  Mesh tetra;
+  tetra.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetra.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  tetra.face_source = {0, 1, 2, 3};
+  glm::dmat4 far(0.05);
+  far[3] = glm::dvec4(60.0, 0.0, 0.0, 1.0);
+  m.append(tetra, far, static_cast<std::uint32_t>(m.face_count()));
+  DecimateOptions o;
+  o.viewing.points = {{0.0, 0.0, 3.0}};
+  o.target_faces = near_faces + 4 - 1;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_LE(r.output_faces, o.target_faces);
+  EXPECT_EQ(r.pieces_removed, 1u);
+  ASSERT_LT(r.output_faces + 1, o.target_faces) << "the tetrahedron's removal should pass the budget";
+  EXPECT_EQ(r.stop_reason, "target faces reached, passed by " + std::to_string(o.target_faces - r.output_faces) +
+                               " faces: removing a whole piece cost less than any collapse left");
+  EXPECT_EQ(r.output_faces, near_faces) << "the tetrahedron should be the piece removed";
+  // Collapses alone land on the budget, or one face below it.
+  Mesh one = testutil::make_sphere(8, 4, 1.0);
+  o.target_faces = near_faces - 4;
+  const DecimateResult r1 = decimate(one, o);
+  EXPECT_GE(r1.output_faces + 1, o.target_faces);
+  EXPECT_EQ(r1.stop_reason, "target faces reached");
+}
+
 TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {
   Mesh m = testutil::make_sphere(64, 32, 1.0);
   DecimateOptions o;

@@ -138,9 +138,17 @@ DecimateResult Decimator::run() {
     }
     ++r.passes;
   }
-  if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces)
+  if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) {
     r.stop_reason = "target faces reached";
-  else if (kept_last_piece && r.stop_reason == "no valid collapse left")
+    // A collapse removes one or two faces; more below the target was a
+    // whole piece, whose removal cost less than any collapse left. Taking
+    // collapses instead to land on the target was tried: at 121 faces of
+    // the sample at detail 0.2 they folded the enclosing walls (coverage
+    // error 0.89 against 0.002).
+    if (live_.size() + 1 < opt_.target_faces)
+      r.stop_reason += ", passed by " + std::to_string(opt_.target_faces - live_.size()) +
+                       " faces: removing a whole piece cost less than any collapse left";
+  } else if (kept_last_piece && r.stop_reason == "no valid collapse left")
     r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
   compact(r);
   r.output_faces = m_.face_count();
