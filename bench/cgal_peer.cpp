@@ -4,7 +4,6 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
@@ -21,6 +20,19 @@ using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 namespace SMS = CGAL::Surface_mesh_simplification;
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+// Stops at the target in faces. CGAL's Count_stop_predicate counts edges,
+// and 1.5 x the target in edges stops below it in faces wherever the mesh
+// has open borders or many pieces (2-4 % below on the sample and the 5M
+// scene): the peer was then compared with fewer faces than panoprep had.
+struct FaceCountStop {
+  const SurfaceMesh* mesh;
+  std::size_t target;
+  template <typename F, typename Profile>
+  bool operator()(const F&, const Profile&, std::size_t, std::size_t) const {
+    return mesh->number_of_faces() <= target;
+  }
+};
 }  // namespace
 
 PeerResult cgal_lindstrom_turk(const meshprep::Mesh& welded, std::size_t target_faces) {
@@ -42,7 +54,7 @@ PeerResult cgal_lindstrom_turk(const meshprep::Mesh& welded, std::size_t target_
     return r;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  SMS::Count_stop_predicate<SurfaceMesh> stop(target_faces * 3 / 2);
+  const FaceCountStop stop{&sm, target_faces};
   SMS::edge_collapse(sm, stop,
                      CGAL::parameters::get_cost(SMS::LindstromTurk_cost<SurfaceMesh>())
                          .get_placement(SMS::LindstromTurk_placement<SurfaceMesh>()));
