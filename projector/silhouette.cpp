@@ -73,23 +73,33 @@ class SphereIndex {
   SphereIndex(std::vector<glm::vec3> pts, float cell) : pts_(std::move(pts)), cell_(cell) {
     for (std::size_t i = 0; i < pts_.size(); ++i) grid_[key(cell_of(pts_[i]))].push_back(static_cast<int>(i));
   }
-  /// Chord distance to the nearest point (inf when empty).
+  /// Chord distance to the nearest point (inf when empty). Exact: shells
+  /// of cells around `q` while that is cheaper than looking at every
+  /// point, then every point. (Shells alone cost the cube of the distance
+  /// in cells: a decimated mesh missing whole objects, its contours tens
+  /// of degrees from the dense one's, took 20 s a viewpoint at 1024 px.)
   float nearest(const glm::vec3& q) const {
     if (pts_.empty()) return std::numeric_limits<float>::infinity();
     const glm::ivec3 c = cell_of(q);
     float best = std::numeric_limits<float>::infinity();
+    std::size_t looked = 0;
     for (int r = 0;; ++r) {
       // Shell r: the cells at Chebyshev distance r.
       for (int dx = -r; dx <= r; ++dx)
         for (int dy = -r; dy <= r; ++dy)
           for (int dz = -r; dz <= r; ++dz) {
             if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != r) continue;
+            ++looked;
             auto it = grid_.find(key(c + glm::ivec3(dx, dy, dz)));
             if (it == grid_.end()) continue;
             for (int i : it->second) best = std::min(best, glm::length(pts_[i] - q));
           }
       // Anything unseen is at least r cells away.
       if (best <= r * cell_ || r * cell_ > 2.0f) return best;
+      if (looked > pts_.size()) {
+        for (const glm::vec3& p : pts_) best = std::min(best, glm::length(p - q));
+        return best;
+      }
     }
   }
 

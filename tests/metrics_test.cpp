@@ -90,6 +90,23 @@ TEST(Silhouette, ConcentricContoursGiveTheAngleBetweenThem) {
   EXPECT_GT(t.contour_chamfer_deg, 0.5);
 }
 
+TEST(Silhouette, FarApartContoursGiveTheAngleBetweenThem) {
+  // A small sphere, and in the other mesh the same sphere turned 60 deg
+  // about the viewer: every contour pixel's nearest pixel of the other
+  // contour is tens of degrees away, where the nearest-point search looks
+  // at every point instead of shells of cells. From a point of one circle
+  // (angular radius rho) the other circle is between theta - 2 rho and
+  // theta away, theta - rho on average.
+  const double D = 8.0, R = 0.5, theta = 60.0 * M_PI / 180;
+  const glm::dvec3 eye(0, 1.5, 0);
+  const RayScene a(uv_sphere(eye + glm::dvec3(0, 0, -D), R));
+  const RayScene b(uv_sphere(eye + D * glm::dvec3(std::sin(theta), 0, -std::cos(theta)), R));
+  const int W = 1024;
+  const double rho = std::asin(R / D) * 180 / M_PI, pixel = 360.0 / W;
+  const ViewpointSilhouette r = compare_depth_views(render_depth_view(a, eye, W), render_depth_view(b, eye, W), {});
+  EXPECT_NEAR(r.contour_chamfer_deg, 60.0 - rho, 0.25 * rho + pixel) << "rho " << rho;
+}
+
 TEST(Silhouette, AHoleInAWallGivesItsSolidAngleAsCoverageError) {
   const double d = 4.0;
   const meshprep::Mesh wall = rect(-3, 3, -2, 2, d);
