@@ -23,7 +23,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 // Stops at the target in faces. CGAL's Count_stop_predicate counts edges,
 // and 1.5 x the target in edges stops below it in faces wherever the mesh
-// has open borders or many pieces (2-4 % below on the sample and the 5M
+// has open borders or many pieces (2-7 % below on the sample and the 5M
 // scene): the peer was then compared with fewer faces than panoprep had.
 struct FaceCountStop {
   const SurfaceMesh* mesh;

@@ -77,7 +77,7 @@ class SphereIndex {
   /// of cells around `q` while that is cheaper than looking at every
   /// point, then every point. (Shells alone cost the cube of the distance
   /// in cells: a decimated mesh missing whole objects, its contours tens
-  /// of degrees from the dense one's, took 20 s a viewpoint at 1024 px.)
+  /// of degrees from the dense one's, took 16 s a viewpoint at 1024 px.)
   float nearest(const glm::vec3& q) const {
     if (pts_.empty()) return std::numeric_limits<float>::infinity();
     const glm::ivec3 c = cell_of(q);
