@@ -26,11 +26,10 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 // has open borders or many pieces (2-7 % below on the sample and the 5M
 // scene): the peer was then compared with fewer faces than panoprep had.
 struct FaceCountStop {
-  const SurfaceMesh* mesh;
   std::size_t target;
   template <typename F, typename Profile>
-  bool operator()(const F&, const Profile&, std::size_t, std::size_t) const {
-    return mesh->number_of_faces() <= target;
+  bool operator()(const F&, const Profile& profile, std::size_t, std::size_t) const {
+    return profile.surface_mesh().number_of_faces() <= target;
   }
 };
 }  // namespace
@@ -54,7 +53,7 @@ PeerResult cgal_lindstrom_turk(const meshprep::Mesh& welded, std::size_t target_
     return r;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const FaceCountStop stop{&sm, target_faces};
+  const FaceCountStop stop{target_faces};
   SMS::edge_collapse(sm, stop,
                      CGAL::parameters::get_cost(SMS::LindstromTurk_cost<SurfaceMesh>())
                          .get_placement(SMS::LindstromTurk_placement<SurfaceMesh>()));
