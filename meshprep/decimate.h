@@ -3,9 +3,13 @@
 //
 // Quadrics (Garland & Heckbert 1997) of each face's plane are weighted by
 // area / D^2, D the distance from the face to the nearest viewpoint (or
-// viewing volume), so that a collapse's quadric error is the area-weighted
-// sum of squared angular displacements (radians^2); its error in degrees is
-// the RMS angle over the area the collapse affects. Open borders add
+// viewing volume; the region's points also add their own viewers,
+// `point_viewer_area`), so that a collapse's quadric error is the
+// area-weighted sum of squared tangents of the angular displacements. Its
+// error in degrees is the angle whose tangent is their RMS over the area the
+// collapse affects (never above 90 deg, as a piece's removal, which moves its
+// faces by its radius), and collapses are ranked by the area x that angle
+// (radians) squared: at small errors the quadric error itself. Open borders add
 // perpendicular constraint planes (`border_weight`), so silhouettes of thin
 // pieces hold; so do contour edges, with planes through the edge and each
 // viewpoint it is a contour from (`contour_weight`). A collapse is refused
@@ -52,6 +56,21 @@ struct DecimateOptions {
   /// (docs/decimation.md): larger gives far contours more faces and near
   /// surfaces fewer.
   double min_view_distance = 1.0;
+  /// m^2 (negative: from the walk volumes, below; 0: off). A face's planes
+  /// weigh area x (1 / D^2 + this x the sum over the region's points of
+  /// 1 / D_i^4): D to the nearest place, D_i to point i (both never below
+  /// min_view_distance). A viewer standing at a point sees a displacement d
+  /// at distance D as a relative depth error d / D over the solid angle
+  /// area / D^2, which the metrics' depth test counts as area x d^2 / D^4;
+  /// a walk volume's viewers, spread over its footprint A, add up to about
+  /// 1 / D^2 near it, the nearest place's term. The face's area in the
+  /// error's mean is weighted by the same ratio to 1 / D^2: errors stay
+  /// angles from the nearest place, and the points raise their rank. From
+  /// the walk volumes: A / (9 pi) (the mean footprint), which weighs a point
+  /// as one of the 9 viewers a box stands for in the contour planes; no walk
+  /// volume: 0, as the points are then the places themselves. On the sample
+  /// at 0.2 % it took 22 % off the wrong surface (docs/decimation.md).
+  double point_viewer_area = -1.0;
   double border_weight = 4.0;  ///< of the perpendicular planes along open borders
   /// Of the planes through contour edges and the viewpoints they are
   /// contours from (one face turned to the viewpoint, the other away;
@@ -71,8 +90,9 @@ struct DecimateOptions {
   /// is well defined, the one nearest the midpoint along a tube's axis.
   /// 1e-3 was the best of 1e-6/1e-3/1e-2/1e-1 on the sample.
   double placement_regularisation = 1e-3;
-  /// Whole connected pieces may vanish, at the cost of their area moving by
-  /// the angle they subtend from the nearest viewing place.
+  /// Whole connected pieces may vanish, at the cost of their faces moving
+  /// by the piece's radius, as an angle (each face weighted as in its
+  /// planes) on the scale of collapses (the note at the top of this file).
   bool remove_pieces = true;
   /// Metres (0: off). A piece thinner than this (thickness = its area /
   /// (pi x its bounds' diagonal): 2r for a tube) has its faces' planes and

@@ -8,6 +8,9 @@
 #include "meshprep/decimate.h"
 #include "meshprep/spatial_order.h"
 #include "meshprep/stats.h"
+#include "projector/layout.h"
+#include "projector/silhouette.h"
+#include "samples/sample_scene.h"
 #include "test_util.h"
 
 using namespace meshprep;
@@ -352,6 +355,87 @@ TEST(Decimate, PassingTheBudgetByAWholePieceIsReported) {
   const DecimateResult r1 = decimate(one, o);
   EXPECT_GE(r1.output_faces + 1, o.target_faces);
   EXPECT_EQ(r1.stop_reason, "target faces reached");
+}
+
+TEST(Decimate, TheSmallPlazaAtOnePercentKeepsItsWallsAndGround) {
+  // The sample at detail 0.03 (the CLI test's demo: about 2,800 faces) to
+  // 1 %, 28 faces. Removing a whole piece must be priced as its faces'
+  // angles, the way collapses are, and a piece that collapses in every
+  // pass must still be removable in one: otherwise the walls and the
+  // ground went before the arcade's pieces, and the views saw nothing.
+  samples::SampleOptions so;
+  so.detail = 0.03;
+  const samples::SampleScene s = samples::build_sample_scene(so);
+  Mesh m = s.mesh;
+  for (auto& p : m.positions) p = glm::dvec3(glm::vec3(p));  // as the demo's file holds them
+  clean(m);
+  DecimateOptions o;
+  o.viewing = projector::to_viewing_region(s.layout);
+  o.target_faces = m.face_count() / 100;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_LE(r.output_faces, o.target_faces) << r.stop_reason;
+  EXPECT_LE(r.max_error_deg, 90.0);
+  projector::SilhouetteOptions sopt;
+  sopt.width = 256;
+  const projector::SilhouetteReport sil = projector::silhouette(s.mesh, m, s.layout, sopt);
+  EXPECT_LT(sil.mean.coverage_error, 0.05) << "the views should still be covered";
+  std::printf("%zu -> %zu faces (%s), coverage error %.5f, wrong surface %.5f, chamfer %.3f deg\n", r.input_faces,
+              r.output_faces, r.stop_reason.c_str(), sil.mean.coverage_error, sil.mean.wrong_surface,
+              sil.mean.contour_chamfer_deg);
+}
+
+TEST(Decimate, CollapseErrorsAreAnglesThatNeverPassNinetyDegrees) {
+  // A sphere inside a walk volume, seen from 1 cm (min_view_distance) and
+  // decimated to a tetrahedron: its faces move by tenths of a metre,
+  // tangents far above 1. The error is the angle of their RMS (never above
+  // 90 deg, what a removal of the same faces costs at most), not the
+  // tangent read as radians.
+  Mesh m = testutil::make_sphere(32, 16, 1.0);
+  DecimateOptions o;
+  o.viewing.boxes = {{glm::dvec3(-1.1), glm::dvec3(1.1)}};
+  o.min_view_distance = 0.01;
+  o.target_faces = 4;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_EQ(r.output_faces, 4u) << r.stop_reason;
+  EXPECT_GT(r.max_error_deg, 60.0) << "the test should reach the regime where tangents pass 1";
+  EXPECT_LE(r.max_error_deg, 90.0);
+}
+
+TEST(Decimate, ThePointsOfALayoutAreViewersOfTheirOwn) {
+  // Two equal bumpy spheres 3 m beyond a 30 x 30 m walk volume, and a view
+  // on the volume's side 3 m from one of them: the volume is the nearest
+  // place of both, so only the view's own viewers tell them apart (1 /
+  // D^4, point_viewer_area). The sphere it looks at keeps more of the budget.
+  auto bumpy = [](const glm::dvec3& c) {
+    Mesh s = testutil::make_sphere(64, 32, 1.0);
+    for (auto& p : s.positions) p = c + p * (1.0 + 0.02 * std::sin(9 * p.x + 4 * p.y));
+    return s;
+  };
+  const glm::dvec3 a(-5.0, 1.5, -19.0), b(5.0, 1.5, -19.0);
+  auto faces_near_a = [&](double point_viewer_area, std::size_t* total) {
+    Mesh m = bumpy(a);
+    const std::size_t first = m.face_count();
+    m.append(bumpy(b), glm::dmat4(1.0), static_cast<std::uint32_t>(first));
+    DecimateOptions o;
+    o.viewing.boxes = {{glm::dvec3(-15, 1.2, -15), glm::dvec3(15, 2, 15)}};
+    o.viewing.points = {{-5.0, 1.5, -15.0}};
+    o.point_viewer_area = point_viewer_area;
+    o.target_faces = 600;
+    decimate(m, o);
+    std::size_t near_a = 0;
+    for (const auto& f : m.faces) near_a += m.positions[f.x].x < 0;
+    *total = m.face_count();
+    return near_a;
+  };
+  std::size_t total_default = 0, total_off = 0;
+  const std::size_t with_points = faces_near_a(DecimateOptions{}.point_viewer_area, &total_default);
+  const std::size_t without = faces_near_a(0.0, &total_off);
+  EXPECT_LE(total_default, 600u);
+  EXPECT_NEAR(double(without) / double(total_off), 0.5, 0.05) << "as places alone, the two weigh alike";
+  EXPECT_GT(double(with_points) / double(total_default), double(without) / double(total_off) + 0.05)
+      << "the viewed sphere keeps more faces";
+  std::printf("faces of the viewed sphere: %zu of %zu (points as viewers) / %zu of %zu (as places)\n", with_points,
+              total_default, without, total_off);
 }
 
 TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {

@@ -125,10 +125,28 @@ class Decimator {
   std::size_t thin_pieces() const { return thin_pieces_; }
 
  private:
-  /// 1 / D^2, D the distance to the nearest place of the viewing region
-  /// (never below min_view_distance). (The mean of 1 / D^2 over sampled
-  /// viewpoints was tried: lower chamfer at 0.2 %, more wrong surface.)
-  double inv_d2(const glm::dvec3& p) const;
+  /// What a plane at a point weighs: its distances as angles (1 / D^2, D
+  /// to the nearest place of the viewing region) and how much the views
+  /// look there (1 + point_viewer_area x D^2 x the sum over the region's
+  /// points of 1 / D_i^4: the points' viewers on top of the places'). A
+  /// face's planes weigh area x both, its area in the error's mean the
+  /// importance: errors stay angles, the points only raise their rank.
+  /// Distances are never below min_view_distance. (The mean of 1 / D^2
+  /// over sampled viewpoints was tried: lower chamfer at 0.2 %, more wrong
+  /// surface.)
+  struct Weight {
+    double inv_d2, importance;
+  };
+  Weight weight_at(const glm::dvec3& p) const;
+
+  /// A quadric error `e` (area x squared tangents) over `area` as area x
+  /// the angle squared (radians): the RMS tangent's angle, so that no
+  /// collapse costs more than its area moving by 90 deg, as a removal.
+  static double angle_cost(double e, double area) {
+    if (!(area > 0) || !(e > 0)) return std::max(e, 0.0);
+    const double a = std::atan(std::sqrt(e / area));
+    return area * a * a;
+  }
 
   /// Each vertex's quadric: its faces' planes weighted by area / D^2 (and
   /// by their piece's weight), and the planes of the open borders and
@@ -138,15 +156,20 @@ class Decimator {
 
   /// Connected pieces (by shared vertices): their vertices, faces, area and
   /// bounds, and the weight of thin ones (thin_piece_size). `face_area`: 0
-  /// for a degenerate face.
-  void find_pieces(const std::vector<double>& face_area);
+  /// for a degenerate face. Returns each face's piece.
+  std::vector<std::uint32_t> find_pieces(const std::vector<double>& face_area);
 
-  /// Each piece's cost of removal: its whole area moving by the angle it
-  /// subtends from the nearest viewing place (x its weight). Pieces too
-  /// small to be seen at the error reached vanish before larger ones are
-  /// distorted (real scenes are thousands of pieces that no
-  /// topology-keeping collapse takes below a few faces).
-  void price_pieces();
+  /// Each piece's cost of removal: every face of it moving by the piece's
+  /// radius (half its bounds' diagonal), priced as a collapse is: the
+  /// angle_cost() of the faces' squared tangents (radius^2 / D^2) over
+  /// their area, both weighted by the faces' importance (x the piece's
+  /// weight). Pieces
+  /// too small to be seen at the error reached vanish before larger ones
+  /// are distorted (real scenes are thousands of pieces that no
+  /// topology-keeping collapse takes below a few faces). `face_weight`:
+  /// each face's weight_at() (0: degenerate).
+  void price_pieces(const std::vector<std::uint32_t>& face_piece, const std::vector<double>& face_area,
+                    const std::vector<Weight>& face_weight);
 
   /// Candidates [begin, end) by the blocks of vertices they lie in, each
   /// block walking its own in ranking order (in parallel: blocks touch
@@ -183,8 +206,6 @@ class Decimator {
   /// The walk is bound by memory latency: start loading the vertex data of
   /// a candidate a few places ahead.
   void prefetch(const Candidate& n) const;
-
-  bool piece_touched(std::uint32_t p) const;
 
   /// Returns the faces removed.
   std::size_t remove_piece(std::uint32_t p);
@@ -267,6 +288,7 @@ class Decimator {
   ViewingRegion viewing_;
   glm::dvec3 centre_{0.0};  ///< quadrics are of positions - centre_
   double cos_flip_ = 0, tie_scale_ = 0;
+  double point_viewer_area_ = 0;  ///< DecimateOptions::point_viewer_area, resolved
   std::vector<Quadric> q_;
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
   std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
@@ -292,6 +314,7 @@ class Decimator {
   std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, shifted blocks, the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
   std::vector<double> piece_area_, piece_cost_;
+  std::vector<double> piece_error_deg_;  ///< the angle a piece's removal moves its faces by (price_pieces)
   std::vector<Box3> piece_box_;
   std::vector<double> piece_weight_;  ///< of its faces' planes and its removal: above 1 for thin pieces
   std::size_t thin_pieces_ = 0;

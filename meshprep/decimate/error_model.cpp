@@ -36,6 +36,19 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   vert_alive_.assign(m.vertex_count(), 1);
   const Box3 bounds = m.bounds();
   viewing_ = opt.viewing.empty() ? ViewingRegion::around(bounds) : opt.viewing;
+  point_viewer_area_ = opt.point_viewer_area;
+  if (point_viewer_area_ < 0) {
+    // The mean footprint of the walk volumes (their two largest sides: they
+    // are thin in height, whichever axis is up) over 9 pi.
+    double footprint = 0;
+    for (const auto& [lo, hi] : viewing_.boxes) {
+      glm::dvec3 e = glm::max(hi - lo, glm::dvec3(0.0));
+      std::sort(&e[0], &e[0] + 3);
+      footprint += e[1] * e[2];
+    }
+    point_viewer_area_ =
+        viewing_.boxes.empty() ? 0.0 : footprint / double(viewing_.boxes.size()) / (9.0 * glm::pi<double>());
+  }
   // Quadrics are of positions about the centre of the bounds: of absolute
   // positions far from the origin (|p|^2 ~ 1e11 at 500 km) they lose the
   // digits that rank small collapses. Positions themselves stay as they
@@ -51,23 +64,27 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   const auto t0 = std::chrono::steady_clock::now();
   build_quadrics();
   const auto t1 = std::chrono::steady_clock::now();
-  if (opt_.remove_pieces)
-    price_pieces();
-  else
+  if (!opt_.remove_pieces)
     piece_faces_.clear();  // no piece is a candidate (the passes count faces only when there are pieces)
   if (trace_)
-    std::fprintf(stderr, "quadrics (with the pieces) %.1f ms, piece prices %.1f ms\n",
-                 std::chrono::duration<double, std::milli>(t1 - t0).count(),
-                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+    std::fprintf(stderr, "quadrics (with the pieces and their prices) %.1f ms\n",
+                 std::chrono::duration<double, std::milli>(t1 - t0).count());
   // A face is judged against the surface it stands for (stands_for_: the
   // area-weighted normal of the input faces merged into it), so turns
   // cannot add up to a fold over many collapses.
   merged_into_.assign(nf, kNone);
 }
 
-double Decimator::inv_d2(const glm::dvec3& p) const {
-  const double d2 = viewing_.distance2(p);
-  return 1.0 / std::max(d2, opt_.min_view_distance * opt_.min_view_distance);
+Decimator::Weight Decimator::weight_at(const glm::dvec3& p) const {
+  const double min_d2 = opt_.min_view_distance * opt_.min_view_distance;
+  const double d2 = std::max(viewing_.distance2(p), min_d2);
+  double sum = 0;
+  if (point_viewer_area_ > 0)
+    for (const glm::dvec3& q : viewing_.points) {
+      const double di2 = std::max(glm::dot(p - q, p - q), min_d2);
+      sum += 1.0 / (di2 * di2);
+    }
+  return {1.0 / d2, 1.0 + point_viewer_area_ * d2 * sum};
 }
 
 void Decimator::build_quadrics() {
@@ -81,7 +98,8 @@ void Decimator::build_quadrics() {
     double d, w;
   };
   std::vector<Plane> plane(nf);
-  std::vector<double> area(nf);  ///< 0: a degenerate face, left out
+  std::vector<double> area(nf);         ///< 0: a degenerate face, left out
+  std::vector<Weight> face_weight(nf);  ///< weight_at() its centroid
   // Which eyes each face is turned to, a bit each: an edge is a contour
   // from the eyes where its two faces' bits differ (one plane test per
   // face and eye, not per edge end and eye).
@@ -97,16 +115,18 @@ void Decimator::build_quadrics() {
       stands_for_[f] = glm::vec3(0.5 * n);
       if (!(len > 0)) {
         plane[f] = {glm::dvec3(0.0), 0, 0};
-        area[f] = 0;
+        area[f] = 0, face_weight[f] = {0, 0};
         continue;
       }
       const glm::dvec3 u = n / len;
-      plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * inv_d2((a + b + c) / 3.0)};
+      face_weight[f] = weight_at((a + b + c) / 3.0);
+      plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * face_weight[f].inv_d2 * face_weight[f].importance};
       area[f] = 0.5 * len;
       if (!facing.empty()) eyes.facing(n, a, &facing[f * words]);
     }
   });
-  find_pieces(area);
+  const std::vector<std::uint32_t> face_piece = find_pieces(area);
+  if (opt_.remove_pieces) price_pieces(face_piece, area, face_weight);
   std::vector<double> contour_weight(piece_weight_.size());  // per piece (kThinContourPower)
   for (std::size_t p = 0; p < piece_weight_.size(); ++p)
     contour_weight[p] = opt_.contour_weight * std::pow(piece_weight_[p], kThinContourPower);
@@ -131,7 +151,7 @@ void Decimator::build_quadrics() {
         // root, kThinContourPower: a thin piece's reported angle counts them
         // at 1 / weight and 1 / sqrt(weight).)
         Quadric q = Quadric::plane(pl.n, pl.d, pl.w * weight);
-        q.area = area[f] * weight;
+        q.area = area[f] * weight * face_weight[f].importance;
         qx += q;
         for (int k = 0; k < 3; ++k)
           if (m_.faces[f][k] != x) ring.emplace_back(m_.faces[f][k], f);
@@ -152,7 +172,8 @@ void Decimator::build_quadrics() {
           const double len = glm::length(n);
           if (len > 0) {
             n /= len;
-            const double w = opt_.border_weight * el * el * inv_d2(0.5 * (a + b));
+            const Weight at = weight_at(0.5 * (a + b));
+            const double w = opt_.border_weight * el * el * at.inv_d2 * at.importance;
             qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
             ++count;
           }
@@ -190,7 +211,7 @@ void Decimator::build_quadrics() {
   if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());
 }
 
-void Decimator::find_pieces(const std::vector<double>& face_area) {
+std::vector<std::uint32_t> Decimator::find_pieces(const std::vector<double>& face_area) {
   const std::size_t nv = m_.vertex_count();
   std::size_t pieces = 0;
   const std::vector<std::uint32_t> face_piece = face_pieces(m_.faces, nv, {}, &pieces);
@@ -227,16 +248,28 @@ void Decimator::find_pieces(const std::vector<double>& face_area) {
       piece_weight_[p] = opt_.thin_piece_size / thickness;
       ++thin_pieces_;
     }
+  return face_piece;
 }
 
-void Decimator::price_pieces() {
-  const std::size_t n = piece_faces_.size();
-  piece_cost_.resize(n);
+void Decimator::price_pieces(const std::vector<std::uint32_t>& face_piece, const std::vector<double>& face_area,
+                             const std::vector<Weight>& face_weight) {
+  const std::size_t n = piece_faces_.size(), nf = face_piece.size();
+  // Sums of the faces' squared tangents (the radius x sqrt(1 / D^2)) and
+  // areas, both weighted by the importance; the angle is the arc tangent
+  // of their RMS, as a collapse's (angle_cost).
+  piece_cost_.assign(n, 0.0);
+  std::vector<double> piece_weighted_area(n, 0.0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::uint32_t p = face_piece[f];
+    const double radius = 0.5 * piece_box_[p].diagonal(), a = face_area[f] * face_weight[f].importance;
+    piece_cost_[p] += a * radius * radius * face_weight[f].inv_d2;
+    piece_weighted_area[p] += a;
+  }
+  piece_error_deg_.resize(n);
   for (std::uint32_t p = 0; p < n; ++p) {
-    const double radius = 0.5 * piece_box_[p].diagonal();
-    const double D = std::max(viewing_.distance(piece_box_[p].center()) - radius, opt_.min_view_distance);
-    const double angle = std::atan(radius / D);
-    piece_cost_[p] = piece_weight_[p] * piece_area_[p] * angle * angle;
+    const double cost = angle_cost(piece_cost_[p], piece_weighted_area[p]);
+    piece_error_deg_[p] = rms_deg(cost, piece_weighted_area[p]);
+    piece_cost_[p] = piece_weight_[p] * cost;
   }
 }
 

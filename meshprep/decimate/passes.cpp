@@ -230,7 +230,6 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
       w.over_limit = true;
       return;
     }
-    if (piece_touched(piece)) return;  // a collapse in it this pass: next pass
     w.removed_faces += remove_piece(piece);
     w.max_error = std::max(w.max_error, double(c.error_deg));
     ++w.pieces;
@@ -276,16 +275,14 @@ void Decimator::prefetch(const Candidate& n) const {
   __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
 }
 
-bool Decimator::piece_touched(std::uint32_t p) const {
-  for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i)
-    if (touched_[piece_vertices_[i]]) return true;
-  return false;
-}
-
 std::size_t Decimator::remove_piece(std::uint32_t p) {
   std::size_t removed = 0;
   // The adjacency is this pass's: it lists every live face of the piece at
-  // some vertex of it, dead or alive (no collapse in the piece this pass).
+  // some vertex of it, dead or alive, even after collapses in the piece
+  // this pass (they move faces from a vertex to another of the same piece,
+  // keeping their index, and make none). Waiting for the next pass instead
+  // let dearer removals go first: a piece that collapses in every pass was
+  // never removed, and whole walls went before it (docs/decimation.md).
   for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i) {
     const std::uint32_t v = piece_vertices_[i];
     for (std::uint32_t j = adj_start_[v]; j < adj_start_[v + 1]; ++j)
@@ -372,9 +369,7 @@ void Decimator::gather_candidates() {
     std::copy(per_block[b].begin(), per_block[b].end(), cands_.begin() + std::ptrdiff_t(at[b]));
   });
   for (std::uint32_t p = 0; p < piece_faces_.size(); ++p)
-    if (piece_faces_[p] > 0)
-      cands_.push_back({sort_key(piece_cost_[p]), float(rms_deg(piece_cost_[p], piece_weight_[p] * piece_area_[p])),
-                        kRemovePiece, p});
+    if (piece_faces_[p] > 0) cands_.push_back({sort_key(piece_cost_[p]), float(piece_error_deg_[p]), kRemovePiece, p});
 }
 
 Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
@@ -402,7 +397,8 @@ Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
   // Flat regions cost nothing: prefer short edges there, so that they
   // coarsen evenly instead of growing fans around a few vertices.
   const glm::dvec3 e = m_.positions[a] - m_.positions[b];
-  return {std::max(best, 0.0) + tie_scale_ * glm::dot(e, e), std::max(best, 0.0), from, to, best_p};
+  const double err = angle_cost(best, q.area);
+  return {err + tie_scale_ * glm::dot(e, e), err, from, to, best_p};
 }
 
 bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Walk& walk, bool have_faces) {
