@@ -359,10 +359,10 @@ TEST(Decimate, PassingTheBudgetByAWholePieceIsReported) {
 
 TEST(Decimate, TheSmallPlazaAtOnePercentKeepsItsWallsAndGround) {
   // The sample at detail 0.03 (the CLI test's demo: about 2,800 faces) to
-  // 1 %, 28 faces. Removing a whole piece must be priced as its faces'
-  // angles, the way collapses are, and a piece that collapses in every
-  // pass must still be removable in one: otherwise the walls and the
-  // ground went before the arcade's pieces, and the views saw nothing.
+  // 1 %, 28 faces. A piece that collapses in every pass must still be
+  // removable in one: when it waited for the next pass, dearer removals
+  // went first, the walls and the ground before the arcade's pieces, and
+  // the views saw nothing (coverage error 0.99 with the points' weight).
   samples::SampleOptions so;
   so.detail = 0.03;
   const samples::SampleScene s = samples::build_sample_scene(so);

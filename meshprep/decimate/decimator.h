@@ -161,11 +161,10 @@ class Decimator {
 
   /// Each piece's cost of removal: every face of it moving by the piece's
   /// radius (half its bounds' diagonal), priced as a collapse is: the
-  /// angle_cost() of the faces' squared tangents (radius^2 / D^2) over
-  /// their area, both weighted by the faces' importance (x the piece's
-  /// weight). Pieces
-  /// too small to be seen at the error reached vanish before larger ones
-  /// are distorted (real scenes are thousands of pieces that no
+  /// angle_cost() of the faces' squared tangents (radius^2 / D^2) over their
+  /// area, both weighted by the faces' importance (x the piece's weight).
+  /// Pieces too small to be seen at the error reached vanish before larger
+  /// ones are distorted (real scenes are thousands of pieces that no
   /// topology-keeping collapse takes below a few faces). `face_weight`:
   /// each face's weight_at() (0: degenerate).
   void price_pieces(const std::vector<std::uint32_t>& face_piece, const std::vector<double>& face_area,
