@@ -69,7 +69,7 @@ struct DecimateOptions {
   /// the walk volumes: A / (9 pi) (the mean footprint), which weighs a point
   /// as one of the 9 viewers a box stands for in the contour planes; no walk
   /// volume: 0, as the points are then the places themselves. On the sample
-  /// at 0.2 % it took 22 % off the wrong surface (docs/decimation.md).
+  /// at 0.2 % it took 13-22 % off the wrong surface (docs/decimation.md).
   double point_viewer_area = -1.0;
   double border_weight = 4.0;  ///< of the perpendicular planes along open borders
   /// Of the planes through contour edges and the viewpoints they are
