@@ -258,11 +258,12 @@ void Decimator::price_pieces(const std::vector<std::uint32_t>& face_piece, const
   // areas, both weighted by the importance; the angle is the arc tangent
   // of their RMS, as a collapse's (angle_cost).
   piece_cost_.assign(n, 0.0);
-  std::vector<double> piece_weighted_area(n, 0.0);
+  std::vector<double> piece_weighted_area(n, 0.0), radius(n);
+  for (std::size_t p = 0; p < n; ++p) radius[p] = 0.5 * piece_box_[p].diagonal();
   for (std::size_t f = 0; f < nf; ++f) {
     const std::uint32_t p = face_piece[f];
-    const double radius = 0.5 * piece_box_[p].diagonal(), a = face_area[f] * face_weight[f].importance;
-    piece_cost_[p] += a * radius * radius * face_weight[f].inv_d2;
+    const double a = face_area[f] * face_weight[f].importance;
+    piece_cost_[p] += a * radius[p] * radius[p] * face_weight[f].inv_d2;
     piece_weighted_area[p] += a;
   }
   piece_error_deg_.resize(n);
