@@ -16,6 +16,21 @@ double ViewingRegion::distance2(const glm::dvec3& p) const {
   return best;
 }
 
+ViewingRegion::Reach ViewingRegion::reach(const glm::dvec3& p, double floor2) const {
+  double best = std::numeric_limits<double>::infinity(), sum = 0;
+  for (const auto& q : points) {
+    const double d2 = glm::dot(p - q, p - q);
+    best = std::min(best, d2);
+    const double c2 = std::max(d2, floor2);
+    sum += 1.0 / (c2 * c2);
+  }
+  for (const auto& [lo, hi] : boxes) {
+    const glm::dvec3 d = p - glm::clamp(p, lo, hi);
+    best = std::min(best, glm::dot(d, d));
+  }
+  return {std::max(best, floor2), sum};
+}
+
 double ViewingRegion::distance(const glm::dvec3& p) const { return std::sqrt(distance2(p)); }
 
 ViewingRegion ViewingRegion::around(const Box3& b) {

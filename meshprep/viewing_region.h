@@ -20,6 +20,12 @@ struct ViewingRegion {
   double distance(const glm::dvec3& p) const;
   /// The same, squared (one square root fewer a call).
   double distance2(const glm::dvec3& p) const;
+  /// What decimation weighs a place by, from one pass over the points.
+  struct Reach {
+    double nearest2;   ///< distance2(p), at least floor2
+    double point_sum;  ///< the sum over the points of 1 / max(|p - q|^2, floor2)^2
+  };
+  Reach reach(const glm::dvec3& p, double floor2) const;
   bool empty() const { return points.empty() && boxes.empty(); }
   /// 26 viewpoints around `b` (corners, edge and face centres of the box
   /// grown to twice its size): "seen from all around".

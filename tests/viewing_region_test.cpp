@@ -70,5 +70,21 @@ TEST(ViewingRegion, DistanceIsToTheNearestPointOrBox) {
   EXPECT_DOUBLE_EQ(r.distance2({10, 2, 0}), 4.0);
 }
 
+TEST(ViewingRegion, ReachHoldsTheNearestPlaceAndThePointsSumAboveTheFloor) {
+  ViewingRegion r;
+  r.points = {{10, 0, 0}, {0, 0, 20}};
+  r.boxes = {{{-1, -1, -1}, {1, 1, 1}}};
+  // 3 m from the box, 6 m from the first point, 20.4 m from the second.
+  const glm::dvec3 p(4, 0, 0);
+  const ViewingRegion::Reach a = r.reach(p, 1.0);
+  EXPECT_DOUBLE_EQ(a.nearest2, 9.0);
+  EXPECT_NEAR(a.point_sum, 1.0 / (36.0 * 36.0) + 1.0 / ((16.0 + 400.0) * (16.0 + 400.0)), 1e-15);
+  // Inside the box the floor holds; at a point, the point's term is the floor's.
+  const ViewingRegion::Reach b = r.reach({10, 0, 0}, 4.0);
+  EXPECT_DOUBLE_EQ(b.nearest2, 4.0);
+  EXPECT_NEAR(b.point_sum, 1.0 / 16.0 + 1.0 / (500.0 * 500.0), 1e-15);
+  EXPECT_DOUBLE_EQ(r.reach({0.5, 0, 0}, 0.25).nearest2, 0.25);
+}
+
 }  // namespace
 }  // namespace meshprep

@@ -76,15 +76,8 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
 }
 
 Decimator::Weight Decimator::weight_at(const glm::dvec3& p) const {
-  const double min_d2 = opt_.min_view_distance * opt_.min_view_distance;
-  const double d2 = std::max(viewing_.distance2(p), min_d2);
-  double sum = 0;
-  if (point_viewer_area_ > 0)
-    for (const glm::dvec3& q : viewing_.points) {
-      const double di2 = std::max(glm::dot(p - q, p - q), min_d2);
-      sum += 1.0 / (di2 * di2);
-    }
-  return {1.0 / d2, 1.0 + point_viewer_area_ * d2 * sum};
+  const ViewingRegion::Reach r = viewing_.reach(p, opt_.min_view_distance * opt_.min_view_distance);
+  return {1.0 / r.nearest2, point_viewer_area_ > 0 ? 1.0 + point_viewer_area_ * r.nearest2 * r.point_sum : 1.0};
 }
 
 void Decimator::build_quadrics() {
