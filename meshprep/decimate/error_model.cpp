@@ -76,8 +76,10 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
 }
 
 Decimator::Weight Decimator::weight_at(const glm::dvec3& p) const {
-  const ViewingRegion::Reach r = viewing_.reach(p, opt_.min_view_distance * opt_.min_view_distance);
-  return {1.0 / r.nearest2, point_viewer_area_ > 0 ? 1.0 + point_viewer_area_ * r.nearest2 * r.point_sum : 1.0};
+  const double floor2 = opt_.min_view_distance * opt_.min_view_distance;
+  if (!(point_viewer_area_ > 0)) return {1.0 / std::max(viewing_.distance2(p), floor2), 1.0};
+  const ViewingRegion::Reach r = viewing_.reach(p, floor2);
+  return {1.0 / r.nearest2, 1.0 + point_viewer_area_ * r.nearest2 * r.point_sum};
 }
 
 void Decimator::build_quadrics() {
