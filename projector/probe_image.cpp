@@ -1,6 +1,7 @@
 #include "projector/probe_image.h"
 
 #if defined(__x86_64__)
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -51,7 +52,13 @@ __attribute__((target("avx,f16c"))) glm::vec3 bicubic_rows_f16c(const Imath::hal
   // p: R0 G0 B0 R1 G1 B1 R2 G2, q: B2 R3 G3 B3.
   return {p[0] + p[3] + p[6] + q[1], p[1] + p[4] + p[7] + q[2], p[2] + p[5] + q[0] + q[3]};
 }
-const bool kHasF16c = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+/// F16C from CPUID (leaf 1, ECX): clang's __builtin_cpu_supports knows no
+/// "f16c" (the fuzz build is clang's); "avx" also checks the OS saves YMM.
+bool cpu_has_f16c() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(1, &a, &b, &c, &d) && (c & bit_F16C) != 0;
+}
+const bool kHasF16c = __builtin_cpu_supports("avx") && cpu_has_f16c();
 #else
 constexpr bool kHasF16c = false;
 glm::vec3 blend_f16c(const Imath::half*, const std::size_t*, const float*, int) { return {}; }
