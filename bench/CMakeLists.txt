@@ -17,3 +17,22 @@ target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panopre
 # Whole-process `panoprep decimate` against load + meshopt_simplify + write.
 add_executable(panoprep_bench_pipeline pipeline_bench.cpp)
 target_link_libraries(panoprep_bench_pipeline PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer)
+
+# Each harness at a tiny size in the suite (bench/smoke.sh): it runs and prints its rows.
+if(PANOPREP_TESTS)
+  set(smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh)
+  add_test(NAME bench.decimate
+           COMMAND ${smoke} "^--- target 0\\.2 %;^panoprep decimate \\(layout\\) +faces +[0-9]+ .*chamfer [0-9.]+ deg;^meshopt_simplify +faces +[0-9]+;^CGAL Lindstrom-Turk +faces +[0-9]+"
+                   $<TARGET_FILE:panoprep_bench_decimate> 0.02 2)
+  add_test(NAME bench.pipeline COMMAND ${smoke} "^  1\\.0 % = [0-9]+ faces: panoprep .*ratio [0-9.]+;^  0\\.2 % = "
+                                       $<TARGET_FILE:panoprep_bench_pipeline> 0.02)
+  add_test(NAME bench.render
+           COMMAND ${smoke} "^speed dense multiprobe depth;^quality low +scored best probe +mean WS-PSNR [0-9.]+ dB"
+                   $<TARGET_FILE:panoprep_bench_render> 64)
+  add_test(NAME bench.io COMMAND ${smoke} "^BM_panoprep_read/obj;^BM_openmesh_read/ply;^BM_panoprep_write/glb"
+                                 $<TARGET_FILE:panoprep_bench_io> --benchmark_min_time=0.001)
+  # Its files in the build tree, not the machine's /tmp (570 MB at detail 1).
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/smoke-tmp)
+  set_tests_properties(bench.io PROPERTIES ENVIRONMENT
+                                           "PANOPREP_IO_DETAIL=0.05;TMPDIR=${CMAKE_CURRENT_BINARY_DIR}/smoke-tmp")
+endif()

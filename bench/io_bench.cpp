@@ -3,10 +3,13 @@
 // "faces" counter shows what each reader returned (OpenMesh drops faces it
 // cannot fit into a manifold half-edge structure).
 //   build/bin/panoprep_bench_io [--benchmark_filter=...]
+// PANOPREP_IO_DETAIL sets the plaza's detail (default 1); the files are
+// written to $TMPDIR/panoprep-bench-io.
 #include <benchmark/benchmark.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <cstdlib>
 #include <filesystem>
 
 #include "meshprep/io/mesh_io.h"
@@ -20,7 +23,9 @@ const fs::path& files_dir() {
   static const fs::path dir = [] {
     fs::path d = fs::temp_directory_path() / "panoprep-bench-io";
     fs::create_directories(d);
-    const meshprep::Mesh mesh = samples::build_sample_scene().mesh;
+    samples::SampleOptions so;
+    if (const char* d = std::getenv("PANOPREP_IO_DETAIL")) so.detail = std::atof(d);
+    const meshprep::Mesh mesh = samples::build_sample_scene(so).mesh;
     for (const char* ext : {"glb", "obj", "ply", "off", "stl"})
       meshprep::write_mesh(mesh, (d / (std::string("plaza.") + ext)).string());
     return d;
