@@ -39,6 +39,7 @@
 // and why it stopped.
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -139,6 +140,12 @@ struct DecimateResult {
   /// over its area (across its other edge at the removed vertex).
   std::vector<std::uint32_t> sources_start, sources;
 };
+
+/// Every option, with its units ("DecimateOptions[faces <= 2879, ...]").
+std::ostream& operator<<(std::ostream& os, const DecimateOptions& o);
+/// What was achieved ("DecimateResult[1439880 -> 2879 faces, max error
+/// 1.51 deg, ...]"), without the provenance lists (their sizes only).
+std::ostream& operator<<(std::ostream& os, const DecimateResult& r);
 
 /// Decimates `mesh` in place (positions and faces; vertex attributes follow
 /// the kept vertices, face sources and materials the kept faces).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 
 namespace meshprep {
 
@@ -32,6 +33,18 @@ ViewingRegion::Reach ViewingRegion::reach(const glm::dvec3& p, double floor2) co
 }
 
 double ViewingRegion::distance(const glm::dvec3& p) const { return std::sqrt(distance2(p)); }
+
+std::ostream& operator<<(std::ostream& os, const ViewingRegion& r) {
+  os << "ViewingRegion[" << r.points.size() << (r.points.size() == 1 ? " point" : " points");
+  for (const glm::dvec3& p : r.points) os << " (" << p.x << ", " << p.y << ", " << p.z << ")";
+  os << ", " << r.boxes.size() << (r.boxes.size() == 1 ? " box" : " boxes");
+  for (const auto& [lo, hi] : r.boxes) {
+    Box3 b;
+    b.extend(lo), b.extend(hi);
+    os << " " << b;
+  }
+  return os << "]";
+}
 
 ViewingRegion ViewingRegion::around(const Box3& b) {
   ViewingRegion r;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct ViewingRegion {
   /// grown to twice its size): "seen from all around".
   static ViewingRegion around(const Box3& b);
 };
+
+/// "ViewingRegion[2 points (x, y, z) ..., 1 box Box3[...]]": every point and box.
+std::ostream& operator<<(std::ostream& os, const ViewingRegion& r);
 
 /// The viewpoints contours are judged from: the region's points (weight 1
 /// each), then each box sampled on a grid of about `spacing` metres (a

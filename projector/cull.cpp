@@ -5,11 +5,23 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ostream>
 
 #include "projector/latlong.h"
 #include "projector/ray_scene.h"
 
 namespace projector {
+
+std::ostream& operator<<(std::ostream& os, const CullOptions& o) {
+  return os << "CullOptions[" << o.walk_samples << " walk samples, images " << o.image_width << " wide, "
+            << o.face_test_viewpoints << " viewpoints a face test, ring " << o.ring << ", seed " << o.seed << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const CullReport& r) {
+  return os << "CullReport[" << r.removed_faces << " of " << r.input_faces << " faces removed, " << r.viewpoints
+            << " viewpoints; seen in the images " << r.found_by_images << ", by face rays " << r.found_by_face_rays
+            << ", kept by the ring " << r.kept_by_ring << "; " << r.seconds << " s]";
+}
 
 CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 
 #include "meshprep/mesh.h"
 #include "projector/layout.h"
@@ -31,6 +32,9 @@ struct CullReport {
   std::size_t found_by_images = 0, found_by_face_rays = 0, kept_by_ring = 0;
   double seconds = 0;
 };
+
+std::ostream& operator<<(std::ostream& os, const CullOptions& o);
+std::ostream& operator<<(std::ostream& os, const CullReport& r);
 
 CullReport cull_invisible(meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {});
 

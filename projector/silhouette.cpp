@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 #include <tuple>
 #include <unordered_map>
 
@@ -311,6 +312,18 @@ std::vector<PieceSilhouette> pieces_with_a_share(const meshprep::Mesh& dense,
 }
 
 }  // namespace
+
+std::ostream& operator<<(std::ostream& os, const ViewpointSilhouette& v) {
+  return os << v.name << " (" << v.position.x << ", " << v.position.y << ", " << v.position.z << "): coverage "
+            << v.coverage_error << ", wrong surface " << v.wrong_surface << ", chamfer " << v.contour_chamfer_deg
+            << " deg";
+}
+
+std::ostream& operator<<(std::ostream& os, const SilhouetteReport& r) {
+  return os << "SilhouetteReport[" << r.viewpoints.size() << " viewpoints, mean coverage " << r.mean.coverage_error
+            << ", wrong surface " << r.mean.wrong_surface << ", chamfer " << r.mean.contour_chamfer_deg << " deg, "
+            << r.pieces.size() << " pieces with a share, " << r.seconds << " s]";
+}
 
 SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
                             const SilhouetteOptions& opt) {

@@ -13,6 +13,7 @@
 // side). When one mesh has contours and the other none, the chamfer is 180.
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,11 @@ struct SilhouetteReport {
   ViewpointSilhouette unattributed;  ///< the share charged to no piece; name "unattributed"
   double seconds = 0;
 };
+
+/// "name (x, y, z): coverage ..., wrong surface ..., chamfer ... deg".
+std::ostream& operator<<(std::ostream& os, const ViewpointSilhouette& v);
+/// The mean, the number of viewpoints and pieces, and the time.
+std::ostream& operator<<(std::ostream& os, const SilhouetteReport& r);
 
 /// Per pixel, what it adds to each metric of its viewpoint (x coverage, y
 /// wrong surface, z chamfer): the viewpoint's metrics are their sums.

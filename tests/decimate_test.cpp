@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
@@ -78,6 +79,25 @@ TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
   for (const auto& p : m.positions)
     for (int k = 0; k < 3; ++k)
       EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0) << "a corner moved: (" << p.x << ", " << p.y << ", " << p.z << ")";
+}
+
+TEST(Decimate, OptionsAndResultPrintWhatTheySay) {
+  Mesh m = tessellated_cube(4);
+  clean(m);
+  DecimateOptions o;
+  o.target_faces = 12;
+  const DecimateResult r = decimate(m, o);
+  std::ostringstream so, sr;
+  so << o;
+  sr << r;
+  for (const char* part :
+       {"DecimateOptions[faces <= 12, max error (no limit), viewing (around the mesh), min view distance 1 m",
+        "point viewer area (from the walk volumes)", "contour weight 32", "pieces may be removed"})
+    EXPECT_NE(so.str().find(part), std::string::npos) << so.str() << " lacks " << part;
+  const std::string faces = "DecimateResult[" + std::to_string(r.input_faces) + " -> 12 faces, max error ";
+  for (const std::string& part :
+       {faces, std::string("'target faces reached'"), "provenance of " + std::to_string(r.sources.size()) + " faces]"})
+    EXPECT_NE(sr.str().find(part), std::string::npos) << sr.str() << " lacks " << part;
 }
 
 TEST(Decimate, ABoxWeldedToTheGroundItStandsOnGoesToTwelvePlusTwoFaces) {
@@ -604,6 +624,11 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   EXPECT_EQ(a_left, a_faces);
   EXPECT_EQ(tile_left, 2u);
   EXPECT_GT(r.found_by_face_rays, 0u);
+  std::ostringstream s;
+  s << r;
+  const std::string removed =
+      std::to_string(r.removed_faces) + " of " + std::to_string(r.input_faces) + " faces removed";
+  EXPECT_NE(s.str().find(removed), std::string::npos) << s.str();
 }
 
 namespace {

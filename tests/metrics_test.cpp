@@ -4,6 +4,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -351,4 +352,15 @@ TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
   EXPECT_TRUE(same.pieces.empty());
   EXPECT_EQ(same.unattributed.contour_chamfer_deg, 0.0);
   EXPECT_EQ(same.unattributed.coverage_error, 0.0);
+  std::ostringstream s;
+  s << same;
+  EXPECT_EQ(s.str().rfind("SilhouetteReport[" + std::to_string(same.viewpoints.size()) +
+                              " viewpoints, mean coverage 0, wrong surface 0, chamfer 0 deg, 0 pieces with a share, ",
+                          0),
+            0u)
+      << s.str();
+  std::ostringstream v;
+  v << r.viewpoints[0];
+  EXPECT_EQ(v.str().rfind(r.viewpoints[0].name + " (", 0), 0u) << v.str();
+  EXPECT_NE(v.str().find("chamfer "), std::string::npos) << v.str();
 }

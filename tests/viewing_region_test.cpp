@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace meshprep {
 namespace {
@@ -68,6 +69,18 @@ TEST(ViewingRegion, DistanceIsToTheNearestPointOrBox) {
   EXPECT_DOUBLE_EQ(r.distance({4, 0, 0}), 3.0);
   EXPECT_DOUBLE_EQ(r.distance({7, 0, 0}), 3.0);
   EXPECT_DOUBLE_EQ(r.distance2({10, 2, 0}), 4.0);
+}
+
+TEST(ViewingRegion, PrintsEveryPointAndBox) {
+  ViewingRegion r;
+  r.points = {{10, 0, 0}};
+  r.boxes = {{{-1, -1, -1}, {1, 2, 3}}};
+  std::ostringstream s;
+  s << r;
+  EXPECT_EQ(s.str(), "ViewingRegion[1 point (10, 0, 0), 1 box Box3[(-1, -1, -1) .. (1, 2, 3)]]");
+  std::ostringstream e;
+  e << ViewingRegion{};
+  EXPECT_EQ(e.str(), "ViewingRegion[0 points, 0 boxes]");
 }
 
 TEST(ViewingRegion, ReachHoldsTheNearestPlaceAndThePointsSumAboveTheFloor) {

@@ -209,6 +209,12 @@ assert len(ids) == len(set(ids)), "a source listed twice"
 assert len(ids) <= d["input_faces"] and max(ids) < d["input_faces"], (len(ids), d["input_faces"])
 PY
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02 -q
+    # -v shows what each stage was given and achieved.
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/v.glb" --faces 500 --layout "$DIR/s/plaza.json" --cull -v
+    for k in 'CleanReport\[' 'CullOptions\[' 'CullReport\[[0-9]+ of ' 'DecimateOptions\[faces <= 500, ' \
+      'viewing ViewingRegion\[[0-9]+ points' 'DecimateResult\[[0-9]+ -> [0-9]+ faces'; do
+      grep -Eq "$k" "$DIR/stderr" || fail "decimate -v does not show $k: $(cat "$DIR/stderr")"
+    done
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull \
       --cull-samples 4 --report "$DIR/c.json" -q
     grep -q '"removed_faces"' "$DIR/c.json" || fail "decimate --cull report lacks the cull block"
