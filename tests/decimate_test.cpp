@@ -82,22 +82,30 @@ TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
 }
 
 TEST(Decimate, OptionsAndResultPrintWhatTheySay) {
-  Mesh m = tessellated_cube(4);
-  clean(m);
   DecimateOptions o;
-  o.target_faces = 12;
+  std::ostringstream around;
+  around << o;
+  for (const char* part : {"DecimateOptions[faces (no target), max error (no limit), viewing (around the mesh), min "
+                           "view distance 1 m, point viewer area (from the walk volumes)",
+                           "contour weight 32", "pieces may be removed"})
+    EXPECT_NE(around.str().find(part), std::string::npos) << around.str() << " lacks " << part;
+  // A sphere seen from one point, to a face target.
+  Mesh m = testutil::make_sphere(24, 12, 1.0);
+  o.target_faces = 60;
+  o.viewing.points = {{0, 0, 5}};
   const DecimateResult r = decimate(m, o);
   std::ostringstream so, sr;
   so << o;
   sr << r;
-  for (const char* part :
-       {"DecimateOptions[faces <= 12, max error (no limit), viewing (around the mesh), min view distance 1 m",
-        "point viewer area (from the walk volumes)", "contour weight 32", "pieces may be removed"})
-    EXPECT_NE(so.str().find(part), std::string::npos) << so.str() << " lacks " << part;
-  const std::string faces = "DecimateResult[" + std::to_string(r.input_faces) + " -> 12 faces, max error ";
+  EXPECT_NE(so.str().find("DecimateOptions[faces <= 60, max error (no limit), viewing ViewingRegion[1 point (0, 0, 5), "
+                          "0 boxes], min view distance 1 m"),
+            std::string::npos)
+      << so.str();
   for (const std::string& part :
-       {faces, std::string("'target faces reached'"), "provenance of " + std::to_string(r.sources.size()) + " faces]"})
+       {"DecimateResult[" + std::to_string(r.input_faces) + " -> " + std::to_string(r.output_faces) + " faces, ",
+        "'" + r.stop_reason + "'", "provenance of " + std::to_string(r.sources.size()) + " faces]"})
     EXPECT_NE(sr.str().find(part), std::string::npos) << sr.str() << " lacks " << part;
+  EXPECT_LE(r.output_faces, 60u);
 }
 
 TEST(Decimate, ABoxWeldedToTheGroundItStandsOnGoesToTwelvePlusTwoFaces) {
