@@ -1,6 +1,7 @@
 #include "meshprep/manifold.h"
 
 #include <algorithm>
+#include <ostream>
 #include <utility>
 #include <vector>
 
@@ -12,6 +13,10 @@
 #include "meshprep/util/group_by.h"
 
 namespace meshprep {
+
+std::ostream& operator<<(std::ostream& os, const ManifoldSplit& s) {
+  return os << "ManifoldSplit[" << s.vertices_split << " vertices split, " << s.vertices_added << " added]";
+}
 
 namespace {
 

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <iosfwd>
+
 #include "meshprep/mesh.h"
 
 namespace meshprep {
@@ -23,6 +25,8 @@ struct ManifoldSplit {
   std::size_t vertices_split = 0;  ///< non-manifold vertices (more than one fan)
   std::size_t vertices_added = 0;  ///< copies made: each split vertex's fans beyond its first
 };
+
+std::ostream& operator<<(std::ostream& os, const ManifoldSplit& s);
 
 /// Gives each fan of faces around a vertex its own vertex. Two faces around
 /// v are in one fan when they share an edge (v, w) that no third face has

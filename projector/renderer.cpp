@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ostream>
 
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
@@ -38,6 +39,31 @@ glm::vec3 ramp(float t) {
   return t < 0.5f ? glm::mix(a, b, t * 2) : glm::mix(b, c, t * 2 - 1);
 }
 }  // namespace
+
+std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
+  os << "RenderOptions[" << to_string(o.mode) << ", " << (o.visibility == Visibility::Depth ? "depth" : "ray")
+     << " visibility, " << o.spp << " x " << o.spp << " spp, "
+     << (o.nearest_probe ? "nearest visible probe"
+         : o.blend_k > 1 ? "blend of the best "
+                         : "the best probe");
+  if (!o.nearest_probe && o.blend_k > 1) os << o.blend_k;
+  os << ", " << to_string(o.filter) << " lookups, score weights (angle " << o.score.angle << ", resolution "
+     << o.score.resolution << ", closer " << o.score.closer << ", incidence " << o.score.incidence
+     << ", outside volume " << o.score.outside_volume << "), depth bias (constant " << o.bias.constant << " m, slope "
+     << o.bias.slope << ", relative " << o.bias.relative << ", max slope tan " << o.bias.max_slope_tan << ")";
+  if (!o.exclude.empty()) {
+    os << ", without";
+    for (const std::string& e : o.exclude) os << " " << e;
+  }
+  return os << ", baked " << to_string(o.bake_kind) << " " << o.bake_res << " " << to_string(o.bake_encoding) << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const RenderResult& r) {
+  os << "RenderResult[" << r.image.width << " x " << r.image.height << ", " << r.hit_pixels << " of " << r.pixels
+     << " pixels hit, fallback " << r.fallback_fraction << ", probes' pixels";
+  for (const std::size_t n : r.probe_pixels) os << " " << n;
+  return os << ", " << r.seconds_render << " s]";
+}
 
 const char* to_string(ViewMode m) {
   switch (m) {

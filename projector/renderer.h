@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,11 @@ struct RenderResult {
   double seconds_render = 0;              ///< the pixel loop alone
   std::vector<std::size_t> probe_pixels;  ///< pixels won by each probe
 };
+
+/// Every option ("RenderOptions[shaded, depth visibility, 1 x 1 spp, ...]").
+std::ostream& operator<<(std::ostream& os, const RenderOptions& o);
+/// The counts and fractions, not the per-pixel arrays.
+std::ostream& operator<<(std::ostream& os, const RenderResult& r);
 
 class MultiProbeRenderer {
  public:

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
@@ -13,6 +14,15 @@
 #include "projector/latlong.h"
 
 namespace projector {
+
+std::ostream& operator<<(std::ostream& os, const ProbeScore& p) {
+  return os << p.name << ": WS-PSNR " << p.ws_psnr_db << " dB, SSIM " << p.ssim << ", FLIP " << p.flip << ", fallback "
+            << p.fallback_fraction;
+}
+
+std::ostream& operator<<(std::ostream& os, const ScoreReport& r) {
+  return os << "ScoreReport[" << r.probes.size() << " probes, " << r.mean << ", " << r.seconds << " s]";
+}
 
 ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, const Layout& layout,
                   const ScoreOptions& opt) {

@@ -3,6 +3,7 @@
 // with the probe's colour image over the pixels where the mesh is hit.
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ struct ScoreReport {
   ProbeScore mean;  ///< name "mean"; WS-PSNR from the pooled squared error
   double seconds = 0;
 };
+
+/// "name: WS-PSNR ... dB, SSIM ..., FLIP ..., fallback ...".
+std::ostream& operator<<(std::ostream& os, const ProbeScore& p);
+/// The mean, the probes scored and the time.
+std::ostream& operator<<(std::ostream& os, const ScoreReport& r);
 
 /// Probes without a colour image are skipped (with a warning); a layout
 /// with none is an InputError.

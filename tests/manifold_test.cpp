@@ -1,6 +1,8 @@
 // Splitting non-manifold vertices, on meshes whose fans are known.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "meshprep/manifold.h"
 #include "meshprep/stats.h"
 #include "test_util.h"
@@ -54,6 +56,9 @@ TEST(SplitNonManifold, TwoCubesTouchingAtACornerBecomeTwoClosedPieces) {
   EXPECT_EQ(counted.vertices_added, s.vertices_added);
   EXPECT_EQ(s.vertices_split, 1u);
   EXPECT_EQ(s.vertices_added, 1u);
+  std::ostringstream printed;
+  printed << s;
+  EXPECT_EQ(printed.str(), "ManifoldSplit[1 vertices split, 1 added]");
   ASSERT_EQ(m.vertex_count(), 16u);
   EXPECT_EQ(m.positions[15], glm::dvec3(1.0));
   EXPECT_EQ(m.colors[15], m.colors[7]) << "the copy keeps the vertex's attributes";
@@ -158,7 +163,8 @@ TEST(FacePieces, NumbersPiecesByTheirFirstFaceAndJoinsThemAtWeldedCorners) {
   EXPECT_EQ(raw[12], 1u);
   EXPECT_EQ(raw[23], 12u);
   EXPECT_EQ(raw[24], 13u);
-  const std::vector<std::uint32_t> welded = face_pieces(m.faces, m.vertex_count(), exact_position_weld(m.positions), &n);
+  const std::vector<std::uint32_t> welded =
+      face_pieces(m.faces, m.vertex_count(), exact_position_weld(m.positions), &n);
   EXPECT_EQ(n, 2u);  // welded: the loose cube is one, and the corner joins the other two
   for (std::size_t f = 0; f < m.face_count(); ++f) EXPECT_EQ(welded[f], f >= 12 && f < 24 ? 1u : 0u) << f;
 }

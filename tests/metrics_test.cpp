@@ -209,6 +209,12 @@ TEST(Score, AtProbeAgainstAConstantImageIsExactAndReportsRenders) {
   const ScoreReport r = score(m, dir.path("layout.json"), l, o);
   ASSERT_EQ(r.probes.size(), 2u);
   EXPECT_TRUE(std::isinf(r.probes[0].ws_psnr_db));
+  std::ostringstream printed;
+  printed << r;
+  EXPECT_EQ(printed.str().rfind("ScoreReport[2 probes, mean: WS-PSNR ", 0), 0u) << printed.str();
+  std::ostringstream p0;
+  p0 << r.probes[0];
+  EXPECT_EQ(p0.str().rfind(r.probes[0].name + ": WS-PSNR inf dB, SSIM 1", 0), 0u) << p0.str();
   EXPECT_NEAR(r.probes[0].ssim, 1.0, 1e-9);
   EXPECT_EQ(r.probes[0].fallback_fraction, 0.0);
   // Leave-one-out: probe 0 is predicted by probe 1's colour (0.5, not 0.25).

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <sstream>
 
 #include "projector/image_metrics.h"
 #include "projector/latlong.h"
@@ -245,6 +246,15 @@ TEST(Renderer, ExcludedProbesAreNotUsed) {
   const RenderResult res = r.render(cam, o);
   EXPECT_EQ(res.probe_pixels[0], 0u);
   EXPECT_EQ(res.probe_pixels[1], res.hit_pixels);
+  std::ostringstream so, sr;
+  so << o;
+  sr << res;
+  EXPECT_EQ(so.str().rfind("RenderOptions[shaded, ray visibility, 1 x 1 spp, the best probe, footprint lookups", 0), 0u)
+      << so.str();
+  EXPECT_NE(so.str().find(", without p0, baked "), std::string::npos) << so.str();
+  const std::string hit = std::to_string(res.hit_pixels) + " of " + std::to_string(res.pixels) + " pixels hit";
+  EXPECT_NE(sr.str().find(hit), std::string::npos) << sr.str();
+  EXPECT_NE(sr.str().find("probes' pixels 0 " + std::to_string(res.hit_pixels) + ", "), std::string::npos) << sr.str();
 }
 
 TEST(Renderer, PinholeAndEquirectAgreeWhereTheyOverlap) {
