@@ -1,6 +1,7 @@
 #include "projector/art_drop.h"
 
 #include <chrono>
+#include <ostream>
 #include <set>
 
 #include "meshprep/error.h"
@@ -11,6 +12,18 @@
 #include "projector/silhouette.h"
 
 namespace projector {
+
+std::ostream& operator<<(std::ostream& os, const DropCheck& c) {
+  os << c.code << " " << c.status << ": " << c.value << " against " << c.limit;
+  if (!c.message.empty()) os << " (" << c.message << ")";
+  return os;
+}
+
+std::ostream& operator<<(std::ostream& os, const SceneVerdict& v) {
+  os << "SceneVerdict[" << v.name << " " << v.status << ", " << v.checks.size() << " checks";
+  for (std::size_t i = 0; i < v.checks.size(); ++i) os << (i ? "; " : ": ") << v.checks[i];
+  return os << ", " << v.seconds << " s]";
+}
 
 namespace {
 

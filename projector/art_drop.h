@@ -3,6 +3,7 @@
 // missing or malformed fails with that reason; it never stops the others.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,11 @@ struct SceneVerdict {
   std::vector<DropCheck> checks;
   double seconds = 0;
 };
+
+/// "wrong_surface pass: 0.0004 against 0.02 (message)".
+std::ostream& operator<<(std::ostream& os, const DropCheck& c);
+/// "SceneVerdict[plaza fail, 3 checks: ...; ..., 1.2 s]".
+std::ostream& operator<<(std::ostream& os, const SceneVerdict& v);
 
 struct DropCheckOptions {
   /// A met budget within this fraction of its limit warns (0.1: faces above

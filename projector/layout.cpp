@@ -149,6 +149,10 @@ void write_layout(const std::string& path, const Layout& l) {
   meshprep::write_file_atomic(path, j.dump(2) + "\n");
 }
 
+std::ostream& operator<<(std::ostream& os, const Volume& v) {
+  return os << "Volume[(" << v.min.x << ", " << v.min.y << ", " << v.min.z << ") .. (" << v.max.x << ", " << v.max.y
+            << ", " << v.max.z << "), weight " << v.weight << "]";
+}
 std::ostream& operator<<(std::ostream& os, const Probe& p) {
   return os << "Probe[" << p.name << " at (" << p.position.x << ", " << p.position.y << ", " << p.position.z
             << "), weight " << p.weight << "]";

@@ -56,6 +56,7 @@ Layout read_layout(const std::string& path);
 /// folder where they are inside it.
 void write_layout(const std::string& path, const Layout& layout);
 
+std::ostream& operator<<(std::ostream& os, const Volume& v);
 std::ostream& operator<<(std::ostream& os, const Probe& p);
 std::ostream& operator<<(std::ostream& os, const Layout& l);
 

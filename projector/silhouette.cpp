@@ -319,6 +319,18 @@ std::ostream& operator<<(std::ostream& os, const ViewpointSilhouette& v) {
             << " deg";
 }
 
+std::ostream& operator<<(std::ostream& os, const SilhouetteOptions& o) {
+  os << "SilhouetteOptions[" << o.width << " wide, depth tolerance " << o.depth_tolerance << ", contour threshold "
+     << o.contour_threshold << ", " << o.walk_samples << " walk samples, seed " << o.seed;
+  if (!o.images_dir.empty()) os << ", images in " << o.images_dir;
+  return os << (o.by_piece ? ", by piece" : "") << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const PieceSilhouette& p) {
+  return os << "piece " << p.piece << " (" << p.faces << " faces, " << p.bounds << "): coverage " << p.coverage_error
+            << ", wrong surface " << p.wrong_surface << ", chamfer " << p.contour_chamfer_deg << " deg";
+}
+
 std::ostream& operator<<(std::ostream& os, const SilhouetteReport& r) {
   return os << "SilhouetteReport[" << r.viewpoints.size() << " viewpoints, mean coverage " << r.mean.coverage_error
             << ", wrong surface " << r.mean.wrong_surface << ", chamfer " << r.mean.contour_chamfer_deg << " deg, "

@@ -87,6 +87,9 @@ struct SilhouetteReport {
 
 /// "name (x, y, z): coverage ..., wrong surface ..., chamfer ... deg".
 std::ostream& operator<<(std::ostream& os, const ViewpointSilhouette& v);
+std::ostream& operator<<(std::ostream& os, const SilhouetteOptions& o);
+/// "piece 14 (15232 faces, Box3[...]): coverage ..., wrong surface ..., chamfer ... deg".
+std::ostream& operator<<(std::ostream& os, const PieceSilhouette& p);
 /// The mean, the number of viewpoints and pieces, and the time.
 std::ostream& operator<<(std::ostream& os, const SilhouetteReport& r);
 

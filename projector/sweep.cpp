@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <ostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +17,18 @@
 #include "projector/silhouette.h"
 
 namespace projector {
+
+std::ostream& operator<<(std::ostream& os, const SweepRow& r) {
+  os << "SweepRow[";
+  for (std::size_t i = 0; i < r.values.size(); ++i) os << (i ? " " : "") << r.values[i];
+  os << (r.values.empty() ? "" : ": ") << r.seconds << " s, " << r.peak_mb << " MB, " << r.faces << " faces, WS-PSNR "
+     << r.ws_psnr_db << " dB, fallback " << r.fallback_fraction << ", ";
+  if (r.wrong_surface < 0)
+    os << "no dense mesh";
+  else
+    os << "wrong surface " << r.wrong_surface << ", chamfer " << r.contour_chamfer_deg << " deg";
+  return os << "]";
+}
 
 namespace {
 

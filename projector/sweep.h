@@ -3,6 +3,7 @@
 // --leave-one-out` (and like `silhouette` against a dense mesh, when given).
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct SweepRow {
   double ws_psnr_db = 0, fallback_fraction = 0;
   double wrong_surface = -1, contour_chamfer_deg = -1;  ///< -1: no dense mesh to compare with
 };
+
+/// "SweepRow[100 lat-long ...: 1.2 s, 300 MB, 100 faces, 24.1 dB, ...]" (the
+/// values in parameter order; no dense mesh: the silhouette fields say so).
+std::ostream& operator<<(std::ostream& os, const SweepRow& r);
 
 /// Every combination of `params` (the last one varying fastest):
 /// `faces` decimates `mesh` (with the layout as viewing region; a count at

@@ -1,6 +1,8 @@
 // The art-drop manifest and the per-scene verdicts of `panoprep check`.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "meshprep/io/mesh_io.h"
 #include "projector/art_drop.h"
 #include "projector/layout.h"
@@ -113,6 +115,10 @@ TEST(ArtDrop, AMissingFileFailsTheSceneWithItsReason) {
   ASSERT_EQ(v.checks.size(), 1u);
   EXPECT_EQ(v.checks[0].code, "input");
   EXPECT_NE(v.checks[0].message.find("nope.glb"), std::string::npos) << v.checks[0].message;
+  std::ostringstream printed;
+  printed << v;
+  EXPECT_EQ(printed.str().rfind("SceneVerdict[cube fail, 1 checks: input fail: 0 against 0 (", 0), 0u) << printed.str();
+  EXPECT_NE(printed.str().find("nope.glb"), std::string::npos) << printed.str();
   // A layout without colour images cannot be scored: the scene fails, saying so.
   s.simple = dir.path("simple.glb");
   s.budgets = {};

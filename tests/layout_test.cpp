@@ -1,6 +1,8 @@
 // Probe layouts per CONTRACT.md: defaults, paths, and every contract error.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "projector/layout.h"
 #include "test_util.h"
 
@@ -34,6 +36,9 @@ TEST(Layout, ContractExampleReadsWithDefaultsAndResolvedPaths) {
   ASSERT_EQ(l.probes.size(), 2u);
   EXPECT_EQ(l.probes[0].color, dir.path("images/p0.exr"));
   EXPECT_DOUBLE_EQ(l.probes[0].volumes[0].weight, 2.0);
+  std::ostringstream v;
+  v << l.probes[0].volumes[0];
+  EXPECT_EQ(v.str(), "Volume[(-5, 0, -5) .. (5, 3, 5), weight 2]");
   EXPECT_DOUBLE_EQ(l.probes[1].weight, 1.0);
   EXPECT_TRUE(l.probes[1].color.empty());
   EXPECT_EQ(l.global_probe, "p0");

@@ -1,6 +1,7 @@
 // The sweep's settings, its Pareto front and its CSV.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <stdexcept>
 
 #include "projector/sweep.h"
@@ -70,4 +71,11 @@ TEST(Sweep, TheCsvHasTheParametersThenTheMeasuresAndLeavesUnmeasuredEmpty) {
   EXPECT_EQ(csv,
             "visibility,spp,seconds,peak_mb,faces,ws_psnr_db,wrong_surface,contour_chamfer_deg,fallback_fraction\n"
             "ray,4,1.5,100,1234,28.25,,,0.01\n");
+  std::ostringstream s;
+  s << r;
+  EXPECT_EQ(s.str(), "SweepRow[ray 4: 1.5 s, 100 MB, 1234 faces, WS-PSNR 28.25 dB, fallback 0.01, no dense mesh]");
+  r.wrong_surface = 0.001, r.contour_chamfer_deg = 0.25;
+  std::ostringstream d;
+  d << r;
+  EXPECT_NE(d.str().find("wrong surface 0.001, chamfer 0.25 deg]"), std::string::npos) << d.str();
 }
