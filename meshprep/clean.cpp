@@ -12,6 +12,12 @@
 
 namespace meshprep {
 
+std::ostream& operator<<(std::ostream& os, const CleanOptions& o) {
+  return os << "CleanOptions[weld within " << o.weld_tolerance << " x the diagonal"
+            << (o.remove_degenerate ? ", degenerate faces removed" : "")
+            << (o.remove_duplicates ? ", duplicate faces removed" : "") << "]";
+}
+
 std::ostream& operator<<(std::ostream& os, const CleanReport& r) {
   return os << "CleanReport[" << r.input_vertices << " -> " << r.output_vertices << " vertices, " << r.input_faces
             << " -> " << r.output_faces << " faces; welded " << r.welded_vertices << ", degenerate "

@@ -27,6 +27,7 @@ struct CleanReport {
   std::size_t output_vertices = 0, output_faces = 0;
 };
 
+std::ostream& operator<<(std::ostream& os, const CleanOptions& o);
 std::ostream& operator<<(std::ostream& os, const CleanReport& r);
 
 /// Cleans `mesh` in place and says what it did.

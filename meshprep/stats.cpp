@@ -108,6 +108,12 @@ MeshStats compute_stats(const Mesh& mesh) {
   return s;
 }
 
+std::ostream& operator<<(std::ostream& os, const TopologyCounts& t) {
+  return os << "TopologyCounts[" << t.vertices << " vertices (" << t.unreferenced_vertices << " unreferenced), "
+            << t.components << " components, " << t.border_edges << " border edges, " << t.non_manifold_edges
+            << " non-manifold edges]";
+}
+
 std::ostream& operator<<(std::ostream& os, const MeshStats& s) {
   os << "vertices            " << s.vertices << "\n"
      << "faces               " << s.faces << "\n"

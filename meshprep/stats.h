@@ -43,6 +43,7 @@ std::vector<std::uint32_t> exact_position_weld(const std::vector<glm::dvec3>& po
 
 MeshStats compute_stats(const Mesh& mesh);
 
+std::ostream& operator<<(std::ostream& os, const TopologyCounts& t);
 std::ostream& operator<<(std::ostream& os, const MeshStats& s);
 
 }  // namespace meshprep

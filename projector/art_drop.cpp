@@ -13,6 +13,27 @@
 
 namespace projector {
 
+std::ostream& operator<<(std::ostream& os, const Budgets& b) {
+  os << "Budgets[";
+  bool any = false;
+  auto put = [&](const char* name, const std::optional<double>& v) {
+    if (!v) return;
+    os << (any ? ", " : "") << name << " " << *v;
+    any = true;
+  };
+  put("max_faces", b.max_faces);
+  put("max_wrong_surface", b.max_wrong_surface);
+  put("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
+  put("min_ws_psnr_db", b.min_ws_psnr_db);
+  put("max_fallback_fraction", b.max_fallback_fraction);
+  return os << (any ? "" : "none") << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const DropScene& s) {
+  return os << "DropScene[" << s.name << ": dense " << s.dense << ", simple " << s.simple << ", layout " << s.layout
+            << ", " << s.budgets << "]";
+}
+
 std::ostream& operator<<(std::ostream& os, const DropCheck& c) {
   os << c.code << " " << c.status << ": " << c.value << " against " << c.limit;
   if (!c.message.empty()) os << " (" << c.message << ")";

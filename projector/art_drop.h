@@ -47,6 +47,9 @@ struct SceneVerdict {
   double seconds = 0;
 };
 
+/// The budgets set ("Budgets[max_faces 5000, min_ws_psnr_db 25]"; none: "Budgets[none]").
+std::ostream& operator<<(std::ostream& os, const Budgets& b);
+std::ostream& operator<<(std::ostream& os, const DropScene& s);
 /// "wrong_surface pass: 0.0004 against 0.02 (message)".
 std::ostream& operator<<(std::ostream& os, const DropCheck& c);
 /// "SceneVerdict[plaza fail, 3 checks: ...; ..., 1.2 s]".

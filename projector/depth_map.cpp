@@ -101,6 +101,11 @@ std::ostream& operator<<(std::ostream& os, const DepthMap& d) {
             << ", far " << d.far << "]";
 }
 
+std::ostream& operator<<(std::ostream& os, const DepthBias& b) {
+  return os << "DepthBias[constant " << b.constant << " m, slope " << b.slope << ", relative " << b.relative
+            << ", max slope tan " << b.max_slope_tan << "]";
+}
+
 DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind kind, int res) {
   DepthMap m;
   m.kind = kind;

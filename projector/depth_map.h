@@ -95,6 +95,7 @@ struct DepthBias {
   float relative = 2.0f;       ///< x the encoding's relative error
   float max_slope_tan = 4.0f;  ///< beyond ~76 degrees the 2 x 2 maximum covers the slope
 };
+std::ostream& operator<<(std::ostream& os, const DepthBias& b);
 
 /// True when `point` (at `dist` from the probe along unit `dir`, surface
 /// normal `n` facing either way) is not behind what the depth map stores.

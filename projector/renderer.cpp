@@ -49,8 +49,7 @@ std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
   if (!o.nearest_probe && o.blend_k > 1) os << o.blend_k;
   os << ", " << to_string(o.filter) << " lookups, score weights (angle " << o.score.angle << ", resolution "
      << o.score.resolution << ", closer " << o.score.closer << ", incidence " << o.score.incidence
-     << ", outside volume " << o.score.outside_volume << "), depth bias (constant " << o.bias.constant << " m, slope "
-     << o.bias.slope << ", relative " << o.bias.relative << ", max slope tan " << o.bias.max_slope_tan << ")";
+     << ", outside volume " << o.score.outside_volume << "), " << o.bias;
   if (!o.exclude.empty()) {
     os << ", without";
     for (const std::string& e : o.exclude) os << " " << e;

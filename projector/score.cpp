@@ -15,6 +15,12 @@
 
 namespace projector {
 
+std::ostream& operator<<(std::ostream& os, const ScoreOptions& o) {
+  os << "ScoreOptions[" << (o.leave_one_out ? "leave one out" : "every probe");
+  if (!o.images_dir.empty()) os << ", images in " << o.images_dir;
+  return os << ", " << o.render << "]";
+}
+
 std::ostream& operator<<(std::ostream& os, const ProbeScore& p) {
   return os << p.name << ": WS-PSNR " << p.ws_psnr_db << " dB, SSIM " << p.ssim << ", FLIP " << p.flip << ", fallback "
             << p.fallback_fraction;

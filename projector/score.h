@@ -33,6 +33,7 @@ struct ScoreReport {
   double seconds = 0;
 };
 
+std::ostream& operator<<(std::ostream& os, const ScoreOptions& o);
 /// "name: WS-PSNR ... dB, SSIM ..., FLIP ..., fallback ...".
 std::ostream& operator<<(std::ostream& os, const ProbeScore& p);
 /// The mean, the probes scored and the time.

@@ -57,6 +57,12 @@ TEST(ArtDrop, ManifestPathsResolveAndSceneBudgetsOverrideTheDrops) {
   EXPECT_FALSE(m.scenes[0].budgets.max_fallback_fraction.has_value());
   EXPECT_EQ(m.scenes[1].budgets.max_faces.value(), 100.0);
   EXPECT_FALSE(m.scenes[1].budgets.min_ws_psnr_db.has_value());
+  std::ostringstream a, none;
+  a << m.scenes[0];
+  EXPECT_EQ(a.str(), "DropScene[a: dense " + m.scenes[0].dense + ", simple " + m.scenes[0].simple + ", layout " +
+                         m.scenes[0].layout + ", Budgets[max_faces 12, max_wrong_surface 0.02, min_ws_psnr_db 30]]");
+  none << Budgets{};
+  EXPECT_EQ(none.str(), "Budgets[none]");
 }
 
 TEST(ArtDrop, MalformedManifestsAreInputErrorsNamingTheField) {

@@ -62,6 +62,13 @@ TEST(Clean, WeldsSeamsAndDropsDegenerateAndDuplicateFaces) {
   const MeshStats s = compute_stats(m);
   EXPECT_EQ(s.as_indexed.border_edges, 0u);
   EXPECT_EQ(s.as_indexed.components, 1u);
+  std::ostringstream topology, options;
+  topology << s.as_indexed;
+  EXPECT_EQ(topology.str(),
+            "TopologyCounts[26 vertices (0 unreferenced), 1 components, 0 border edges, 0 non-manifold edges]");
+  options << CleanOptions{};
+  EXPECT_EQ(options.str(),
+            "CleanOptions[weld within 1e-06 x the diagonal, degenerate faces removed, duplicate faces removed]");
 }
 
 TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {

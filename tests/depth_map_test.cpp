@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "projector/cubemap.h"
 #include "projector/depth_map.h"
@@ -51,6 +52,14 @@ TEST(DepthMap, BakesEuclideanDistanceNotZDepth) {
             << to_string(kind) << " " << x << "," << y;
       }
   }
+}
+
+TEST(DepthMap, TheBiasPrintsItsTerms) {
+  DepthBias b;
+  b.constant = 0.02f;
+  std::ostringstream s;
+  s << b;
+  EXPECT_EQ(s.str(), "DepthBias[constant 0.02 m, slope 0.5, relative 2, max slope tan 4]");
 }
 
 TEST(DepthMap, NoSurfaceIsInfinity) {

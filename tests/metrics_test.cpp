@@ -209,9 +209,13 @@ TEST(Score, AtProbeAgainstAConstantImageIsExactAndReportsRenders) {
   const ScoreReport r = score(m, dir.path("layout.json"), l, o);
   ASSERT_EQ(r.probes.size(), 2u);
   EXPECT_TRUE(std::isinf(r.probes[0].ws_psnr_db));
-  std::ostringstream printed;
+  std::ostringstream printed, opts;
   printed << r;
   EXPECT_EQ(printed.str().rfind("ScoreReport[2 probes, mean: WS-PSNR ", 0), 0u) << printed.str();
+  opts << o;
+  EXPECT_EQ(opts.str().rfind("ScoreOptions[every probe, images in " + o.images_dir + ", RenderOptions[shaded, ray ", 0),
+            0u)
+      << opts.str();
   std::ostringstream p0;
   p0 << r.probes[0];
   EXPECT_EQ(p0.str().rfind(r.probes[0].name + ": WS-PSNR inf dB, SSIM 1", 0), 0u) << p0.str();
