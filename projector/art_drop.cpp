@@ -13,19 +13,27 @@
 
 namespace projector {
 
+namespace {
+/// Calls f(key, field) for every budget, in the manifest's order (reading
+/// and printing walk the same list).
+template <class B, class F>
+void for_each_budget(B& b, F f) {
+  f("max_faces", b.max_faces);
+  f("max_wrong_surface", b.max_wrong_surface);
+  f("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
+  f("min_ws_psnr_db", b.min_ws_psnr_db);
+  f("max_fallback_fraction", b.max_fallback_fraction);
+}
+}  // namespace
+
 std::ostream& operator<<(std::ostream& os, const Budgets& b) {
   os << "Budgets[";
   bool any = false;
-  auto put = [&](const char* name, const std::optional<double>& v) {
+  for_each_budget(b, [&](const char* name, const std::optional<double>& v) {
     if (!v) return;
     os << (any ? ", " : "") << name << " " << *v;
     any = true;
-  };
-  put("max_faces", b.max_faces);
-  put("max_wrong_surface", b.max_wrong_surface);
-  put("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
-  put("min_ws_psnr_db", b.min_ws_psnr_db);
-  put("max_fallback_fraction", b.max_fallback_fraction);
+  });
   return os << (any ? "" : "none") << "]";
 }
 
@@ -54,17 +62,12 @@ void read_budgets(const JsonInput& in, const json& j, const std::string& where, 
   in.only_keys(
       j, where,
       {"max_faces", "max_wrong_surface", "max_contour_chamfer_deg", "min_ws_psnr_db", "max_fallback_fraction"});
-  auto get = [&](const char* key, std::optional<double>& out) {
+  for_each_budget(b, [&](const char* key, std::optional<double>& out) {
     if (!j.contains(key)) return;
     const double v = in.number(j[key], where + "." + key);
     if (v < 0) in.fail(where + "." + key, "must not be negative");
     out = v;
-  };
-  get("max_faces", b.max_faces);
-  get("max_wrong_surface", b.max_wrong_surface);
-  get("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
-  get("min_ws_psnr_db", b.min_ws_psnr_db);
-  get("max_fallback_fraction", b.max_fallback_fraction);
+  });
 }
 
 /// A budget's verdict: `upper` limits are maxima.
