@@ -97,10 +97,13 @@ void Mesh::validate() const {
   }
 }
 
+std::ostream& operator<<(std::ostream& os, const Xyz& x) {
+  return os << "(" << x.p.x << ", " << x.p.y << ", " << x.p.z << ")";
+}
+
 std::ostream& operator<<(std::ostream& os, const Box3& b) {
   if (b.empty()) return os << "Box3[empty]";
-  return os << "Box3[(" << b.min.x << ", " << b.min.y << ", " << b.min.z << ") .. (" << b.max.x << ", " << b.max.y
-            << ", " << b.max.z << ")]";
+  return os << "Box3[" << Xyz{b.min} << " .. " << Xyz{b.max} << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const Mesh& m) {

@@ -82,6 +82,11 @@ struct Mesh {
   void validate() const;
 };
 
+/// A position as every printer writes one: "(x, y, z)".
+struct Xyz {
+  glm::dvec3 p;
+};
+std::ostream& operator<<(std::ostream& os, const Xyz& x);
 std::ostream& operator<<(std::ostream& os, const Box3& b);
 std::ostream& operator<<(std::ostream& os, const Mesh& m);
 

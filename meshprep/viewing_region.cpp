@@ -7,14 +7,21 @@
 
 namespace meshprep {
 
-double ViewingRegion::distance2(const glm::dvec3& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& q : points) best = std::min(best, glm::dot(p - q, p - q));
+namespace {
+/// The smaller of `best` and the squared distance from p to the nearest box.
+double nearest_box2(const std::vector<std::pair<glm::dvec3, glm::dvec3>>& boxes, const glm::dvec3& p, double best) {
   for (const auto& [lo, hi] : boxes) {
     const glm::dvec3 d = p - glm::clamp(p, lo, hi);
     best = std::min(best, glm::dot(d, d));
   }
   return best;
+}
+}  // namespace
+
+double ViewingRegion::distance2(const glm::dvec3& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& q : points) best = std::min(best, glm::dot(p - q, p - q));
+  return nearest_box2(boxes, p, best);
 }
 
 ViewingRegion::Reach ViewingRegion::reach(const glm::dvec3& p, double floor2) const {
@@ -25,18 +32,14 @@ ViewingRegion::Reach ViewingRegion::reach(const glm::dvec3& p, double floor2) co
     const double c2 = std::max(d2, floor2);
     sum += 1.0 / (c2 * c2);
   }
-  for (const auto& [lo, hi] : boxes) {
-    const glm::dvec3 d = p - glm::clamp(p, lo, hi);
-    best = std::min(best, glm::dot(d, d));
-  }
-  return {std::max(best, floor2), sum};
+  return {std::max(nearest_box2(boxes, p, best), floor2), sum};
 }
 
 double ViewingRegion::distance(const glm::dvec3& p) const { return std::sqrt(distance2(p)); }
 
 std::ostream& operator<<(std::ostream& os, const ViewingRegion& r) {
   os << "ViewingRegion[" << r.points.size() << (r.points.size() == 1 ? " point" : " points");
-  for (const glm::dvec3& p : r.points) os << " (" << p.x << ", " << p.y << ", " << p.z << ")";
+  for (const glm::dvec3& p : r.points) os << " " << Xyz{p};
   os << ", " << r.boxes.size() << (r.boxes.size() == 1 ? " box" : " boxes");
   for (const auto& [lo, hi] : r.boxes) {
     Box3 b;

@@ -150,12 +150,10 @@ void write_layout(const std::string& path, const Layout& l) {
 }
 
 std::ostream& operator<<(std::ostream& os, const Volume& v) {
-  return os << "Volume[(" << v.min.x << ", " << v.min.y << ", " << v.min.z << ") .. (" << v.max.x << ", " << v.max.y
-            << ", " << v.max.z << "), weight " << v.weight << "]";
+  return os << "Volume[" << meshprep::Xyz{v.min} << " .. " << meshprep::Xyz{v.max} << ", weight " << v.weight << "]";
 }
 std::ostream& operator<<(std::ostream& os, const Probe& p) {
-  return os << "Probe[" << p.name << " at (" << p.position.x << ", " << p.position.y << ", " << p.position.z
-            << "), weight " << p.weight << "]";
+  return os << "Probe[" << p.name << " at " << meshprep::Xyz{p.position} << ", weight " << p.weight << "]";
 }
 std::ostream& operator<<(std::ostream& os, const Layout& l) {
   return os << "Layout[" << l.probes.size() << " probes, " << l.views.size() << " views, " << l.walk_volumes.size()

@@ -314,9 +314,8 @@ std::vector<PieceSilhouette> pieces_with_a_share(const meshprep::Mesh& dense,
 }  // namespace
 
 std::ostream& operator<<(std::ostream& os, const ViewpointSilhouette& v) {
-  return os << v.name << " (" << v.position.x << ", " << v.position.y << ", " << v.position.z << "): coverage "
-            << v.coverage_error << ", wrong surface " << v.wrong_surface << ", chamfer " << v.contour_chamfer_deg
-            << " deg";
+  return os << v.name << " " << meshprep::Xyz{v.position} << ": coverage " << v.coverage_error << ", wrong surface "
+            << v.wrong_surface << ", chamfer " << v.contour_chamfer_deg << " deg";
 }
 
 std::ostream& operator<<(std::ostream& os, const SilhouetteOptions& o) {

@@ -123,29 +123,31 @@ Command add_decimate_command(CLI::App& app) {
             const double read_s = lap();
             const meshprep::CleanReport c = meshprep::clean(m);
             const double clean_s = lap();
+            // -v: what each stage was given and achieved (formatted only then).
             auto show = [](const auto& x) {
+              if (meshprep::log::level() < meshprep::log::Level::Verbose) return;
               std::ostringstream s;
               s << x;
-              return s.str();
+              meshprep::log::debug(s.str());
             };
-            meshprep::log::debug(show(c));
+            show(c);
             const std::size_t input = c.input_faces;
             projector::CullReport cr;
             if (o->cull && o->layout.empty()) throw UsageError("--cull needs --layout");
             const bool cull = o->cull;
             if (cull) {
-              meshprep::log::debug(show(o->cull_opt));
+              show(o->cull_opt);
               cr = projector::cull_invisible(m, l, o->cull_opt);
-              meshprep::log::debug(show(cr));
+              show(cr);
             }
             const double cull_s = lap();
             if (o->faces > 0) d.target_faces = o->faces;
             if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
             d.max_error_deg = o->max_error;
-            meshprep::log::debug(show(d));
+            show(d);
             const meshprep::DecimateResult r = meshprep::decimate(m, d);
             const double decimate_s = lap();
-            meshprep::log::debug(show(r));
+            show(r);
             meshprep::write_mesh(m, o->out);
             const double write_s = lap();
             if (d.target_faces > 0 && r.output_faces > d.target_faces)

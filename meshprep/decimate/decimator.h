@@ -312,7 +312,7 @@ class Decimator {
   std::vector<std::uint64_t> mark_;    ///< per vertex: the mark of the valid() call that saw it
   std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, shifted blocks, the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
-  std::vector<double> piece_area_, piece_cost_;
+  std::vector<double> piece_cost_;
   std::vector<double> piece_error_deg_;  ///< the angle a piece's removal moves its faces by (price_pieces)
   std::vector<Box3> piece_box_;
   std::vector<double> piece_weight_;  ///< of its faces' planes and its removal: above 1 for thin pieces

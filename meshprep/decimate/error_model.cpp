@@ -213,14 +213,14 @@ std::vector<std::uint32_t> Decimator::find_pieces(const std::vector<double>& fac
   const std::uint32_t n = static_cast<std::uint32_t>(pieces);
   piece_of_.assign(nv, kNone);  // unreferenced vertices are in no piece
   piece_faces_.assign(n, 0);
-  piece_area_.assign(n, 0.0);
+  std::vector<double> piece_area(n, 0.0);  // for the thickness
   piece_box_.assign(n, Box3{});
   for (std::size_t f = 0; f < m_.face_count(); ++f) {
     const glm::uvec3 t = m_.faces[f];
     const std::uint32_t p = face_piece[f];
     piece_of_[t.x] = piece_of_[t.y] = piece_of_[t.z] = p;
     ++piece_faces_[p];
-    piece_area_[p] += face_area[f];
+    piece_area[p] += face_area[f];
     for (int k = 0; k < 3; ++k) piece_box_[p].extend(m_.positions[t[k]]);
   }
   // Vertices of each piece, grouped.
@@ -237,8 +237,8 @@ std::vector<std::uint32_t> Decimator::find_pieces(const std::vector<double>& fac
   if (opt_.thin_piece_size > 0)
     for (std::uint32_t p = 0; p < n; ++p) {
       const double length = piece_box_[p].diagonal();
-      if (!(length > 0 && piece_area_[p] > 0)) continue;
-      const double thickness = piece_area_[p] / (glm::pi<double>() * length);
+      if (!(length > 0 && piece_area[p] > 0)) continue;
+      const double thickness = piece_area[p] / (glm::pi<double>() * length);
       if (thickness >= opt_.thin_piece_size) continue;
       piece_weight_[p] = opt_.thin_piece_size / thickness;
       ++thin_pieces_;
