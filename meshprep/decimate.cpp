@@ -1,6 +1,7 @@
 #include "meshprep/decimate.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 
@@ -16,10 +17,10 @@ std::ostream& operator<<(std::ostream& os, const DecimateOptions& o) {
   else
     os << "(no target)";
   os << ", max error ";
-  if (o.max_error_deg > 0)
-    os << o.max_error_deg << " deg";
-  else
+  if (std::isinf(o.max_error_deg))
     os << "(no limit)";
+  else
+    os << o.max_error_deg << " deg";
   os << ", viewing ";
   if (o.viewing.empty())
     os << "(around the mesh)";

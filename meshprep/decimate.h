@@ -40,6 +40,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,11 @@ namespace meshprep {
 
 struct DecimateOptions {
   std::size_t target_faces = 0;  ///< stop at or below this many faces (0: no face target)
-  double max_error_deg = 0;      ///< make no collapse above this error (0: no error limit)
-  ViewingRegion viewing;         ///< empty: ViewingRegion::around(the mesh's bounds)
+  /// Make no collapse (or piece removal) above this error. Infinite: no
+  /// error limit; 0: only what moves nothing (coplanar tessellation,
+  /// collinear border vertices), a lossless reduction.
+  double max_error_deg = std::numeric_limits<double>::infinity();
+  ViewingRegion viewing;  ///< empty: ViewingRegion::around(the mesh's bounds)
   /// Metres: D is never taken below this (an eye is not closer than that to
   /// what it looks at). 1 m was the best of 0.25/1/2/4/8 on the sample
   /// (docs/decimation.md): larger gives far contours more faces and near

@@ -1,6 +1,7 @@
 // Cleaning and decimation on meshes with known answers.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -482,6 +483,43 @@ TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {
   EXPECT_LE(r.max_error_deg, 0.5);
   EXPECT_LT(m.face_count(), 64u * 31u * 2u);
   EXPECT_GT(m.face_count(), 12u);
+}
+
+TEST(Decimate, AnErrorLimitOfZeroTakesWhatMovesNothingAndNothingElse) {
+  // A tessellated cube, turned off the axes and moved out (its planes'
+  // rounding is no longer zero: without the rounding floor these stopped
+  // at 24, 14 and 32 faces), beside a sphere: the cube goes to its 12
+  // faces, every face of the sphere stays.
+  struct Case {
+    double angle, offset;
+  };
+  for (const Case c : {Case{0.3, 1e3}, Case{0.7, 1e3}, Case{1.9, 1e3}, Case{0.7, 1e5}}) {
+    SCOPED_TRACE("turned by " + std::to_string(c.angle) + " rad, " + std::to_string(c.offset) + " m out");
+    const glm::dmat3 turn =
+        glm::dmat3(glm::rotate(glm::dmat4(1.0), c.angle, glm::normalize(glm::dvec3(1.0, 2.0, 3.0))));
+    const glm::dvec3 far(c.offset, 20.0, -c.offset / 3);
+    Mesh cube = tessellated_cube(8);
+    for (auto& p : cube.positions) p = far + turn * p;
+    Mesh sphere = testutil::make_sphere(24, 12, 1.0);
+    const std::size_t sphere_faces = sphere.face_count();
+    for (auto& p : sphere.positions) p += far + glm::dvec3(4.0, 0.0, 0.0);
+    Mesh m = cube;
+    m.append(sphere, glm::dmat4(1.0), static_cast<std::uint32_t>(cube.face_count()));
+    clean(m);
+    DecimateOptions o;
+    o.max_error_deg = 0;
+    std::ostringstream so;
+    so << o;
+    EXPECT_NE(so.str().find("max error 0 deg"), std::string::npos) << so.str();
+    const DecimateResult r = decimate(m, o);
+    EXPECT_EQ(r.output_faces, 12 + sphere_faces) << r.stop_reason;
+    EXPECT_EQ(r.max_error_deg, 0.0);
+    EXPECT_EQ(r.stop_reason, "error limit reached");
+    // The cube is still closed and whole.
+    const MeshStats s = compute_stats(m);
+    EXPECT_EQ(s.as_indexed.border_edges, 0u);
+    EXPECT_EQ(s.as_indexed.components, 2u);
+  }
 }
 
 TEST(Decimate, ThinGeometryNearTheViewerSurvivesWhileFarFlatGroundCollapses) {

@@ -73,7 +73,7 @@ Command add_decimate_command(CLI::App& app) {
   struct Opts {
     std::string in, out, layout, report, provenance;
     std::size_t faces = 0;
-    double ratio = 0, max_error = 0;
+    double ratio = 0, max_error = -1;  // -1: not given
     bool cull = false;
     projector::CullOptions cull_opt;
   };
@@ -84,9 +84,17 @@ Command add_decimate_command(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Output mesh")->required();
   auto* f = sub->add_option("--faces", o->faces, "At most this many faces")
                 ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
-  auto* r = sub->add_option("--ratio", o->ratio, "Keep this fraction of the faces")->check(CLI::Range(0.0, 1.0));
-  auto* e = sub->add_option("--max-error-deg", o->max_error, "Stop before a collapse above this angular error")
-                ->check(CLI::Range(0.0, 180.0));
+  auto* r = sub->add_option("--ratio", o->ratio, "Keep this fraction of the faces")
+                ->check(CLI::Validator(
+                    [](std::string& s) {
+                      double x = 0;
+                      return CLI::detail::lexical_cast(s, x) && x > 0 && x <= 1 ? std::string()
+                                                                                : "must be above 0 and at most 1";
+                    },
+                    "(0, 1]"));
+  sub->add_option("--max-error-deg", o->max_error,
+                  "Stop before a collapse above this angular error (0: only what moves nothing)")
+      ->check(CLI::Range(0.0, 180.0));
   f->excludes(r);
   sub->add_option("--layout", o->layout, "Probe layout: its probes, views and walk volumes are the viewing region");
   sub->add_option("--report", o->report, "JSON report");
@@ -100,9 +108,8 @@ Command add_decimate_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 4096));
   add_verbosity_flags(sub);
-  (void)e;
   return {sub, [o]() {
-            if (o->faces == 0 && o->ratio <= 0 && o->max_error <= 0)
+            if (o->faces == 0 && o->ratio <= 0 && o->max_error < 0)
               throw UsageError("give --faces N, --ratio R or --max-error-deg E");
             meshprep::DecimateOptions d;
             projector::Layout l;
@@ -122,6 +129,7 @@ Command add_decimate_command(CLI::App& app) {
             meshprep::Mesh m = meshprep::read_mesh(o->in);
             const double read_s = lap();
             const meshprep::CleanReport c = meshprep::clean(m);
+            if (m.face_count() == 0) throw meshprep::InputError(o->in, "no faces are left after cleaning");
             const double clean_s = lap();
             // -v: what each stage was given and achieved (formatted only then).
             auto show = [](const auto& x) {
@@ -143,7 +151,7 @@ Command add_decimate_command(CLI::App& app) {
             const double cull_s = lap();
             if (o->faces > 0) d.target_faces = o->faces;
             if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
-            d.max_error_deg = o->max_error;
+            if (o->max_error >= 0) d.max_error_deg = o->max_error;
             show(d);
             const meshprep::DecimateResult r = meshprep::decimate(m, d);
             const double decimate_s = lap();

@@ -48,6 +48,9 @@ constexpr double kRepriceBound = 1.5;
 /// coverage error 15-55 % everywhere. 1 gave 25 % more wrong surface at
 /// 0.2 % on the sample.
 constexpr double kThinContourPower = 0.5;
+/// Quadric errors up to this x their area (1e-6 rad RMS) are rounding:
+/// they neither move a vertex off an exact position nor count as error.
+constexpr double kRoundingCost = 1e-12;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 /// Vertices per block of a pass's parallel part: large, as a collapse
@@ -224,9 +227,11 @@ class Decimator {
     return f;
   }
 
-  /// A quadric error (area x radians^2) as the RMS angle over `area`, degrees.
+  /// A quadric error (area x radians^2) as the RMS angle over `area`,
+  /// degrees; 0 at or below rounding (kRoundingCost), so that a limit of 0
+  /// takes every collapse that moves nothing, wherever the mesh stands.
   static double rms_deg(double cost, double area) {
-    return area > 0 ? std::sqrt(std::max(cost, 0.0) / area) * kRadToDeg : 0.0;
+    return area > 0 && cost > kRoundingCost * area ? std::sqrt(cost / area) * kRadToDeg : 0.0;
   }
 
   double error_deg(double cost, std::uint32_t u, std::uint32_t v) const {

@@ -226,7 +226,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
       w.kept_last_piece = true;
       return;
     }
-    if (opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+    if (c.error_deg > opt_.max_error_deg) {
       w.over_limit = true;
       return;
     }
@@ -244,7 +244,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   // neighbours locked each other, not where the errors rose.
   if (!vert_alive_[c.a] || !vert_alive_[c.b]) return;
   const bool stale = touched_[c.a] || touched_[c.b];
-  if (!stale && opt_.max_error_deg > 0 && c.error_deg > opt_.max_error_deg) {
+  if (!stale && c.error_deg > opt_.max_error_deg) {
     w.over_limit = true;
     return;
   }
@@ -256,7 +256,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   if (stale) {
     if (sort_key(pl.cost) > key_goal_ || pl.cost > kRepriceBound * key_cost(c.key)) return;
     err = error_deg(pl.error, c.a, c.b);
-    if (opt_.max_error_deg > 0 && err > opt_.max_error_deg) return;
+    if (err > opt_.max_error_deg) return;
   }
   ++w.tried;
   if (have_faces && pl.u != c.a) std::swap(w.fu, w.fv);  // valid() wants u's first
@@ -379,9 +379,8 @@ Placement Decimator::evaluate(std::uint32_t a, std::uint32_t b) const {
   // The ends first (a half-edge collapse keeps positions exact where the
   // optimum is no better: corners stay corners), then the quadric's
   // optimum nearest the midpoint when it is clearly better. Differences below
-  // `noise` (1e-6 rad RMS over the area) are rounding: they must not move
-  // a vertex off an exact position.
-  const double noise = 1e-12 * q.area;
+  // `noise` are rounding: they must not move a vertex off an exact position.
+  const double noise = kRoundingCost * q.area;
   const double e_b = q.eval(m_.positions[b] - centre_), e_a = q.eval(m_.positions[a] - centre_);
   double best = e_b;
   glm::dvec3 best_p = m_.positions[b];

@@ -224,6 +224,41 @@ PY
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --faces 10 --ratio 0.5
     run 3 decimate "$DIR/missing.glb" -o "$DIR/x.glb" --faces 10
     [[ ! -e "$DIR/x.glb" ]] || fail "a failed decimate left an output"
+    # --ratio 0 is named as the problem; --max-error-deg 0 is a lossless
+    # reduction (the cube's quads are already its 12 triangles; a
+    # tessellated face is flattened, its bump kept).
+    run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --ratio 0
+    same_as decimate_ratio_zero.txt "$DIR/stderr"
+    cube_obj "$DIR/cube.obj"
+    run 0 decimate "$DIR/cube.obj" -o "$DIR/cube0.obj" --max-error-deg 0 --report "$DIR/cube0.json" -q
+    python3 - "$DIR/cube0.json" <<'PY' || fail "decimate --max-error-deg 0 of a cube: $(cat "$DIR/cube0.json")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["output_faces"] == 12 and r["max_error_deg"] == 0, r
+PY
+    python3 - "$DIR/grid.obj" <<'PY'
+import sys
+n = 6  # a 6 x 6 grid of quads, its centre vertex raised
+v = ["v %d %g %d" % (i, 0.5 if (i, j) == (3, 3) else 0, j) for j in range(n + 1) for i in range(n + 1)]
+f = []
+for j in range(n):
+    for i in range(n):
+        a = j * (n + 1) + i + 1
+        f += ["f %d %d %d" % (a, a + n + 1, a + 1), "f %d %d %d" % (a + 1, a + n + 1, a + n + 2)]
+open(sys.argv[1], "w").write("\n".join(v + f) + "\n")
+PY
+    run 0 decimate "$DIR/grid.obj" -o "$DIR/grid0.obj" --max-error-deg 0 --report "$DIR/grid0.json" -q
+    python3 - "$DIR/grid0.json" "$DIR/grid0.obj" <<'PY' || fail "decimate --max-error-deg 0 of a bumped grid: $(cat "$DIR/grid0.json")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["max_error_deg"] == 0 and 8 <= r["output_faces"] < 72, r
+assert any(l.startswith("v ") and float(l.split()[2]) == 0.5 for l in open(sys.argv[2])), "the bump went"
+PY
+    # Nothing left to decimate once cleaned: an input error, no output.
+    printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n' >"$DIR/line.obj"
+    run 3 decimate "$DIR/line.obj" -o "$DIR/x.glb" --faces 10
+    same_as decimate_no_faces.txt "$DIR/stderr"
+    [[ ! -e "$DIR/x.glb" ]] || fail "a failed decimate left an output"
     ;;
   sample_and_demo)
     run 0 sample "$DIR/s" --detail 0.02
