@@ -90,17 +90,22 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::log::info("  dense: " + std::to_string(ds.faces) +
                       " faces; low-poly stand-in: " + std::to_string(ss.faces) + " faces");
 
-  meshprep::log::info("[2/7] decimation of the dense mesh to 1 %, judged from the viewing region");
-  meshprep::Mesh decimated = dense;
-  meshprep::DecimateResult dec;
-  timed("clean + decimate: dense to 1 % of its faces", [&] {
-    meshprep::clean(decimated);
+  meshprep::log::info("[2/7] decimation of the dense mesh to 1 % and to the stand-in's face count");
+  auto decimate_to = [&](std::size_t faces, meshprep::Mesh& m) {
+    meshprep::clean(m);
     meshprep::DecimateOptions d;
-    d.target_faces = ds.faces / 100;
+    d.target_faces = faces;
     d.viewing = projector::to_viewing_region(layout);
-    dec = meshprep::decimate(decimated, d);
-  });
+    return meshprep::decimate(m, d);
+  };
+  meshprep::Mesh decimated = dense, matched = dense;
+  meshprep::DecimateResult dec, dec_matched;
+  timed("clean + decimate: dense to 1 % of its faces", [&] { dec = decimate_to(ds.faces / 100, decimated); });
+  // The automatic answer to the hand-made low-poly, at its own budget.
+  timed("clean + decimate: dense to the stand-in's " + std::to_string(ss.faces) + " faces",
+        [&] { dec_matched = decimate_to(ss.faces, matched); });
   meshprep::write_mesh(decimated, (out / "plaza_decimated.glb").string());
+  meshprep::write_mesh(matched, (out / "plaza_matched.glb").string());
 
   meshprep::log::info("[3/7] reference 360 images of the dense mesh (the offline renders' stand-in)");
   projector::BakeReferenceOptions ref;
@@ -113,9 +118,12 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::log::info("[4/7] depth maps of the low-poly mesh");
   projector::BakeDepthOptions bd;
   bd.res = 2048;
-  projector::Layout with_depth;
+  projector::Layout with_depth, with_depth_matched;
   timed("bake-depth: " + std::to_string(layout.probes.size()) + " lat-long f32 maps of 2048 px",
         [&] { with_depth = projector::bake_depth_maps(simple, with_color, (out / "depth").string(), bd); });
+  timed("bake-depth: the same of panoprep's mesh at the stand-in's count", [&] {
+    with_depth_matched = projector::bake_depth_maps(matched, with_color, (out / "depth_matched").string(), bd);
+  });
 
   meshprep::log::info("[5/7] multiprobe renders in every view mode");
   std::vector<std::pair<std::string, std::string>> overview, refs, modes, exact;
@@ -143,9 +151,10 @@ DemoResult run_demo(const DemoOptions& opt) {
   }
   // The fallbacks artists painted by hand: flat colours from the dense mesh
   // for faces no probe sees, the best probe in vertex alpha.
-  projector::FallbackAuthoringResult authored;
+  projector::FallbackAuthoringResult authored, authored_matched;
   timed("author-fallback: vertex colours and alpha probe indices for the low-poly mesh",
         [&] { authored = projector::author_fallbacks(simple, dense, layout); });
+  authored_matched = projector::author_fallbacks(matched, dense, layout);
   meshprep::write_mesh(authored.mesh, (out / "plaza_low_fallbacks.glb").string());
   const meshprep::Mesh& low_colored = authored.mesh;
   projector::RenderOptions ro;
@@ -173,6 +182,25 @@ DemoResult run_demo(const DemoOptions& opt) {
       }
     }
   });
+  // Both low-poly meshes through the probes at every walk view, side by side.
+  std::vector<std::pair<std::string, std::string>> side_by_side;
+  {
+    const projector::MultiProbeRenderer renderer(authored_matched.mesh, with_depth_matched, ro);
+    projector::Camera cam;
+    cam.width = opt.preview_width;
+    for (std::size_t v = 0; v < layout.views.size(); ++v) {
+      cam.position = layout.views[v];
+      const projector::RenderResult res = renderer.render(cam, ro);
+      const std::string rel = "images/view" + std::to_string(v) + "_matched_shaded.png";
+      projector::write_image((out / rel).string(), projector::rgb_only(res.image));
+      side_by_side.emplace_back(
+          "images/view" + std::to_string(v) + "_shaded.png",
+          "view " + std::to_string(v) + ": low-poly stand-in (" + std::to_string(ss.faces) + " faces)");
+      side_by_side.emplace_back(rel, "view " + std::to_string(v) + ": panoprep decimate (" +
+                                         std::to_string(dec_matched.output_faces) + " faces, fallback on " +
+                                         fmt(100 * res.fallback_fraction, 1) + " %)");
+    }
+  }
   timed("render: the dense mesh through the probes at view 0 (exact geometry)", [&] {
     const projector::MultiProbeRenderer renderer(dense, with_color, ro);
     projector::Camera cam;
@@ -188,16 +216,18 @@ DemoResult run_demo(const DemoOptions& opt) {
   });
 
   meshprep::log::info("[6/7] scores: silhouette against the dense mesh, images against the probes");
-  projector::SilhouetteReport sil, sil_dec;
-  projector::ScoreReport at_probe, loo;
-  timed("silhouette: low-poly against dense, " + std::to_string(layout.probes.size() + layout.views.size()) +
-            " viewpoints",
+  projector::SilhouetteReport sil, sil_dec, sil_matched;
+  projector::ScoreReport at_probe, loo, at_probe_matched, loo_matched;
+  timed("silhouette: the stand-in and both decimations against dense, " +
+            std::to_string(layout.probes.size() + layout.views.size()) + " viewpoints",
         [&] {
           projector::SilhouetteOptions so2;
           so2.images_dir = (out / "images/silhouette").string();
           sil = projector::silhouette(dense, simple, layout, so2);
           so2.images_dir = (out / "images/silhouette_decimated").string();
           sil_dec = projector::silhouette(dense, decimated, layout, so2);
+          so2.images_dir.clear();
+          sil_matched = projector::silhouette(dense, matched, layout, so2);
         });
   timed("score: low-poly at every probe, then leave-one-out", [&] {
     projector::ScoreOptions sc;
@@ -206,6 +236,12 @@ DemoResult run_demo(const DemoOptions& opt) {
     sc.leave_one_out = true;
     sc.images_dir = (out / "images/score_loo").string();
     loo = projector::score(simple, files.layout, with_depth, sc);
+  });
+  timed("score: the same of panoprep's mesh at the stand-in's count", [&] {
+    projector::ScoreOptions sc;
+    at_probe_matched = projector::score(matched, files.layout, with_depth_matched, sc);
+    sc.leave_one_out = true;
+    loo_matched = projector::score(matched, files.layout, with_depth_matched, sc);
   });
 
   meshprep::log::info("[7/7] report");
@@ -232,19 +268,42 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.heading("Exact geometry against the low-poly stand-in");
   r.figures(exact, 420);
   r.heading("Decimation");
+  auto sil_row = [](const std::string& name, std::size_t faces, const projector::SilhouetteReport& s) {
+    return std::vector<std::string>{name, std::to_string(faces), fmt(100 * s.mean.coverage_error, 3),
+                                    fmt(100 * s.mean.wrong_surface, 3), fmt(s.mean.contour_chamfer_deg, 3)};
+  };
   r.table({"mesh", "faces", "coverage error (%)", "wrong surface (%)", "contour chamfer (deg)"},
-          {{"panoprep decimate (1 %)", std::to_string(dec.output_faces), fmt(100 * sil_dec.mean.coverage_error, 3),
-            fmt(100 * sil_dec.mean.wrong_surface, 3), fmt(sil_dec.mean.contour_chamfer_deg, 3)},
-           {"low-poly stand-in", std::to_string(ss.faces), fmt(100 * sil.mean.coverage_error, 3),
-            fmt(100 * sil.mean.wrong_surface, 3), fmt(sil.mean.contour_chamfer_deg, 3)}});
+          {sil_row("panoprep decimate (1 %)", dec.output_faces, sil_dec),
+           sil_row("panoprep decimate to the stand-in's count", dec_matched.output_faces, sil_matched),
+           sil_row("low-poly stand-in", ss.faces, sil)});
   r.paragraph(
       "Silhouette error against the dense mesh, mean over the probes and walk views. The decimator judged its "
-      "error as the angle the surface moves seen from the probes, the views and the walk volume; it stopped "
-      "with '" +
-      dec.stop_reason + "', largest collapse error " + fmt(dec.max_error_deg, 3) + " deg.");
+      "error as the angle the surface moves seen from the probes, the views and the walk volume; at 1 % it "
+      "stopped with '" +
+      dec.stop_reason + "', largest collapse error " + fmt(dec.max_error_deg, 3) + " deg; at the stand-in's " +
+      "count with '" + dec_matched.stop_reason + "', " + fmt(dec_matched.max_error_deg, 3) + " deg.");
   r.figures({{"images/silhouette_decimated/view0_diff.png", "decimated, view 0: difference"},
              {"images/silhouette_decimated/view0_contours.png", "decimated, view 0: contours"}},
             420);
+  auto score_row = [](const std::string& name, const projector::ScoreReport& a, const projector::ScoreReport& l) {
+    return std::vector<std::string>{name,
+                                    fmt(a.mean.ws_psnr_db),
+                                    fmt(a.mean.ssim, 4),
+                                    fmt(a.mean.flip, 4),
+                                    fmt(l.mean.ws_psnr_db),
+                                    fmt(l.mean.ssim, 4),
+                                    fmt(l.mean.flip, 4),
+                                    fmt(100 * l.mean.fallback_fraction, 2)};
+  };
+  r.table(
+      {"at the stand-in's count", "at-probe WS-PSNR (dB)", "at-probe SSIM", "at-probe FLIP",
+       "leave-one-out WS-PSNR (dB)", "leave-one-out SSIM", "leave-one-out FLIP", "leave-one-out fallback (%)"},
+      {score_row("panoprep decimate", at_probe_matched, loo_matched), score_row("low-poly stand-in", at_probe, loo)});
+  r.paragraph(
+      "Both meshes projected from the probes (each with depth maps of its own), mean over the probes: what the "
+      "headset shows with the automatic mesh against the hand-made stand-in at the same budget. Through the "
+      "probes at the walk views:");
+  r.figures(side_by_side, 420);
   r.heading("Silhouette of the low-poly mesh against the dense one");
   {
     std::vector<std::vector<std::string>> rows;

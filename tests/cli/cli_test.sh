@@ -310,6 +310,10 @@ JSON
     [[ -s "$DIR/demo/report.html" ]] || fail "no report.html"
     grep -q "images/overview.png" "$DIR/demo/report.html" || fail "the report shows no overview"
     [[ -s "$DIR/demo/images/overview.png" ]] || fail "no overview image"
+    # panoprep's mesh at the stand-in's budget, scored and shown beside it.
+    grep -q "panoprep decimate to the stand-in" "$DIR/demo/report.html" || fail "the report lacks the equal-budget row"
+    [[ -s "$DIR/demo/plaza_matched.glb" && -s "$DIR/demo/images/view0_matched_shaded.png" ]] ||
+      fail "no equal-budget mesh or render"
     ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
     ;;
   *)
