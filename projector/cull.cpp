@@ -7,6 +7,7 @@
 #include <chrono>
 #include <ostream>
 
+#include "meshprep/util/progress.h"
 #include "projector/latlong.h"
 #include "projector/ray_scene.h"
 
@@ -47,13 +48,16 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   for (auto& x : seen) x.store(0, std::memory_order_relaxed);
   // Pass 1: ray images.
   const int W = opt.image_width, H = W / 2;
-  for (const glm::dvec3& vp : vps)
+  meshprep::Progress progress("culling", vps.size() + 1);  // the face rays as one more
+  for (const glm::dvec3& vp : vps) {
     tbb::parallel_for(0, H, [&](int y) {
       for (int x = 0; x < W; ++x) {
         const Hit h = scene.intersect(vp, latlong_direction(x + 0.5, y + 0.5, W, H));
         if (h.hit()) seen[h.face].store(1, std::memory_order_relaxed);
       }
     });
+    progress.advance();
+  }
   for (auto& x : seen) rep.found_by_images += x.load();
   // Pass 2: direct rays to the faces the images missed.
   std::atomic<std::size_t> by_rays{0};
@@ -86,6 +90,7 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
     }
   });
   rep.found_by_face_rays = by_rays.load();
+  progress.finish();
   // Keep a ring around what is seen (by shared vertices).
   std::vector<char> keep(nf);
   for (std::size_t f = 0; f < nf; ++f) keep[f] = seen[f].load();

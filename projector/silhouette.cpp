@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "meshprep/stats.h"
+#include "meshprep/util/progress.h"
 #include "projector/latlong.h"
 
 namespace projector {
@@ -368,6 +369,7 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
   std::vector<glm::dvec3> piece_share(n_pieces, glm::dvec3(0.0));
   glm::dvec3 unattributed(0.0);
   PixelShares shares;
+  meshprep::Progress progress("silhouette", vps.size());
   for (auto& vp : vps) {
     const DepthView a = render_depth_view(sd, vp.position, opt.width),
                     b = render_depth_view(ss, vp.position, opt.width);
@@ -383,7 +385,9 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
       write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_contours.png")).string(), cont);
     }
     rep.viewpoints.push_back(r);
+    progress.advance();
   }
+  progress.finish();
   rep.mean.name = "mean";
   for (const auto& r : rep.viewpoints) {
     rep.mean.coverage_error += r.coverage_error / rep.viewpoints.size();

@@ -12,6 +12,7 @@
 
 #include "meshprep/decimate.h"
 #include "meshprep/util/memory.h"
+#include "meshprep/util/progress.h"
 #include "projector/depth_map.h"
 #include "projector/score.h"
 #include "projector/silhouette.h"
@@ -107,6 +108,9 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
   validate_sweep(params);
   std::vector<SweepRow> rows;
   std::vector<std::size_t> at(params.size(), 0);
+  std::size_t settings = 1;
+  for (const SweepParam& p : params) settings *= p.values.size();
+  meshprep::Progress progress("sweep", settings);
   struct Decimated {
     meshprep::Mesh mesh;
     double seconds;
@@ -164,6 +168,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
       row.contour_chamfer_deg = sil->second.contour_chamfer_deg;
     }
     rows.push_back(std::move(row));
+    progress.advance();
     std::size_t i = params.size();
     while (i > 0 && ++at[i - 1] == params[i - 1].values.size()) at[--i] = 0;
     if (i == 0) break;

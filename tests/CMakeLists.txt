@@ -25,6 +25,7 @@ add_executable(panoprep_tests
   viewing_region_test.cpp
   art_drop_test.cpp
   sweep_test.cpp
+  progress_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest
                                              GTest::gtest_main)

@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "cli/json_number.h"
 #include "meshprep/util/file.h"
+#include "meshprep/util/progress.h"
 #include "projector/art_drop.h"
 #include "projector/json_input.h"
 #include "samples/html_report.h"
@@ -103,8 +104,12 @@ Command add_check_command(CLI::App& app) {
             const projector::Manifest m = projector::read_manifest(o->manifest);
             std::vector<projector::SceneVerdict> verdicts;
             bool failed = false;
+            // The scenes of this shard: each one's renders and scores report through this.
+            const std::size_t mine = m.scenes.size() >= index ? (m.scenes.size() - index) / count + 1 : 0;
+            meshprep::Progress progress("check", mine);
             for (std::size_t i = index - 1; i < m.scenes.size(); i += count) {
               verdicts.push_back(projector::check_scene(m.scenes[i], {}));
+              progress.advance();
               const auto& v = verdicts.back();
               failed |= v.status == "fail";
               std::printf("%s: %s", v.name.c_str(), v.status.c_str());

@@ -15,6 +15,7 @@
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/util/check.h"
 #include "meshprep/util/group_by.h"
+#include "meshprep/util/progress.h"
 #include "meshprep/util/radix_sort.h"
 
 namespace meshprep::decimation {
@@ -32,6 +33,10 @@ DecimateResult Decimator::run() {
   changed_at_.assign(m_.vertex_count(), kNone);
   chain_next_.assign(m_.vertex_count(), kNone);
   chain_tail_.resize(m_.vertex_count());
+  // Faces removed toward the target (without one, the whole jumps at the end).
+  Progress progress("decimation", opt_.target_faces > 0 && live_.size() > opt_.target_faces
+                                      ? live_.size() - opt_.target_faces
+                                      : live_.size());
   while (true) {
     if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
     const auto t0 = std::chrono::steady_clock::now();
@@ -132,6 +137,7 @@ DecimateResult Decimator::run() {
                    deferred.size(), ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel),
                    ms(t_parallel, t3));
     }
+    if (opt_.target_faces > 0) progress.advance(alive_before - alive_);
     if (done == 0) {
       if (over_limit) r.stop_reason = "error limit reached";
       break;

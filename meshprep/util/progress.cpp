@@ -3,17 +3,32 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 
 #include "meshprep/util/log.h"
 
 namespace meshprep {
 
+namespace {
+std::atomic<int> live{0};  ///< Progress objects not yet finished
+}  // namespace
+
 Progress::Progress(std::string label, std::uint64_t total) : label_(std::move(label)), total_(total ? total : 1) {
   tty_ = ::isatty(STDERR_FILENO);
-  enabled_ = log::level() != log::Level::Quiet;
+  outermost_ = live.fetch_add(1) == 0;
+  enabled_ = outermost_ && log::level() != log::Level::Quiet;
 }
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+  // Left by an error: no "100 %" before its message, only the bar's line ended.
+  if (std::uncaught_exceptions() > 0 && !finished_) {
+    finished_ = true;
+    live.fetch_sub(1);
+    if (enabled_ && tty_ && shown_.load() >= 0) std::fputc('\n', stderr);
+    return;
+  }
+  finish();
+}
 
 void Progress::advance(std::uint64_t n) {
   const std::uint64_t d = done_.fetch_add(n) + n;
@@ -29,6 +44,7 @@ void Progress::advance(std::uint64_t n) {
 void Progress::finish() {
   if (finished_) return;
   finished_ = true;
+  live.fetch_sub(1);
   if (shown_.load() < 100) print(100);
   if (enabled_ && tty_) std::fputc('\n', stderr);
 }

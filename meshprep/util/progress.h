@@ -1,5 +1,7 @@
 // Progress of long work: a bar on a terminal, plain "progress: N%" lines
-// otherwise (for farms and CI logs), nothing with -q. Thread-safe.
+// otherwise (for farms and CI logs), nothing with -q. Thread-safe. Nested
+// work reports through the outermost one only: a sweep's or a check's
+// progress counts its rows or scenes, not each render or score inside.
 #pragma once
 
 #include <atomic>
@@ -29,6 +31,7 @@ class Progress {
   std::atomic<int> shown_{-1};
   std::mutex mutex_;
   bool tty_ = false, enabled_ = true, finished_ = false;
+  bool outermost_ = false;  ///< no other Progress was live when this one began
 };
 
 }  // namespace meshprep

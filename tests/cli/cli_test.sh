@@ -151,6 +151,7 @@ case "$case_name" in
     # Charged to pieces: the report lists the largest shares (at most 3).
     run 0 silhouette "$DIR/s/plaza_dense.glb" "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --report "$DIR/pieces.json" \
       --width 64 --pieces 3
+    grep -q '^progress: 100% (silhouette)$' "$DIR/stderr" || fail "silhouette showed no progress: $(cat "$DIR/stderr")"
     grep -q '"unattributed"' "$DIR/pieces.json" || fail "silhouette --pieces report lacks unattributed"
     [[ $(grep -c '"piece":' "$DIR/pieces.json") -ge 1 && $(grep -c '"piece":' "$DIR/pieces.json") -le 3 ]] ||
       fail "silhouette --pieces 3 listed $(grep -c '"piece":' "$DIR/pieces.json") pieces"
@@ -170,7 +171,9 @@ case "$case_name" in
     grep -q "plaza.json: no probe has a colour image" "$DIR/stderr" || fail "score without images: $(cat "$DIR/stderr")"
     # A sweep: 2 x 2 settings, a row each, the last parameter varying fastest.
     run 0 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --dense "$DIR/s/plaza_dense.glb" \
-      --param probes=2,3 --param depth-res=32,64 --out "$DIR/sw" -q
+      --param probes=2,3 --param depth-res=32,64 --out "$DIR/sw"
+    grep -q '^progress: 100% (sweep)$' "$DIR/stderr" || fail "sweep showed no progress: $(cat "$DIR/stderr")"
+    ! grep -q '(score)$' "$DIR/stderr" || fail "sweep showed its scores' own progress: $(cat "$DIR/stderr")"
     [[ "$(head -1 "$DIR/sw/sweep.csv")" == "probes,depth-res,seconds,peak_mb,faces,ws_psnr_db,wrong_surface,contour_chamfer_deg,fallback_fraction" ]] ||
       fail "sweep.csv header: $(head -1 "$DIR/sw/sweep.csv")"
     [[ "$(cut -d, -f1,2 "$DIR/sw/sweep.csv" | tail -4 | tr '\n' ' ')" == "2,32 2,64 3,32 3,64 " ]] || fail "sweep rows: $(cat "$DIR/sw/sweep.csv")"
@@ -209,6 +212,10 @@ assert len(ids) == len(set(ids)), "a source listed twice"
 assert len(ids) <= d["input_faces"] and max(ids) < d["input_faces"], (len(ids), d["input_faces"])
 PY
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02 -q
+    [[ ! -s "$DIR/stderr" ]] || fail "decimate -q still printed: $(cat "$DIR/stderr")"
+    # Long work shows progress: plain lines in a log, the last at 100 %.
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02
+    grep -q '^progress: 100% (decimation)$' "$DIR/stderr" || fail "decimate showed no progress: $(cat "$DIR/stderr")"
     # -v shows what each stage was given and achieved.
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/v.glb" --faces 500 --layout "$DIR/s/plaza.json" --cull -v
     for k in 'CleanReport\[' 'CullOptions\[' 'CullReport\[[0-9]+ of ' 'DecimateOptions\[faces <= 500, ' \
@@ -218,6 +225,8 @@ PY
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull \
       --cull-samples 4 --report "$DIR/c.json" -q
     grep -q '"removed_faces"' "$DIR/c.json" || fail "decimate --cull report lacks the cull block"
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull --cull-samples 4
+    grep -q '^progress: 100% (culling)$' "$DIR/stderr" || fail "culling showed no progress: $(cat "$DIR/stderr")"
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --ratio 0.02 --cull
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/e.glb" --max-error-deg 0.05 -q
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb"
@@ -281,6 +290,9 @@ PY
   {"name": "lost", "dense": "plaza_dense.glb", "simple": "nope.glb", "layout": "plaza.json"}]}
 JSON
     run 1 check "$DIR/s/drop3.json" --report-dir "$DIR/chk" --junit "$DIR/chk/junit.xml"
+    # Progress counts the scenes; the scores inside report through it.
+    grep -q '^progress: 100% (check)$' "$DIR/stderr" || fail "check showed no progress: $(cat "$DIR/stderr")"
+    ! grep -q '(score)$' "$DIR/stderr" || fail "check showed its scores' own progress: $(cat "$DIR/stderr")"
     grep -q '^good: pass$' "$DIR/stdout" || fail "check: the good scene did not pass: $(cat "$DIR/stdout")"
     grep -q '^heavy: fail; faces fail: faces is above the budget$' "$DIR/stdout" || fail "check: heavy did not fail on faces"
     grep -q '^lost: fail; input fail: .*nope.glb' "$DIR/stdout" || fail "check: the missing file was not named"
