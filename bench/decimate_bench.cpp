@@ -27,6 +27,7 @@
 #include "meshprep/decimate.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/spatial_order.h"
+#include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
 #include "projector/layout.h"
 #include "projector/silhouette.h"
@@ -78,8 +79,9 @@ meshprep::Mesh shuffled(const meshprep::Mesh& m, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  meshprep::use_large_pages(argv);           // as panoprep runs (every method here gets the same)
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as each case ends, even into a file
+  meshprep::use_large_pages(argv);                        // as panoprep runs (every method here gets the same)
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);               // a line as each case ends, even into a file
+  meshprep::log::set_level(meshprep::log::Level::Quiet);  // the rows only: no progress of each call
   samples::SampleOptions so;
   so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
   const int walk = argc > 2 ? std::atoi(argv[2]) : 8;

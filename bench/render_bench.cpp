@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "meshprep/util/log.h"
 #include "projector/image_metrics.h"
 #include "projector/latlong.h"
 #include "projector/reference.h"
@@ -52,6 +53,7 @@ double bare_rays_seconds(const RayScene& scene, const Camera& cam, std::size_t* 
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as each case ends, even into a file
+  meshprep::log::set_level(meshprep::log::Level::Quiet);  // the rows only: no progress of each call
   const int width = argc > 1 ? std::atoi(argv[1]) : 2048;
   const samples::SampleScene dense = samples::build_sample_scene();
   samples::SampleOptions lo;
