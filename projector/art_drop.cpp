@@ -3,6 +3,7 @@
 #include <chrono>
 #include <ostream>
 #include <set>
+#include <vector>
 
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
@@ -59,9 +60,9 @@ namespace {
 using nlohmann::json;
 
 void read_budgets(const JsonInput& in, const json& j, const std::string& where, Budgets& b) {
-  in.only_keys(
-      j, where,
-      {"max_faces", "max_wrong_surface", "max_contour_chamfer_deg", "min_ws_psnr_db", "max_fallback_fraction"});
+  std::vector<const char*> keys;  // the budgets' own names, from the one walk over them
+  for_each_budget(b, [&](const char* key, const std::optional<double>&) { keys.push_back(key); });
+  in.only_keys(j, where, keys);
   for_each_budget(b, [&](const char* key, std::optional<double>& out) {
     if (!j.contains(key)) return;
     const double v = in.number(j[key], where + "." + key);

@@ -34,13 +34,18 @@ class JsonInput {
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw meshprep::InputError(path_, where + ": " + what);
   }
-  void only_keys(const nlohmann::json& j, const std::string& where, std::initializer_list<const char*> keys) const {
+  /// `keys`: any range of names (strings or C strings).
+  template <class Keys>
+  void only_keys(const nlohmann::json& j, const std::string& where, const Keys& keys) const {
     if (!j.is_object()) fail(where, "must be an object");
     for (auto it = j.begin(); it != j.end(); ++it) {
       bool known = false;
-      for (const char* k : keys) known = known || it.key() == k;
+      for (const auto& k : keys) known = known || it.key() == k;
       if (!known) fail(where, "unknown field '" + it.key() + "'");
     }
+  }
+  void only_keys(const nlohmann::json& j, const std::string& where, std::initializer_list<const char*> keys) const {
+    only_keys<std::initializer_list<const char*>>(j, where, keys);
   }
   double number(const nlohmann::json& j, const std::string& where) const {
     if (!j.is_number()) fail(where, "must be a number");
