@@ -35,15 +35,18 @@ std::ostream& operator<<(std::ostream& os, const DecimateOptions& o) {
             << ", contour eye spacing " << o.contour_eye_spacing << " m, max normal turn " << o.max_normal_turn_deg
             << " deg, placement regularisation " << o.placement_regularisation
             << (o.remove_pieces ? ", pieces may be removed" : ", pieces kept") << ", thin piece size "
-            << o.thin_piece_size << " m, sort above spanning " << o.sort_above_spanning << "]";
+            << o.thin_piece_size << " m, sort above spanning " << o.sort_above_spanning
+            << (o.provenance ? ", provenance" : ", no provenance") << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const DecimateResult& r) {
-  return os << "DecimateResult[" << r.input_faces << " -> " << r.output_faces << " faces, max error " << r.max_error_deg
+  os << "DecimateResult[" << r.input_faces << " -> " << r.output_faces << " faces, max error " << r.max_error_deg
             << " deg, " << r.collapses << " collapses in " << r.passes << " passes, " << r.pieces_removed
             << " pieces removed, " << r.vertices_split << " vertices split, " << r.thin_pieces
             << " thin pieces, spanning " << r.spanning_faces << (r.sorted_spatially ? " (sorted)" : "") << ", '"
-            << r.stop_reason << "', " << r.seconds << " s, provenance of " << r.sources.size() << " faces]";
+            << r.stop_reason << "', " << r.seconds << " s, ";
+  if (r.sources_start.empty()) return os << "no provenance]";
+  return os << "provenance of " << r.sources.size() << " faces]";
 }
 
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {

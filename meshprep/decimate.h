@@ -117,6 +117,10 @@ struct DecimateOptions {
   /// shuffled, nearly every collapse waits for the serial walk, and misses
   /// cache (3-4x the time).
   double sort_above_spanning = 0.1;
+  /// Fill DecimateResult's provenance (off: it stays empty, and the
+  /// serial walk over every input face's merges is saved: 5 ms of a 270 ms
+  /// decimation of 400k faces).
+  bool provenance = true;
 };
 
 struct DecimateResult {

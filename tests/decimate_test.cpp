@@ -241,6 +241,26 @@ TEST(Decimate, ProvenanceListsEveryInputFaceOnceUnderTheOutputFaceThatCoversIt) 
   EXPECT_NEAR(covered_area, 6.0, 1e-9);
 }
 
+TEST(Decimate, WithoutProvenanceTheSameMeshComesOutAndNoListsAreFilled) {
+  Mesh with = testutil::make_sphere(24, 12, 1.0), without = with;
+  DecimateOptions o;
+  o.target_faces = 100;
+  const DecimateResult a = decimate(with, o);
+  o.provenance = false;
+  std::ostringstream so;
+  so << o;
+  EXPECT_NE(so.str().find(", no provenance]"), std::string::npos) << so.str();
+  const DecimateResult b = decimate(without, o);
+  EXPECT_EQ(a.sources_start.size(), a.output_faces + 1);
+  EXPECT_TRUE(b.sources_start.empty() && b.sources.empty());
+  std::ostringstream sb;
+  sb << b;
+  EXPECT_NE(sb.str().find(", no provenance]"), std::string::npos) << sb.str();
+  EXPECT_EQ(with.faces, without.faces);
+  EXPECT_EQ(with.positions, without.positions);
+  EXPECT_EQ(with.face_source, without.face_source);
+}
+
 TEST(Decimate, ProvenanceLeavesOutTheFacesOfRemovedPieces) {
   Mesh m = testutil::make_sphere(24, 12, 1.0);
   const std::size_t big = m.face_count();

@@ -6,7 +6,15 @@
 #include <cmath>
 #include <sstream>
 
+#include "meshprep/util/log.h"
+
 namespace testutil {
+
+namespace {
+// The suite's output is gtest's: no progress lines or warnings of the
+// library calls in it (the tests of those lines set the level they need).
+const bool quiet = (meshprep::log::set_level(meshprep::log::Level::Quiet), true);
+}  // namespace
 
 ScratchDir::ScratchDir() {
   static std::atomic<int> counter{0};

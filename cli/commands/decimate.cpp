@@ -152,6 +152,7 @@ Command add_decimate_command(CLI::App& app) {
             if (o->faces > 0) d.target_faces = o->faces;
             if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
             if (o->max_error >= 0) d.max_error_deg = o->max_error;
+            d.provenance = !o->provenance.empty();  // only when asked for
             show(d);
             const meshprep::DecimateResult r = meshprep::decimate(m, d);
             const double decimate_s = lap();

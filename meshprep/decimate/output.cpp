@@ -38,7 +38,7 @@ void Decimator::compact(DecimateResult& r) {
     out.face_source.push_back(m_.face_source[f]);
     if (m_.has_face_materials()) out.face_material.push_back(m_.face_material[f]);
   }
-  provenance(r);
+  if (opt_.provenance) provenance(r);
   m_ = std::move(out);
   PANOPREP_DCHECK_MESH(m_);
 }
