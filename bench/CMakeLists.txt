@@ -18,6 +18,10 @@ target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panopre
 add_executable(panoprep_bench_pipeline pipeline_bench.cpp)
 target_link_libraries(panoprep_bench_pipeline PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer)
 
+# Culling's reliability against its viewpoint count, from held-out viewpoints.
+add_executable(panoprep_bench_cull cull_bench.cpp)
+target_link_libraries(panoprep_bench_cull PRIVATE projector panoprep_samples TBB::tbb)
+
 # Each harness at a tiny size in the suite (bench/smoke.sh): it runs and prints its rows.
 if(PANOPREP_TESTS)
   set(smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh)
@@ -29,6 +33,8 @@ if(PANOPREP_TESTS)
   add_test(NAME bench.render
            COMMAND ${smoke} "^speed dense multiprobe depth;^quality low +scored best probe +mean WS-PSNR [0-9.]+ dB"
                    $<TARGET_FILE:panoprep_bench_render> 64)
+  add_test(NAME bench.cull COMMAND ${smoke} "^sample at detail;^walk samples +32 +face-ray viewpoints 16 +ring 1 +near eyes on .*holes"
+                                   $<TARGET_FILE:panoprep_bench_cull> 0.02 2 64 64)
   add_test(NAME bench.io COMMAND ${smoke} "^BM_panoprep_read/obj;^BM_openmesh_read/ply;^BM_panoprep_write/glb"
                                  $<TARGET_FILE:panoprep_bench_io> --benchmark_min_time=0.001)
   # Its files in the build tree, not the machine's /tmp (570 MB at detail 1).

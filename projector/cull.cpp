@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <ostream>
 
 #include "meshprep/util/progress.h"
@@ -14,8 +15,10 @@
 namespace projector {
 
 std::ostream& operator<<(std::ostream& os, const CullOptions& o) {
-  return os << "CullOptions[" << o.walk_samples << " walk samples, images " << o.image_width << " wide, "
-            << o.face_test_viewpoints << " viewpoints a face test, ring " << o.ring << ", seed " << o.seed << "]";
+  os << "CullOptions[" << o.walk_samples << " walk samples, images " << o.image_width << " wide, "
+     << o.face_test_viewpoints << " viewpoints a face test";
+  if (o.near_eyes) os << " and the nearest places of the walk volumes (" << o.near_eye_spacing << " m apart)";
+  return os << ", ring " << o.ring << ", seed " << o.seed << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const CullReport& r) {
@@ -60,6 +63,7 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   }
   for (auto& x : seen) rep.found_by_images += x.load();
   // Pass 2: direct rays to the faces the images missed.
+  constexpr std::size_t near_eyes_per_box = 16;
   std::atomic<std::size_t> by_rays{0};
   tbb::parallel_for(std::size_t(0), nf, [&](std::size_t f) {
     if (seen[f].load(std::memory_order_relaxed)) return;
@@ -73,8 +77,29 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
     for (std::size_t i = 0; i < vps.size(); ++i) order.emplace_back(glm::length(vps[i] - ctr), int(i));
     const std::size_t k = std::min<std::size_t>(order.size(), std::max(1, opt.face_test_viewpoints));
     std::partial_sort(order.begin(), order.begin() + k, order.end());
-    for (std::size_t i = 0; i < k; ++i) {
-      const glm::dvec3 vp = vps[order[i].second];
+    std::vector<glm::dvec3> eyes;
+    eyes.reserve(k + near_eyes_per_box * region.size());
+    for (std::size_t i = 0; i < k; ++i) eyes.push_back(vps[order[i].second]);
+    // Then the places of each walk volume nearest the face: what only a
+    // viewer close by sees (a basin's floor behind its rim, seen looking
+    // down over it) no sampled viewpoint may see.
+    // And the places it faces: along its normal (either side), which see a
+    // column's flank that the places in front of it see edge-on.
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    if (opt.near_eyes)
+      for (const Volume& v : region) {
+        for (const double top : {0.0, 1.0}) {
+          glm::dvec3 q = glm::clamp(ctr, v.min, v.max);
+          if (top > 0) q.y = v.max.y;
+          for (const glm::dvec2 o :
+               {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
+            eyes.push_back(glm::clamp(q + opt.near_eye_spacing * glm::dvec3(o.x, 0.0, o.y), v.min, v.max));
+        }
+        if (std::isfinite(n.x))
+          for (const double d : {-10.0, -3.0, -1.0, 1.0, 3.0, 10.0})
+            eyes.push_back(glm::clamp(ctr + d * n, v.min, v.max));
+      }
+    for (const glm::dvec3& vp : eyes) {
       for (const glm::dvec3& p : pts) {
         const glm::dvec3 d = p - vp;
         const double dist = glm::length(d);

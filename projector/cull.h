@@ -20,10 +20,19 @@
 namespace projector {
 
 struct CullOptions {
-  int walk_samples = 32;   ///< extra viewpoints in the viewing region
+  /// Extra viewpoints in the viewing region. 8: with the near places
+  /// (below) the holes a held-out viewer sees were the same from 0 to 128
+  /// samples (about 1-2e-6 of the solid angle on the sample) and 32 took
+  /// 1.6 s more (docs/decimation.md).
+  int walk_samples = 8;
   int image_width = 1024;  ///< width of the 360 ray images of the first pass
   int face_test_viewpoints = 16;
   int ring = 1;  ///< faces kept around the visible ones
+  /// Face rays also from each walk volume's places nearest the face (at
+  /// its height and at the volume's top, and near_eye_spacing metres to
+  /// either side along X and Z): surfaces only a viewer close by sees.
+  bool near_eyes = true;
+  double near_eye_spacing = 0.75;
   std::uint64_t seed = 1;
 };
 

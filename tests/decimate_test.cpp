@@ -704,6 +704,54 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   EXPECT_NE(s.str().find(removed), std::string::npos) << s.str();
 }
 
+TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {
+  // A 1 m square well, 1.1 m deep, under the walk volume (whose floor is at
+  // 1.2 m): its floor shows only to a viewer nearly above it, never to the
+  // probe 4 m away. Sampled viewpoints alone culled it; the walk volume's
+  // places nearest each face see it.
+  auto quad = [](glm::dvec3 o, glm::dvec3 u, glm::dvec3 v, int n) {
+    Mesh q = testutil::make_grid(n, 1.0);
+    for (auto& p : q.positions) p = o + p.x * u + p.z * v;
+    return q;
+  };
+  Mesh m = quad({-0.5, 0, 4.5}, {1, 0, 0}, {0, 0, 1}, 4);  // the floor
+  const std::size_t floor_faces = m.face_count();
+  for (const auto& [o, u] : std::vector<std::pair<glm::dvec3, glm::dvec3>>{{{-0.5, 0, 4.5}, {1, 0, 0}},
+                                                                           {{0.5, 0, 4.5}, {0, 0, 1}},
+                                                                           {{0.5, 0, 5.5}, {-1, 0, 0}},
+                                                                           {{-0.5, 0, 5.5}, {0, 0, -1}}})
+    m.append(quad(o, u, {0, 1.1, 0}, 2), glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));
+  const Mesh input = m;
+  projector::Layout l;
+  projector::Probe p;
+  p.name = "p";
+  p.position = {0, 1.7, 1};
+  l.probes.push_back(p);
+  projector::Volume v;
+  v.min = {-3, 1.2, 2};
+  v.max = {3, 2.0, 8};
+  l.walk_volumes = {v};
+  projector::CullOptions o;
+  o.walk_samples = 0;
+  o.ring = 0;
+  o.image_width = 512;
+  auto floor_left = [&](const Mesh& culled) {
+    std::size_t n = 0;
+    for (const auto s : culled.face_source) n += s < floor_faces;
+    return n;
+  };
+  Mesh sampled_only = input;
+  o.near_eyes = false;
+  projector::cull_invisible(sampled_only, l, o);
+  EXPECT_LT(floor_left(sampled_only), floor_faces);  // the failure this guards against
+  o.near_eyes = true;
+  std::ostringstream so;
+  so << o;
+  EXPECT_NE(so.str().find("nearest places of the walk volumes"), std::string::npos) << so.str();
+  projector::cull_invisible(m, l, o);
+  EXPECT_EQ(floor_left(m), floor_faces);
+}
+
 namespace {
 
 /// An open tube of radius r along +Y from `base`, `around` x `rings` quads.

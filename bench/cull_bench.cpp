@@ -1,0 +1,134 @@
+// How many viewpoints culling needs: the sample culled with N walk samples
+// (besides its probes and views), then looked at from held-out viewpoints
+// of the same viewing region (another seed) in 360 ray images finer than
+// culling's own: the share of the solid angle where a removed face was the
+// first surface (a hole the culled mesh would open there), the faces
+// removed, and the time. One line a case; the cases vary the walk samples,
+// the face rays' viewpoints and the ring.
+//   build/bin/panoprep_bench_cull [DETAIL] [HELD_OUT] [WIDTH] [CULL_WIDTH]
+// (defaults 1, 16, 2048 and culling's own 1024: the held-out images are
+// finer than culling's, so small faces between its rays count).
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <vector>
+
+#include <glm/gtc/constants.hpp>
+
+#include "meshprep/util/log.h"
+#include "projector/cull.h"
+#include "projector/latlong.h"
+#include "projector/ray_scene.h"
+#include "samples/sample_scene.h"
+
+namespace {
+
+/// Held-out viewpoints: uniform in the viewing region, from a seed culling never uses.
+std::vector<glm::dvec3> held_out(const projector::Layout& layout, int n) {
+  const std::vector<projector::Volume> region = layout.viewing_region();
+  std::vector<glm::dvec3> out;
+  std::uint64_t s = 0xC0FFEE1234567ull;
+  auto uniform = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return double(s >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (int i = 0; i < n && !region.empty(); ++i) {
+    const projector::Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
+    out.push_back(v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform()));
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  meshprep::log::set_level(meshprep::log::Level::Quiet);
+  samples::SampleOptions so;
+  so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
+  const int n_held = argc > 2 ? std::atoi(argv[2]) : 16;
+  const int W = argc > 3 ? std::atoi(argv[3]) : 2048, H = W / 2;
+  const int cull_width = argc > 4 ? std::atoi(argv[4]) : projector::CullOptions{}.image_width;
+  samples::SampleScene scene = samples::build_sample_scene(so);
+  meshprep::Mesh& dense = scene.mesh;
+  dense.face_source.resize(dense.face_count());
+  std::iota(dense.face_source.begin(), dense.face_source.end(), 0u);  // culled faces keep their input index
+  const std::vector<glm::dvec3> eyes = held_out(scene.layout, n_held);
+
+  // What the held-out eyes see first, once: each pixel's face and distance.
+  const projector::RayScene rays(dense);
+  struct First {
+    std::uint32_t face;
+    float t;
+  };
+  const std::size_t per_eye = std::size_t(W) * H;
+  std::vector<First> first(per_eye * eyes.size());
+  std::vector<double> row_weight(H);
+  for (int y = 0; y < H; ++y) row_weight[y] = std::cos(glm::pi<double>() / 2 - glm::pi<double>() * (y + 0.5) / H);
+  double hit_weight = 0;
+  for (std::size_t e = 0; e < eyes.size(); ++e) {
+    tbb::parallel_for(0, H, [&](int y) {
+      for (int x = 0; x < W; ++x) {
+        const projector::Hit h = rays.intersect(eyes[e], projector::latlong_direction(x + 0.5, y + 0.5, W, H));
+        first[e * per_eye + std::size_t(y) * W + x] = {h.hit() ? h.face : 0xffffffffu, float(h.t)};
+      }
+    });
+    for (std::size_t i = 0; i < per_eye; ++i)
+      if (first[e * per_eye + i].face != 0xffffffffu) hit_weight += row_weight[i / W];
+  }
+  std::printf("sample at detail %.3g: %zu faces; %zu held-out viewpoints in the viewing region, %d x %d rays each\n",
+              so.detail, dense.face_count(), eyes.size(), W, H);
+
+  struct Case {
+    int walk_samples, face_test_viewpoints, ring;
+    bool near_eyes;
+  };
+  const Case cases[] = {{0, 1, 0, false},  {8, 1, 0, false},   {32, 1, 0, false},   {128, 1, 0, false},
+                        {0, 16, 0, false}, {32, 16, 0, false}, {128, 16, 0, false}, {32, 16, 1, false},
+                        {0, 16, 0, true},  {8, 16, 0, true},   {32, 16, 0, true},   {0, 16, 1, true},
+                        {8, 16, 1, true},  {32, 16, 1, true},  {128, 16, 1, true}};
+  for (const Case c : cases) {
+    projector::CullOptions opt;
+    opt.walk_samples = c.walk_samples;
+    opt.face_test_viewpoints = c.face_test_viewpoints;
+    opt.ring = c.ring;
+    opt.near_eyes = c.near_eyes;
+    opt.image_width = cull_width;
+    meshprep::Mesh m = dense;
+    const auto t0 = std::chrono::steady_clock::now();
+    const projector::CullReport r = projector::cull_invisible(m, scene.layout, opt);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<char> kept(dense.face_count(), 0);
+    for (const std::uint32_t f : m.face_source) kept[f] = 1;
+    // A hole: where a removed face was first, the culled mesh shows
+    // something farther or nothing (a coincident twin that stayed is none).
+    const projector::RayScene culled(m);
+    std::atomic<std::size_t> hole_pixels{0}, removed_pixels{0};
+    std::vector<double> hole_rows(eyes.size() * H, 0.0);
+    tbb::parallel_for(std::size_t(0), eyes.size() * H, [&](std::size_t row) {
+      const std::size_t e = row / H;
+      const int y = int(row % H);
+      for (int x = 0; x < W; ++x) {
+        const First f = first[e * per_eye + std::size_t(y) * W + x];
+        if (f.face == 0xffffffffu || kept[f.face]) continue;
+        ++removed_pixels;
+        const projector::Hit h = culled.intersect(eyes[e], projector::latlong_direction(x + 0.5, y + 0.5, W, H));
+        if (!h.hit() || h.t > f.t * (1 + 1e-3) + 1e-4) hole_rows[row] += row_weight[y], ++hole_pixels;
+      }
+    });
+    double hole = 0;
+    for (const double r : hole_rows) hole += r;
+    std::printf(
+        "walk samples %3d  face-ray viewpoints %2d  ring %d  near eyes %-3s  viewpoints %3zu  removed %8zu faces "
+        "(%5.2f %%)  "
+        "%6.2f s  holes %.3g of the seen solid angle (%zu pixels; %zu showed a removed face)\n",
+        c.walk_samples, c.face_test_viewpoints, c.ring, c.near_eyes ? "on" : "off", r.viewpoints, r.removed_faces,
+        100.0 * double(r.removed_faces) / double(dense.face_count()), seconds, hole / std::max(hit_weight, 1e-300),
+        hole_pixels.load(), removed_pixels.load());
+  }
+}
