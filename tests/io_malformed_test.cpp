@@ -83,6 +83,21 @@ TEST_F(Malformed, PlyHugeCount) {
              "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\nproperty float x\nend_header\n",
              "more than the file holds");
 }
+// Found by fuzzing: list lengths that no integer holds (4e95, NaN, a
+// fraction, more items than bytes) reached a float-to-integer cast.
+TEST_F(Malformed, PlyListLengthsNoIntegerHolds) {
+  const std::string other =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element extra 1\nproperty list uchar int values\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+  for (const char* n : {"4e95", "nan", "2.5", "-1", "100000"})
+    expect_bad("a.ply", other + n + " 1 2\n3 0 1 2\n", "bad list length in element 'extra'");
+  const std::string face =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  for (const char* n : {"4e95", "nan", "2.5"})
+    expect_bad("a.ply", face + n + " 0 1 2\n", "face 0 has a bad vertex count");
+}
 TEST_F(Malformed, PlyNoMagic) { expect_bad("a.ply", "PLX\n", "not a PLY file"); }
 TEST_F(Malformed, PlyNoEndHeader) { expect_bad("a.ply", "ply\nformat ascii 1.0\n", "end_header"); }
 TEST_F(Malformed, PlyEmpty) { expect_bad("a.ply", "", "not a PLY file"); }

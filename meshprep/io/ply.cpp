@@ -71,6 +71,18 @@ class BodyReader {
     if (f == Format::Ascii) text_.next_line();
   }
 
+  /// Reads a list's length into `n`: false unless it is a whole number
+  /// from 0 to `limit`, and no more items than bytes are left (each takes
+  /// at least one). (A float count of 4e95 or NaN reached a cast to an
+  /// integer: undefined; found by fuzzing.)
+  bool list_length(Type count_type, double limit, std::size_t& n) {
+    const double v = read(count_type);
+    const double left = double(fmt_ == Format::Ascii ? body_.size() : body_.size() - pos_);
+    if (!(v >= 0 && v <= limit && v <= left && v == std::floor(v))) return false;
+    n = static_cast<std::size_t>(v);
+    return true;
+  }
+
   double read(Type t) {
     if (fmt_ == Format::Ascii) return read_ascii();
     const std::size_t n = type_size(t);
@@ -293,9 +305,9 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
             body.read(p.type);
             continue;
           }
-          double n = body.read(p.count_type);
-          if (n < 0 || n > 1e6) throw InputError(path, "face " + std::to_string(k) + " has a bad vertex count");
-          const std::size_t cnt = static_cast<std::size_t>(n);
+          std::size_t cnt = 0;
+          if (!body.list_length(p.count_type, 1e6, cnt))
+            throw InputError(path, "face " + std::to_string(k) + " has a bad vertex count");
           if (static_cast<int>(i) != iidx) {
             for (std::size_t j = 0; j < cnt; ++j) body.read(p.type);
             continue;
@@ -320,9 +332,10 @@ Mesh read_ply(std::string_view bytes, const std::string& path, Diagnostics& diag
       for (std::uint64_t k = 0; k < e.count; ++k)
         for (const Property& p : e.props) {
           if (p.is_list) {
-            double n = body.read(p.count_type);
-            if (n < 0) throw InputError(path, "negative list length in element '" + e.name + "'");
-            for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) body.read(p.type);
+            std::size_t n = 0;
+            if (!body.list_length(p.count_type, 4294967295.0, n))
+              throw InputError(path, "bad list length in element '" + e.name + "'");
+            for (std::size_t j = 0; j < n; ++j) body.read(p.type);
           } else {
             body.read(p.type);
           }
