@@ -661,6 +661,24 @@ TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
 
 #include "projector/cull.h"
 
+namespace {
+
+/// One probe, and a walk volume 6 x 0.8 x 6 m in front of z = 2.
+projector::Layout probe_and_walk_volume(const glm::dvec3& probe) {
+  projector::Layout l;
+  projector::Probe p;
+  p.name = "p";
+  p.position = probe;
+  l.probes.push_back(p);
+  projector::Volume v;
+  v.min = {-3, 1.2, 2};
+  v.max = {3, 2.0, 8};
+  l.walk_volumes = {v};
+  return l;
+}
+
+}  // namespace
+
 TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   // The viewing region is in front (z > 0) of wall A at z = -2; wall B at
   // z = -4 is behind A and smaller, so nobody in the region sees it. A
@@ -675,15 +693,7 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   m.append(wall(-4.0, 10.0, 10), glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));
   const std::size_t b_faces = m.face_count() - a_faces;
   m.append(wall(-1.5, 0.004, 1), glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));  // an 8 mm tile
-  projector::Layout l;
-  projector::Probe p;
-  p.name = "p";
-  p.position = {0, 1.7, 5};
-  l.probes.push_back(p);
-  projector::Volume v;
-  v.min = {-3, 1.2, 2};
-  v.max = {3, 2.0, 8};
-  l.walk_volumes = {v};
+  const projector::Layout l = probe_and_walk_volume({0, 1.7, 5});
   projector::CullOptions o;
   o.ring = 0;
   o.image_width = 256;  // coarse on purpose: the tile falls between image rays
@@ -722,15 +732,7 @@ TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {
                                                                            {{-0.5, 0, 5.5}, {0, 0, -1}}})
     m.append(quad(o, u, {0, 1.1, 0}, 2), glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));
   const Mesh input = m;
-  projector::Layout l;
-  projector::Probe p;
-  p.name = "p";
-  p.position = {0, 1.7, 1};
-  l.probes.push_back(p);
-  projector::Volume v;
-  v.min = {-3, 1.2, 2};
-  v.max = {3, 2.0, 8};
-  l.walk_volumes = {v};
+  const projector::Layout l = probe_and_walk_volume({0, 1.7, 1});
   projector::CullOptions o;
   o.walk_samples = 0;
   o.ring = 0;
