@@ -41,10 +41,10 @@ std::ostream& operator<<(std::ostream& os, const DecimateOptions& o) {
 
 std::ostream& operator<<(std::ostream& os, const DecimateResult& r) {
   os << "DecimateResult[" << r.input_faces << " -> " << r.output_faces << " faces, max error " << r.max_error_deg
-            << " deg, " << r.collapses << " collapses in " << r.passes << " passes, " << r.pieces_removed
-            << " pieces removed, " << r.vertices_split << " vertices split, " << r.thin_pieces
-            << " thin pieces, spanning " << r.spanning_faces << (r.sorted_spatially ? " (sorted)" : "") << ", '"
-            << r.stop_reason << "', " << r.seconds << " s, ";
+     << " deg, " << r.collapses << " collapses in " << r.passes << " passes, " << r.pieces_removed
+     << " pieces removed, " << r.vertices_split << " vertices split, " << r.thin_pieces << " thin pieces, spanning "
+     << r.spanning_faces << (r.sorted_spatially ? " (sorted)" : "") << ", '" << r.stop_reason << "', " << r.seconds
+     << " s, ";
   if (r.sources_start.empty()) return os << "no provenance]";
   return os << "provenance of " << r.sources.size() << " faces]";
 }

@@ -15,8 +15,8 @@ std::atomic<int> live{0};  ///< Progress objects not yet finished
 
 Progress::Progress(std::string label, std::uint64_t total) : label_(std::move(label)), total_(total ? total : 1) {
   tty_ = ::isatty(STDERR_FILENO);
-  outermost_ = live.fetch_add(1) == 0;
-  enabled_ = outermost_ && log::level() != log::Level::Quiet;
+  const bool outermost = live.fetch_add(1) == 0;  // else nested work: the outer one reports
+  enabled_ = outermost && log::level() != log::Level::Quiet;
 }
 
 Progress::~Progress() {

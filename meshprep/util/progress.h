@@ -31,7 +31,6 @@ class Progress {
   std::atomic<int> shown_{-1};
   std::mutex mutex_;
   bool tty_ = false, enabled_ = true, finished_ = false;
-  bool outermost_ = false;  ///< no other Progress was live when this one began
 };
 
 }  // namespace meshprep
