@@ -80,11 +80,11 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
     std::vector<glm::dvec3> eyes;
     eyes.reserve(k + near_eyes_per_box * region.size());
     for (std::size_t i = 0; i < k; ++i) eyes.push_back(vps[order[i].second]);
-    // Then the places of each walk volume nearest the face: what only a
-    // viewer close by sees (a basin's floor behind its rim, seen looking
-    // down over it) no sampled viewpoint may see.
-    // And the places it faces: along its normal (either side), which see a
-    // column's flank that the places in front of it see edge-on.
+    // Then each walk volume's places nearest the face, which see what only
+    // a viewer close by sees (a basin's floor behind its rim, looking down
+    // over it), and the places it faces (along its normal, either side),
+    // which see a column's flank that the places in front of it see
+    // edge-on. No sampled viewpoint need stand there.
     const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
     if (opt.near_eyes)
       for (const Volume& v : region) {

@@ -2,13 +2,16 @@
 // viewer can be are removed before decimation (backs of buildings,
 // undersides, interiors cost nothing).
 //
-// Conservative in two passes: 360 ray images from the probes, the views and
-// `walk_samples` seeded points of the viewing region mark the faces they hit;
-// every face not marked is then tested directly, with rays from its
-// `face_test_viewpoints` nearest viewpoints to its centroid and to points
-// near its corners (small faces that image rays step over are found this
-// way). A face stays when any ray reaches it, or when it is within `ring`
-// faces (by shared vertices) of a face that stays.
+// Two passes: 360 ray images from the probes, the views and `walk_samples`
+// seeded points of the viewing region mark the faces they hit; every face
+// not marked is then tested directly, with rays to its centroid and to
+// points near its corners (small faces that image rays step over are found
+// this way) from its `face_test_viewpoints` nearest viewpoints and from the
+// viewing region's places nearest it and along its normal (`near_eyes`). A
+// face stays when any ray reaches it, or when it is within `ring` faces (by
+// shared vertices) of a face that stays. Measured from held-out viewpoints
+// (bench/cull_bench.cpp): 1e-6 of what a viewer sees on the sample shows a
+// removed face, against 7e-4 from sampled viewpoints alone.
 #pragma once
 
 #include <cstdint>
@@ -30,7 +33,9 @@ struct CullOptions {
   int ring = 1;  ///< faces kept around the visible ones
   /// Face rays also from each walk volume's places nearest the face (at
   /// its height and at the volume's top, and near_eye_spacing metres to
-  /// either side along X and Z): surfaces only a viewer close by sees.
+  /// either side along X and Z) and along its normal (1, 3 and 10 m, either
+  /// side, clamped into the volume): surfaces only a viewer close by, or
+  /// one facing them, sees.
   bool near_eyes = true;
   double near_eye_spacing = 0.75;
   std::uint64_t seed = 1;
