@@ -23,28 +23,9 @@
 #include "meshprep/util/log.h"
 #include "projector/cull.h"
 #include "projector/latlong.h"
+#include "projector/layout.h"
 #include "projector/ray_scene.h"
 #include "samples/sample_scene.h"
-
-namespace {
-
-/// Held-out viewpoints: uniform in the viewing region, from a seed culling never uses.
-std::vector<glm::dvec3> held_out(const projector::Layout& layout, int n) {
-  const std::vector<projector::Volume> region = layout.viewing_region();
-  std::vector<glm::dvec3> out;
-  std::uint64_t s = 0xC0FFEE1234567ull;
-  auto uniform = [&] {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return double(s >> 11) * (1.0 / 9007199254740992.0);
-  };
-  for (int i = 0; i < n && !region.empty(); ++i) {
-    const projector::Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
-    out.push_back(v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform()));
-  }
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -58,7 +39,8 @@ int main(int argc, char** argv) {
   meshprep::Mesh& dense = scene.mesh;
   dense.face_source.resize(dense.face_count());
   std::iota(dense.face_source.begin(), dense.face_source.end(), 0u);  // culled faces keep their input index
-  const std::vector<glm::dvec3> eyes = held_out(scene.layout, n_held);
+  // Held-out viewpoints: from a seed culling never uses.
+  const std::vector<glm::dvec3> eyes = projector::sample_viewing_region(scene.layout, n_held, 0xC0FFEE1234567ull);
 
   // What the held-out eyes see first, once: each pixel's face and distance.
   const projector::RayScene rays(dense);

@@ -36,15 +36,8 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   for (const auto& p : layout.probes) vps.push_back(p.position);
   for (const auto& v : layout.views) vps.push_back(v);
   const std::vector<Volume> region = layout.viewing_region();
-  std::uint64_t s = opt.seed * 0x9E3779B97F4A7C15ull + 3;
-  auto uniform = [&] {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return double(s >> 11) * (1.0 / 9007199254740992.0);
-  };
-  for (int i = 0; i < opt.walk_samples && !region.empty(); ++i) {
-    const Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
-    vps.push_back(v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform()));
-  }
+  for (const glm::dvec3& p : sample_viewing_region(layout, opt.walk_samples, opt.seed * 0x9E3779B97F4A7C15ull + 3))
+    vps.push_back(p);
   rep.viewpoints = vps.size();
   const std::size_t nf = m.face_count();
   std::vector<std::atomic<char>> seen(nf);

@@ -36,6 +36,20 @@ std::vector<Volume> Layout::viewing_region() const {
   return {v};
 }
 
+std::vector<glm::dvec3> sample_viewing_region(const Layout& layout, int n, std::uint64_t s) {
+  const std::vector<Volume> region = layout.viewing_region();
+  std::vector<glm::dvec3> out;
+  auto uniform = [&] {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return double(s >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (int i = 0; i < n && !region.empty(); ++i) {
+    const Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
+    out.push_back(v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform()));
+  }
+  return out;
+}
+
 meshprep::ViewingRegion to_viewing_region(const Layout& l) {
   meshprep::ViewingRegion r;
   for (const auto& p : l.probes) r.points.push_back(p.position);

@@ -47,6 +47,12 @@ struct Layout {
 /// the viewing region (walk volumes, or the probes' grown box) as boxes.
 meshprep::ViewingRegion to_viewing_region(const Layout& layout);
 
+/// `n` points drawn uniformly in the viewing region (a volume at random,
+/// then a point in it) from `state` (an xorshift64 state, not 0): the walk
+/// samples of culling and of the silhouette metrics. Empty when the
+/// layout has no viewing region.
+std::vector<glm::dvec3> sample_viewing_region(const Layout& layout, int n, std::uint64_t state);
+
 /// Reads and checks a layout (unknown fields, missing names or positions,
 /// duplicate names, non-finite numbers and wrong types are InputErrors).
 /// Image paths come back resolved against the layout's folder.

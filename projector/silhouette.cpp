@@ -344,19 +344,9 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
   std::vector<ViewpointSilhouette> vps;
   for (const Probe& p : layout.probes) vps.push_back({p.name, p.position});
   for (std::size_t i = 0; i < layout.views.size(); ++i) vps.push_back({"view" + std::to_string(i), layout.views[i]});
-  if (opt.walk_samples > 0) {
-    const std::vector<Volume> region = layout.viewing_region();
-    std::uint64_t s = opt.seed * 0x9E3779B97F4A7C15ull + 7;
-    auto uniform = [&] {
-      s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-      return double(s >> 11) * (1.0 / 9007199254740992.0);
-    };
-    for (int i = 0; i < opt.walk_samples && !region.empty(); ++i) {
-      const Volume& v = region[static_cast<std::size_t>(uniform() * region.size()) % region.size()];
-      const glm::dvec3 p = v.min + (v.max - v.min) * glm::dvec3(uniform(), uniform(), uniform());
-      vps.push_back({"walk" + std::to_string(i), p});
-    }
-  }
+  const std::vector<glm::dvec3> walk =
+      sample_viewing_region(layout, opt.walk_samples, opt.seed * 0x9E3779B97F4A7C15ull + 7);
+  for (std::size_t i = 0; i < walk.size(); ++i) vps.push_back({"walk" + std::to_string(i), walk[i]});
   if (!opt.images_dir.empty()) std::filesystem::create_directories(opt.images_dir);
   SilhouetteReport rep;
   // Pieces of the dense mesh as `info` counts them (exactly coincident
