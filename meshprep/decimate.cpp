@@ -31,12 +31,13 @@ std::ostream& operator<<(std::ostream& os, const DecimateOptions& o) {
     os << "(from the walk volumes)";
   else
     os << o.point_viewer_area << " m^2";
-  return os << ", border weight " << o.border_weight << ", contour weight " << o.contour_weight
-            << ", contour eye spacing " << o.contour_eye_spacing << " m, max normal turn " << o.max_normal_turn_deg
-            << " deg, placement regularisation " << o.placement_regularisation
-            << (o.remove_pieces ? ", pieces may be removed" : ", pieces kept") << ", thin piece size "
-            << o.thin_piece_size << " m, sort above spanning " << o.sort_above_spanning
-            << (o.provenance ? ", provenance" : ", no provenance") << "]";
+  os << ", border weight " << o.border_weight << ", contour weight " << o.contour_weight << ", contour eye spacing "
+     << o.contour_eye_spacing << " m, max normal turn " << o.max_normal_turn_deg << " deg, placement regularisation "
+     << o.placement_regularisation << (o.remove_pieces ? ", pieces may be removed" : ", pieces kept")
+     << ", thin piece size " << o.thin_piece_size << " m, sort above spanning " << o.sort_above_spanning
+     << (o.provenance ? ", provenance" : ", no provenance");
+  if (!o.hidden_sources.empty()) os << ", " << o.hidden_sources.size() << " hidden faces";
+  return os << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const DecimateResult& r) {

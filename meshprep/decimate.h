@@ -121,6 +121,13 @@ struct DecimateOptions {
   /// serial walk over every input face's merges is saved: 5 ms of a 270 ms
   /// decimation of 400k faces).
   bool provenance = true;
+  /// The face_source ids of faces no viewer sees (projector/cull.h), sorted.
+  /// They stay in the mesh while it is decimated, their planes weighted by
+  /// kHiddenWeight (so that no border is cut where they were), and the
+  /// output faces that stand for nothing else are dropped at the end. At
+  /// 0.2 % this took 6 % off the wrong surface on the sample and the 5M
+  /// scene, where removing them first added 21 % (docs/decimation.md).
+  std::vector<std::uint32_t> hidden_sources;
 };
 
 struct DecimateResult {
@@ -131,6 +138,7 @@ struct DecimateResult {
   std::size_t passes = 0;          ///< passes over the mesh that collapsed something
   std::size_t vertices_split = 0;  ///< non-manifold vertices split first (split_non_manifold_vertices)
   std::size_t thin_pieces = 0;     ///< pieces weighted as thin (DecimateOptions::thin_piece_size)
+  std::size_t hidden_dropped = 0;  ///< output faces dropped at the end: they stood for hidden faces only
   /// The fraction of the input's faces that spanned blocks, and whether the
   /// mesh was put in spatial order for it (DecimateOptions::sort_above_spanning).
   double spanning_faces = 0;

@@ -714,6 +714,36 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   EXPECT_NE(s.str().find(removed), std::string::npos) << s.str();
 }
 
+TEST(Decimate, HiddenFacesWeighAlmostNothingAndWhatStandsForThemOnlyIsDropped) {
+  // Wall A at z = -2 in front, wall B at z = -4 behind it, hidden. Both
+  // flatten to 2 faces; B's go at the end, and no list holds its faces.
+  auto wall = [](double z, int n) {
+    Mesh w = testutil::make_grid(n, 4.0);
+    for (auto& p : w.positions) p = glm::dvec3(p.x - 2.0, p.z, z);
+    return w;
+  };
+  Mesh m = wall(-2.0, 8);
+  const std::size_t a_faces = m.face_count();
+  m.append(wall(-4.0, 8), glm::dmat4(1.0), static_cast<std::uint32_t>(a_faces));
+  clean(m);
+  DecimateOptions o;
+  o.target_faces = 4;
+  o.viewing.points = {{0, 2, 5}};
+  for (std::uint32_t s = static_cast<std::uint32_t>(a_faces); s < 2 * a_faces; ++s) o.hidden_sources.push_back(s);
+  std::ostringstream so;
+  so << o;
+  EXPECT_NE(so.str().find(std::to_string(a_faces) + " hidden faces"), std::string::npos) << so.str();
+  const DecimateResult r = decimate(m, o);
+  EXPECT_EQ(r.hidden_dropped, 2u) << r.stop_reason;
+  EXPECT_EQ(r.output_faces, 2u);
+  EXPECT_NE(r.stop_reason.find("then 2 faces that stood for hidden faces only dropped"), std::string::npos)
+      << r.stop_reason;
+  for (const auto& p : m.positions) EXPECT_EQ(p.z, -2.0);
+  std::vector<int> listed(2 * a_faces, 0);
+  for (const std::uint32_t s : r.sources) ++listed[s];
+  for (std::size_t s = 0; s < listed.size(); ++s) EXPECT_EQ(listed[s], s < a_faces ? 1 : 0) << "source " << s;
+}
+
 TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {
   // A 1 m square well, 1.1 m deep, under the walk volume (whose floor is at
   // 1.2 m): its floor shows only to a viewer nearly above it, never to the

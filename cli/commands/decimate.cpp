@@ -1,4 +1,5 @@
 // panoprep clean IN -o OUT, panoprep decimate IN -o OUT (--faces N | --ratio R | --max-error-deg E)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -100,7 +101,9 @@ Command add_decimate_command(CLI::App& app) {
   sub->add_option("--report", o->report, "JSON report");
   sub->add_option("--provenance", o->provenance,
                   "JSON: for each output face, the input faces (file order) it stands for");
-  sub->add_flag("--cull", o->cull, "With a layout, first remove the faces no viewer can see");
+  sub->add_flag("--cull", o->cull,
+                "With a layout, find the faces no viewer can see: they weigh almost nothing, and what stands for "
+                "them only is dropped at the end");
   sub->add_option("--cull-ring", o->cull_opt.ring, "Faces kept around the visible ones")
       ->capture_default_str()
       ->check(CLI::Range(0, 16));
@@ -145,7 +148,18 @@ Command add_decimate_command(CLI::App& app) {
             const bool cull = o->cull;
             if (cull) {
               show(o->cull_opt);
-              cr = projector::cull_invisible(m, l, o->cull_opt);
+              // Found on a copy and left in the mesh: cut out, they left
+              // borders the decimation had to hold (docs/decimation.md).
+              meshprep::Mesh culled = m;
+              cr = projector::cull_invisible(culled, l, o->cull_opt);
+              std::vector<char> kept(
+                  m.face_count() ? *std::max_element(m.face_source.begin(), m.face_source.end()) + 1 : 0, 0);
+              for (const std::uint32_t s : culled.face_source) kept[s] = 1;
+              for (const std::uint32_t s : m.face_source)
+                if (!kept[s]) d.hidden_sources.push_back(s);
+              std::sort(d.hidden_sources.begin(), d.hidden_sources.end());
+              d.hidden_sources.erase(std::unique(d.hidden_sources.begin(), d.hidden_sources.end()),
+                                     d.hidden_sources.end());
               show(cr);
             }
             const double cull_s = lap();
@@ -184,6 +198,7 @@ Command add_decimate_command(CLI::App& app) {
                                   {"passes", r.passes},
                                   {"non_manifold_vertices_split", r.vertices_split},
                                   {"thin_pieces", r.thin_pieces},
+                                  {"hidden_dropped", r.hidden_dropped},
                                   {"spanning_faces", r.spanning_faces},
                                   {"sorted_spatially", r.sorted_spatially},
                                   {"stop_reason", r.stop_reason},
@@ -194,7 +209,7 @@ Command add_decimate_command(CLI::App& app) {
                                     {"write", write_s}, {"total", read_s + clean_s + cull_s + decimate_s + write_s}};
               j["peak_memory_mb"] = meshprep::peak_memory_mb();
               if (cull)
-                j["cull"] = {{"viewpoints", cr.viewpoints},           {"removed_faces", cr.removed_faces},
+                j["cull"] = {{"viewpoints", cr.viewpoints},           {"hidden_faces", cr.removed_faces},
                              {"found_by_images", cr.found_by_images}, {"found_by_face_rays", cr.found_by_face_rays},
                              {"kept_by_ring", cr.kept_by_ring},       {"seconds", cr.seconds}};
               meshprep::write_file_atomic(o->report, j.dump(2) + "\n");

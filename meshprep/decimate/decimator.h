@@ -51,6 +51,10 @@ constexpr double kThinContourPower = 0.5;
 /// Quadric errors up to this x their area (1e-6 rad RMS) are rounding:
 /// they neither move a vertex off an exact position nor count as error.
 constexpr double kRoundingCost = 1e-12;
+/// The weight of a hidden face's planes (DecimateOptions::hidden_sources),
+/// against 1 for a seen one. 1e-3 was the best of 0.1 / 0.01 / 1e-3 / 1e-4
+/// on the sample and the 5M scene at 0.2 % (docs/decimation.md).
+constexpr double kHiddenWeight = 1e-3;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
 /// Vertices per block of a pass's parallel part: large, as a collapse
@@ -278,6 +282,16 @@ class Decimator {
 
   /// Debug builds: every live face has three distinct live vertices.
   void check_faces() const;
+
+  /// Face f (its index at the start: faces keep it through collapses) is
+  /// one no viewer sees (DecimateOptions::hidden_sources).
+  bool hidden(std::uint32_t f) const {
+    return !opt_.hidden_sources.empty() &&
+           std::binary_search(opt_.hidden_sources.begin(), opt_.hidden_sources.end(), m_.face_source[f]);
+  }
+
+  /// Drops the live faces that stand for hidden faces only; returns how many.
+  std::size_t drop_hidden();
 
   void compact(DecimateResult& r);
 

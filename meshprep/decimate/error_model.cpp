@@ -115,6 +115,7 @@ void Decimator::build_quadrics() {
       }
       const glm::dvec3 u = n / len;
       face_weight[f] = weight_at((a + b + c) / 3.0);
+      if (hidden(f)) face_weight[f].importance *= kHiddenWeight;
       plane[f] = {u, -glm::dot(u, a - centre_), 0.5 * len * face_weight[f].inv_d2 * face_weight[f].importance};
       area[f] = 0.5 * len;
       if (!facing.empty()) eyes.facing(n, a, &facing[f * words]);

@@ -1,6 +1,9 @@
 // The result: the live faces compacted into the output mesh, and each
 // output face's provenance (the input faces it stands for).
 
+#include <algorithm>
+#include <string>
+
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/util/check.h"
 #include "meshprep/util/group_by.h"
@@ -17,7 +20,36 @@ void Decimator::check_faces() const {
 #endif
 }
 
+std::size_t Decimator::drop_hidden() {
+  if (opt_.hidden_sources.empty()) return 0;
+  // Each seen input face marks the live face it merged into.
+  std::vector<char> seen(merged_into_.size(), 0);
+  for (std::uint32_t f = 0; f < merged_into_.size(); ++f) {
+    if (hidden(f)) continue;
+    std::uint32_t g = f;
+    while (merged_into_[g] != kNone && merged_into_[g] != kRemoved) g = merged_into_[g];
+    if (merged_into_[g] == kNone) seen[g] = 1;
+    for (std::uint32_t h = f; merged_into_[h] != kNone && merged_into_[h] != kRemoved && merged_into_[h] != g;) {
+      const std::uint32_t next = merged_into_[h];  // path compression, as provenance() does
+      merged_into_[h] = g;
+      h = next;
+    }
+  }
+  const std::size_t before = live_.size();
+  live_.erase(std::remove_if(live_.begin(), live_.end(),
+                             [&](std::uint32_t f) {
+                               if (seen[f]) return false;
+                               merged_into_[f] = kRemoved;  // as a removed piece's: in no provenance list
+                               return true;
+                             }),
+              live_.end());
+  return before - live_.size();
+}
+
 void Decimator::compact(DecimateResult& r) {
+  r.hidden_dropped = drop_hidden();
+  if (r.hidden_dropped > 0)
+    r.stop_reason += ", then " + std::to_string(r.hidden_dropped) + " faces that stood for hidden faces only dropped";
   std::vector<std::uint32_t> remap(m_.vertex_count(), kNone);
   Mesh out;
   out.materials = std::move(m_.materials);
