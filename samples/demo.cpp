@@ -285,20 +285,30 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.figures({{"images/silhouette_decimated/view0_diff.png", "decimated, view 0: difference"},
              {"images/silhouette_decimated/view0_contours.png", "decimated, view 0: contours"}},
             420);
-  auto score_row = [](const std::string& name, const projector::ScoreReport& a, const projector::ScoreReport& l) {
-    return std::vector<std::string>{name,
-                                    fmt(a.mean.ws_psnr_db),
-                                    fmt(a.mean.ssim, 4),
-                                    fmt(a.mean.flip, 4),
-                                    fmt(l.mean.ws_psnr_db),
-                                    fmt(l.mean.ssim, 4),
-                                    fmt(l.mean.flip, 4),
-                                    fmt(100 * l.mean.fallback_fraction, 2)};
+  auto score_columns = [](const std::string& first) {
+    return std::vector<std::string>{first,
+                                    "at-probe WS-PSNR (dB)",
+                                    "at-probe SSIM",
+                                    "at-probe FLIP",
+                                    "leave-one-out WS-PSNR (dB)",
+                                    "leave-one-out SSIM",
+                                    "leave-one-out FLIP",
+                                    "leave-one-out fallback (%)"};
   };
-  r.table(
-      {"at the stand-in's count", "at-probe WS-PSNR (dB)", "at-probe SSIM", "at-probe FLIP",
-       "leave-one-out WS-PSNR (dB)", "leave-one-out SSIM", "leave-one-out FLIP", "leave-one-out fallback (%)"},
-      {score_row("panoprep decimate", at_probe_matched, loo_matched), score_row("low-poly stand-in", at_probe, loo)});
+  // At-probe and leave-one-out scores side by side, as one row.
+  auto score_row = [](const std::string& name, const projector::ProbeScore& a, const projector::ProbeScore& l) {
+    return std::vector<std::string>{name,
+                                    fmt(a.ws_psnr_db),
+                                    fmt(a.ssim, 4),
+                                    fmt(a.flip, 4),
+                                    fmt(l.ws_psnr_db),
+                                    fmt(l.ssim, 4),
+                                    fmt(l.flip, 4),
+                                    fmt(100 * l.fallback_fraction, 2)};
+  };
+  r.table(score_columns("at the stand-in's count"),
+          {score_row("panoprep decimate", at_probe_matched.mean, loo_matched.mean),
+           score_row("low-poly stand-in", at_probe.mean, loo.mean)});
   r.paragraph(
       "Both meshes projected from the probes (each with depth maps of its own), mean over the probes: what the "
       "headset shows with the automatic mesh against the hand-made stand-in at the same budget. Through the "
@@ -327,15 +337,9 @@ DemoResult run_demo(const DemoOptions& opt) {
   {
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 0; i < at_probe.probes.size(); ++i)
-      rows.push_back({at_probe.probes[i].name, fmt(at_probe.probes[i].ws_psnr_db), fmt(at_probe.probes[i].ssim, 4),
-                      fmt(at_probe.probes[i].flip, 4), fmt(loo.probes[i].ws_psnr_db), fmt(loo.probes[i].ssim, 4),
-                      fmt(loo.probes[i].flip, 4), fmt(100 * loo.probes[i].fallback_fraction, 2)});
-    rows.push_back({"mean", fmt(at_probe.mean.ws_psnr_db), fmt(at_probe.mean.ssim, 4), fmt(at_probe.mean.flip, 4),
-                    fmt(loo.mean.ws_psnr_db), fmt(loo.mean.ssim, 4), fmt(loo.mean.flip, 4),
-                    fmt(100 * loo.mean.fallback_fraction, 2)});
-    r.table({"probe", "at-probe WS-PSNR (dB)", "at-probe SSIM", "at-probe FLIP", "leave-one-out WS-PSNR (dB)",
-             "leave-one-out SSIM", "leave-one-out FLIP", "leave-one-out fallback (%)"},
-            rows);
+      rows.push_back(score_row(at_probe.probes[i].name, at_probe.probes[i], loo.probes[i]));
+    rows.push_back(score_row("mean", at_probe.mean, loo.mean));
+    r.table(score_columns("probe"), rows);
     r.paragraph(
         "At a probe, the error is the geometry's alone (the silhouettes of the low-poly mesh against the "
         "image); leave-one-out asks how well the other probes predict it. Error heatmaps (|difference|, "

@@ -290,6 +290,10 @@ class Decimator {
            std::binary_search(opt_.hidden_sources.begin(), opt_.hidden_sources.end(), m_.face_source[f]);
   }
 
+  /// The face at the end of f's merges: live (merged_into_ kNone) or gone
+  /// (kRemoved). Compresses the path on the way.
+  std::uint32_t chain_end(std::uint32_t f);
+
   /// Drops the live faces that stand for hidden faces only; returns how many.
   std::size_t drop_hidden();
 

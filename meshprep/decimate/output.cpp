@@ -20,20 +20,25 @@ void Decimator::check_faces() const {
 #endif
 }
 
+std::uint32_t Decimator::chain_end(std::uint32_t f) {
+  std::uint32_t g = f;
+  while (merged_into_[g] != kNone && merged_into_[g] != kRemoved) g = merged_into_[g];
+  for (std::uint32_t h = f; merged_into_[h] != kNone && merged_into_[h] != kRemoved && merged_into_[h] != g;) {
+    const std::uint32_t next = merged_into_[h];  // path compression: later walks are short
+    merged_into_[h] = g;
+    h = next;
+  }
+  return g;
+}
+
 std::size_t Decimator::drop_hidden() {
   if (opt_.hidden_sources.empty()) return 0;
   // Each seen input face marks the live face it merged into.
   std::vector<char> seen(merged_into_.size(), 0);
   for (std::uint32_t f = 0; f < merged_into_.size(); ++f) {
     if (hidden(f)) continue;
-    std::uint32_t g = f;
-    while (merged_into_[g] != kNone && merged_into_[g] != kRemoved) g = merged_into_[g];
+    const std::uint32_t g = chain_end(f);
     if (merged_into_[g] == kNone) seen[g] = 1;
-    for (std::uint32_t h = f; merged_into_[h] != kNone && merged_into_[h] != kRemoved && merged_into_[h] != g;) {
-      const std::uint32_t next = merged_into_[h];  // path compression, as provenance() does
-      merged_into_[h] = g;
-      h = next;
-    }
   }
   const std::size_t before = live_.size();
   live_.erase(std::remove_if(live_.begin(), live_.end(),
@@ -81,15 +86,8 @@ void Decimator::provenance(DecimateResult& r) {
   for (std::size_t i = 0; i < live_.size(); ++i) out_index[live_[i]] = std::uint32_t(i);
   std::vector<std::uint32_t> root(nf);
   for (std::uint32_t f = 0; f < nf; ++f) {
-    std::uint32_t g = f;
-    while (merged_into_[g] != kNone && merged_into_[g] != kRemoved) g = merged_into_[g];
+    const std::uint32_t g = chain_end(f);
     root[f] = merged_into_[g] == kRemoved ? kNone : out_index[g];
-    std::uint32_t h = f;  // path compression: later walks are short
-    while (merged_into_[h] != kNone && merged_into_[h] != kRemoved && merged_into_[h] != g) {
-      const std::uint32_t next = merged_into_[h];
-      merged_into_[h] = g;
-      h = next;
-    }
   }
   Groups by_output = group_by(nf, live_.size(), [&](std::size_t f) { return root[f]; });
   for (std::uint32_t& f : by_output.items) f = m_.face_source[f];
