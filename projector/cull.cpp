@@ -27,7 +27,11 @@ std::ostream& operator<<(std::ostream& os, const CullReport& r) {
             << ", kept by the ring " << r.kept_by_ring << "; " << r.seconds << " s]";
 }
 
-CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
+namespace {
+
+/// keep[f]: 1 seen, 2 in the ring around what is seen, 0 hidden.
+CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt,
+                          std::vector<char>& keep) {
   const auto t0 = std::chrono::steady_clock::now();
   CullReport rep;
   rep.input_faces = m.face_count();
@@ -110,7 +114,7 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   rep.found_by_face_rays = by_rays.load();
   progress.finish();
   // Keep a ring around what is seen (by shared vertices).
-  std::vector<char> keep(nf);
+  keep.assign(nf, 0);
   for (std::size_t f = 0; f < nf; ++f) keep[f] = seen[f].load();
   for (int r = 0; r < opt.ring; ++r) {
     std::vector<char> vert(m.vertex_count(), 0);
@@ -123,17 +127,25 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
         ++rep.kept_by_ring;
       }
   }
+  for (std::size_t f = 0; f < nf; ++f) rep.removed_faces += !keep[f];
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace
+
+CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<char> keep;
+  CullReport rep = find_invisible(m, layout, opt, keep);
   meshprep::Mesh out;
   out.positions = m.positions;
   out.normals = m.normals;
   out.uv0 = m.uv0;
   out.colors = m.colors;
   out.materials = m.materials;
-  for (std::size_t f = 0; f < nf; ++f) {
-    if (!keep[f]) {
-      ++rep.removed_faces;
-      continue;
-    }
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    if (!keep[f]) continue;
     out.faces.push_back(m.faces[f]);
     out.face_source.push_back(m.face_source[f]);
     if (m.has_face_materials()) out.face_material.push_back(m.face_material[f]);
@@ -141,6 +153,24 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   m = std::move(out);  // unreferenced vertices go in the next clean or decimate
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
+}
+
+std::vector<std::uint32_t> hidden_sources(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt,
+                                          CullReport* report) {
+  std::vector<char> keep;
+  const CullReport rep = find_invisible(m, layout, opt, keep);
+  if (report) *report = rep;
+  // A source is hidden when none of its triangles is kept (a polygon's
+  // triangles share one).
+  std::vector<std::uint32_t> kept, hidden;
+  for (std::size_t f = 0; f < m.face_count(); ++f) (keep[f] ? kept : hidden).push_back(m.face_source[f]);
+  std::sort(kept.begin(), kept.end());
+  std::sort(hidden.begin(), hidden.end());
+  hidden.erase(std::unique(hidden.begin(), hidden.end()), hidden.end());
+  hidden.erase(std::remove_if(hidden.begin(), hidden.end(),
+                              [&](std::uint32_t s) { return std::binary_search(kept.begin(), kept.end(), s); }),
+               hidden.end());
+  return hidden;
 }
 
 }  // namespace projector

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <vector>
 
 #include "meshprep/mesh.h"
 #include "projector/layout.h"
@@ -50,6 +51,14 @@ struct CullReport {
 std::ostream& operator<<(std::ostream& os, const CullOptions& o);
 std::ostream& operator<<(std::ostream& os, const CullReport& r);
 
+/// Removes the faces no viewer sees from `mesh` (its vertices stay, for the
+/// next clean or decimate).
 CullReport cull_invisible(meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {});
+
+/// The same faces, left in place: the sorted face_source ids of which no
+/// face is seen (DecimateOptions::hidden_sources). `report` (optional):
+/// what finding them did, its removed_faces the faces hidden.
+std::vector<std::uint32_t> hidden_sources(const meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {},
+                                          CullReport* report = nullptr);
 
 }  // namespace projector

@@ -697,7 +697,14 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   projector::CullOptions o;
   o.ring = 0;
   o.image_width = 256;  // coarse on purpose: the tile falls between image rays
+  // The same faces, found and left in place, by their sources.
+  projector::CullReport found;
+  const std::vector<std::uint32_t> hidden = projector::hidden_sources(m, l, o, &found);
   const projector::CullReport r = projector::cull_invisible(m, l, o);
+  EXPECT_EQ(found.removed_faces, r.removed_faces);
+  std::vector<std::uint32_t> b_sources;
+  for (std::uint32_t s = static_cast<std::uint32_t>(a_faces); s < a_faces + b_faces; ++s) b_sources.push_back(s);
+  EXPECT_EQ(hidden, b_sources);
   EXPECT_EQ(r.removed_faces, b_faces);
   std::size_t a_left = 0, tile_left = 0;
   for (auto s : m.face_source) {

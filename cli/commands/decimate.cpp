@@ -1,5 +1,4 @@
 // panoprep clean IN -o OUT, panoprep decimate IN -o OUT (--faces N | --ratio R | --max-error-deg E)
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -148,18 +147,9 @@ Command add_decimate_command(CLI::App& app) {
             const bool cull = o->cull;
             if (cull) {
               show(o->cull_opt);
-              // Found on a copy and left in the mesh: cut out, they left
-              // borders the decimation had to hold (docs/decimation.md).
-              meshprep::Mesh culled = m;
-              cr = projector::cull_invisible(culled, l, o->cull_opt);
-              std::vector<char> kept(
-                  m.face_count() ? *std::max_element(m.face_source.begin(), m.face_source.end()) + 1 : 0, 0);
-              for (const std::uint32_t s : culled.face_source) kept[s] = 1;
-              for (const std::uint32_t s : m.face_source)
-                if (!kept[s]) d.hidden_sources.push_back(s);
-              std::sort(d.hidden_sources.begin(), d.hidden_sources.end());
-              d.hidden_sources.erase(std::unique(d.hidden_sources.begin(), d.hidden_sources.end()),
-                                     d.hidden_sources.end());
+              // Left in the mesh: cut out, they left borders the
+              // decimation had to hold (docs/decimation.md).
+              d.hidden_sources = projector::hidden_sources(m, l, o->cull_opt, &cr);
               show(cr);
             }
             const double cull_s = lap();
