@@ -722,8 +722,9 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
 }
 
 TEST(Decimate, HiddenFacesWeighAlmostNothingAndWhatStandsForThemOnlyIsDropped) {
-  // Wall A at z = -2 in front, wall B at z = -4 behind it, hidden. Both
-  // flatten to 2 faces; B's go at the end, and no list holds its faces.
+  // Wall A at z = -2 in front, wall B at z = -4 behind it, hidden. A
+  // flattens to 2 faces, the target, which counts A's alone; what is left
+  // of B (2 faces or more) goes at the end, and no list holds its faces.
   auto wall = [](double z, int n) {
     Mesh w = testutil::make_grid(n, 4.0);
     for (auto& p : w.positions) p = glm::dvec3(p.x - 2.0, p.z, z);
@@ -734,21 +735,54 @@ TEST(Decimate, HiddenFacesWeighAlmostNothingAndWhatStandsForThemOnlyIsDropped) {
   m.append(wall(-4.0, 8), glm::dmat4(1.0), static_cast<std::uint32_t>(a_faces));
   clean(m);
   DecimateOptions o;
-  o.target_faces = 4;
+  o.target_faces = 2;
   o.viewing.points = {{0, 2, 5}};
   for (std::uint32_t s = static_cast<std::uint32_t>(a_faces); s < 2 * a_faces; ++s) o.hidden_sources.push_back(s);
   std::ostringstream so;
   so << o;
   EXPECT_NE(so.str().find(std::to_string(a_faces) + " hidden faces"), std::string::npos) << so.str();
   const DecimateResult r = decimate(m, o);
-  EXPECT_EQ(r.hidden_dropped, 2u) << r.stop_reason;
+  EXPECT_GE(r.hidden_dropped, 2u) << r.stop_reason;
   EXPECT_EQ(r.output_faces, 2u);
-  EXPECT_NE(r.stop_reason.find("then 2 faces that stood for hidden faces only dropped"), std::string::npos)
+  EXPECT_NE(r.stop_reason.find("then " + std::to_string(r.hidden_dropped) +
+                               " faces that stood for hidden faces only dropped"),
+            std::string::npos)
       << r.stop_reason;
   for (const auto& p : m.positions) EXPECT_EQ(p.z, -2.0);
   std::vector<int> listed(2 * a_faces, 0);
   for (const std::uint32_t s : r.sources) ++listed[s];
   for (std::size_t s = 0; s < listed.size(); ++s) EXPECT_EQ(listed[s], s < a_faces ? 1 : 0) << "source " << s;
+}
+
+TEST(Decimate, TheTargetCountsSeenFacesSoTheOutputReachesItAfterTheHiddenOnesGo) {
+  // A sphere 3 m in front of the viewer, seen, and a dense wall behind it,
+  // hidden. The target counts the faces that stand for seen ones: the
+  // output reaches it after those standing for the wall only are dropped
+  // (before, it fell short of it by them).
+  Mesh m = testutil::make_sphere(24, 12, 0.5);
+  for (auto& p : m.positions) p += glm::dvec3(0, 2, 0);
+  const std::size_t seen_faces = m.face_count();
+  Mesh wall = testutil::make_grid(16, 4.0);
+  for (auto& p : wall.positions) p = glm::dvec3(p.x - 2.0, p.z, -3.0);
+  m.append(wall, glm::dmat4(1.0), static_cast<std::uint32_t>(seen_faces));
+  clean(m);
+  const std::size_t total = m.face_count();
+  DecimateOptions o;
+  o.target_faces = 60;
+  o.viewing.points = {{0, 2, 3}};
+  for (std::uint32_t s = static_cast<std::uint32_t>(seen_faces); s < total; ++s) o.hidden_sources.push_back(s);
+  const DecimateResult r = decimate(m, o);
+  EXPECT_GT(r.hidden_dropped, 0u) << r.stop_reason;
+  EXPECT_LE(r.output_faces, o.target_faces);
+  EXPECT_GE(r.output_faces + 1, o.target_faces) << r.stop_reason;  // a collapse removes one or two
+  EXPECT_EQ(r.output_faces, m.face_count());
+  // Every output face stands for some face of the sphere.
+  ASSERT_EQ(r.sources_start.size(), r.output_faces + 1);
+  for (std::size_t f = 0; f < r.output_faces; ++f) {
+    bool seen = false;
+    for (std::uint32_t i = r.sources_start[f]; i < r.sources_start[f + 1]; ++i) seen |= r.sources[i] < seen_faces;
+    EXPECT_TRUE(seen) << "output face " << f;
+  }
 }
 
 TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {

@@ -93,6 +93,7 @@ struct Walk {
   bool shifted = false;
   std::uint64_t counter = 0;  ///< valid()'s marks are (counter << 20 | id): unique over all walks and passes
   std::size_t collapses = 0, pieces = 0, removed_faces = 0, tried = 0, scanned = 0;
+  std::size_t removed_counted = 0;  ///< of removed_faces, those the target counts (Decimator::counted_)
   double max_error = 0;
   bool over_limit = false, kept_last_piece = false;
   std::vector<std::uint32_t> deferred;  ///< candidates left to the next part
@@ -213,8 +214,8 @@ class Decimator {
   /// a candidate a few places ahead.
   void prefetch(const Candidate& n) const;
 
-  /// Returns the faces removed.
-  std::size_t remove_piece(std::uint32_t p);
+  /// Returns the faces removed; adds those the target counted to `counted`.
+  std::size_t remove_piece(std::uint32_t p, std::size_t& counted);
 
   /// Vertex-to-face adjacency of the live faces (CSR).
   void build_adjacency();
@@ -261,8 +262,9 @@ class Decimator {
   /// Faces around u move to v (keeping their index); the one or two on the
   /// edge die, merging into the faces valid() found for them (`w` is the
   /// walk whose valid() accepted this collapse last).
-  /// Returns the faces removed (1 or 2).
-  std::size_t collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, const Walk& w);
+  /// Returns the faces removed (1 or 2); adds those the target no longer
+  /// counts (0 to 2) to `counted`.
+  std::size_t collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, const Walk& w, std::size_t& counted);
 
   /// The live face across edge (u, x), else across (v, x), else any live
   /// face around u or v that the collapse keeps; kNone when there is none.
@@ -314,6 +316,14 @@ class Decimator {
   std::vector<Quadric> q_;
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
   std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
+  /// Per face: it stands for a seen input face (every face without
+  /// DecimateOptions::hidden_sources). A seen face merging into a hidden
+  /// one makes it seen.
+  std::vector<char> seen_;
+  /// The live faces that are seen: what the target counts. Those that
+  /// stand for hidden faces only are dropped at the end (drop_hidden), so
+  /// the output reaches the target in seen faces alone.
+  std::size_t counted_ = 0;
   std::vector<char> face_alive_, vert_alive_;
   std::vector<char> touched_;  ///< per vertex: in a collapse (its ranking is stale) or a removal this pass
   /// Per vertex, at the pass's start: every vertex of its faces is in its

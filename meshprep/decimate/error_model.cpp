@@ -73,6 +73,9 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // area-weighted normal of the input faces merged into it), so turns
   // cannot add up to a fold over many collapses.
   merged_into_.assign(nf, kNone);
+  seen_.resize(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) seen_[f] = !hidden(f);
+  counted_ = static_cast<std::size_t>(std::count(seen_.begin(), seen_.end(), char(1)));
 }
 
 Decimator::Weight Decimator::weight_at(const glm::dvec3& p) const {

@@ -33,21 +33,15 @@ std::uint32_t Decimator::chain_end(std::uint32_t f) {
 
 std::size_t Decimator::drop_hidden() {
   if (opt_.hidden_sources.empty()) return 0;
-  // Each seen input face marks the live face it merged into.
-  std::vector<char> seen(merged_into_.size(), 0);
-  for (std::uint32_t f = 0; f < merged_into_.size(); ++f) {
-    if (hidden(f)) continue;
-    const std::uint32_t g = chain_end(f);
-    if (merged_into_[g] == kNone) seen[g] = 1;
-  }
   const std::size_t before = live_.size();
   live_.erase(std::remove_if(live_.begin(), live_.end(),
                              [&](std::uint32_t f) {
-                               if (seen[f]) return false;
+                               if (seen_[f]) return false;
                                merged_into_[f] = kRemoved;  // as a removed piece's: in no provenance list
                                return true;
                              }),
               live_.end());
+  PANOPREP_DCHECK(live_.size() == counted_);
   return before - live_.size();
 }
 

@@ -33,12 +33,13 @@ DecimateResult Decimator::run() {
   changed_at_.assign(m_.vertex_count(), kNone);
   chain_next_.assign(m_.vertex_count(), kNone);
   chain_tail_.resize(m_.vertex_count());
-  // Faces removed toward the target (without one, the whole jumps at the end).
-  Progress progress("decimation", opt_.target_faces > 0 && live_.size() > opt_.target_faces
-                                      ? live_.size() - opt_.target_faces
-                                      : live_.size());
+  // Faces removed toward the target (without one, the whole jumps at the
+  // end). The target counts seen faces (counted_): all of them without
+  // hidden sources.
+  Progress progress("decimation", opt_.target_faces > 0 && counted_ > opt_.target_faces ? counted_ - opt_.target_faces
+                                                                                        : live_.size());
   while (true) {
-    if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) break;
+    if (opt_.target_faces > 0 && counted_ <= opt_.target_faces) break;
     const auto t0 = std::chrono::steady_clock::now();
     if (r.passes > 0) build_adjacency();  // the first pass has the constructor's
     const auto t1 = std::chrono::steady_clock::now();
@@ -48,8 +49,8 @@ DecimateResult Decimator::run() {
     if (cands_.empty()) break;
     radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
 
-    const std::size_t alive_before = live_.size();
-    const std::size_t goal = opt_.target_faces > 0 ? alive_before - opt_.target_faces : alive_before;
+    const std::size_t alive_before = live_.size(), counted_before = counted_;
+    const std::size_t goal = opt_.target_faces > 0 ? counted_before - opt_.target_faces : alive_before;
     const std::size_t edge_goal = goal / 2;  // an interior collapse removes two faces
     // The goal's rank counts past the collapses the last pass found
     // invalid: near the end they are the cheapest, and ranked first again.
@@ -75,11 +76,12 @@ DecimateResult Decimator::run() {
     std::vector<std::uint32_t> deferred;
     std::size_t split = 0;
     while (split < key_end) {
-      const std::size_t room = opt_.target_faces > 0 ? (alive_ - opt_.target_faces) / 2 : key_end;
+      const std::size_t room = opt_.target_faces > 0 ? (counted_ - opt_.target_faces) / 2 : key_end;
       if (room < kMinRound) break;
       const std::size_t end = std::min(key_end, split + room);
       for (Walk& w : parallel_part(split, end)) {
         alive_ -= w.removed_faces;
+        counted_ -= w.removed_counted;
         deferred.insert(deferred.end(), w.deferred.begin(), w.deferred.end());
         serial.add(w);
       }
@@ -91,18 +93,20 @@ DecimateResult Decimator::run() {
     std::sort(deferred.begin(), deferred.end());
     const std::size_t left_by_blocks = deferred.size();
     const std::size_t shifted_room =
-        opt_.target_faces > 0 ? std::min(deferred.size(), (alive_ - opt_.target_faces) / 2) : deferred.size();
+        opt_.target_faces > 0 ? std::min(deferred.size(), (counted_ - opt_.target_faces) / 2) : deferred.size();
     if (shifted_room >= kMinRound) shifted_part(deferred, shifted_room, serial);
     const auto t_parallel = std::chrono::steady_clock::now();
     serial.id = kSerialWalk;
     serial.counter = epochs_.back();
     auto take_serial = [&](std::size_t ci) {
       const Candidate& c = cands_[ci];
-      if (opt_.target_faces > 0 && alive_ <= opt_.target_faces) return false;
-      if (c.key > key_goal_ && alive_before - alive_ > goal / 10) return false;
+      if (opt_.target_faces > 0 && counted_ <= opt_.target_faces) return false;
+      if (c.key > key_goal_ && (opt_.target_faces > 0 ? counted_before - counted_ : alive_before - alive_) > goal / 10)
+        return false;
       take(c, std::uint32_t(ci), serial, 0, 0xffffffffu);
       alive_ -= serial.removed_faces;
-      serial.removed_faces = 0;
+      counted_ -= serial.removed_counted;
+      serial.removed_faces = serial.removed_counted = 0;
       return true;
     };
     bool going = true;
@@ -125,6 +129,8 @@ DecimateResult Decimator::run() {
     live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
                 live_.end());
     PANOPREP_DCHECK(live_.size() == alive_);
+    PANOPREP_DCHECK(counted_ == std::size_t(std::count_if(live_.begin(), live_.end(),
+                                                          [&](std::uint32_t f) { return seen_[f] != 0; })));
     check_faces();
     if (trace_) {
       const auto t3 = std::chrono::steady_clock::now();
@@ -137,22 +143,22 @@ DecimateResult Decimator::run() {
                    deferred.size(), ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel),
                    ms(t_parallel, t3));
     }
-    if (opt_.target_faces > 0) progress.advance(alive_before - alive_);
+    if (opt_.target_faces > 0) progress.advance(counted_before - counted_);
     if (done == 0) {
       if (over_limit) r.stop_reason = "error limit reached";
       break;
     }
     ++r.passes;
   }
-  if (opt_.target_faces > 0 && live_.size() <= opt_.target_faces) {
+  if (opt_.target_faces > 0 && counted_ <= opt_.target_faces) {
     r.stop_reason = "target faces reached";
     // A collapse removes one or two faces; more below the target was a
     // whole piece, whose removal cost less than any collapse left. Taking
     // collapses instead to land on the target was tried: at 121 faces of
     // the sample at detail 0.2 they folded the enclosing walls (coverage
     // error 0.89 against 0.002).
-    if (live_.size() + 1 < opt_.target_faces)
-      r.stop_reason += ", passed by " + std::to_string(opt_.target_faces - live_.size()) +
+    if (counted_ + 1 < opt_.target_faces)
+      r.stop_reason += ", passed by " + std::to_string(opt_.target_faces - counted_) +
                        " faces: removing a whole piece cost less than any collapse left";
   } else if (kept_last_piece && r.stop_reason == "no valid collapse left")
     r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
@@ -201,6 +207,7 @@ void Decimator::shifted_part(std::vector<std::uint32_t>& deferred, std::size_t c
   std::vector<std::uint32_t> left(deferred.begin() + std::ptrdiff_t(count), deferred.end());
   for (const Walk& w : walks) {
     alive_ -= w.removed_faces;
+    counted_ -= w.removed_counted;
     left.insert(left.end(), w.deferred.begin(), w.deferred.end());
     total.add(w);
   }
@@ -236,7 +243,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
       w.over_limit = true;
       return;
     }
-    w.removed_faces += remove_piece(piece);
+    w.removed_faces += remove_piece(piece, w.removed_counted);
     w.max_error = std::max(w.max_error, double(c.error_deg));
     ++w.pieces;
     return;
@@ -268,7 +275,7 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   if (have_faces && pl.u != c.a) std::swap(w.fu, w.fv);  // valid() wants u's first
   if (!valid(pl.u, pl.v, pl.target, w, have_faces)) return;
   touched_[c.a] = touched_[c.b] = 1;
-  w.removed_faces += collapse(pl.u, pl.v, pl.target, w);
+  w.removed_faces += collapse(pl.u, pl.v, pl.target, w, w.removed_counted);
   w.max_error = std::max(w.max_error, err);
   ++w.collapses;
 }
@@ -281,7 +288,7 @@ void Decimator::prefetch(const Candidate& n) const {
   __builtin_prefetch(&m_.positions[n.a]), __builtin_prefetch(&m_.positions[n.b]);
 }
 
-std::size_t Decimator::remove_piece(std::uint32_t p) {
+std::size_t Decimator::remove_piece(std::uint32_t p, std::size_t& counted) {
   std::size_t removed = 0;
   // The adjacency is this pass's: it lists every live face of the piece at
   // some vertex of it, dead or alive, even after collapses in the piece
@@ -296,6 +303,7 @@ std::size_t Decimator::remove_piece(std::uint32_t p) {
         face_alive_[adj_[j]] = 0;
         merged_into_[adj_[j]] = kRemoved;
         ++removed;
+        counted += seen_[adj_[j]];
       }
     vert_alive_[v] = 0;
     touched_[v] = 1;
@@ -484,15 +492,23 @@ bool Decimator::valid(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, Wal
   return true;
 }
 
-std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, const Walk& w) {
+std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dvec3& p, const Walk& w,
+                                std::size_t& counted) {
   std::size_t removed = 0;
   // Provenance: each face on the edge merges into the face across its
   // other edge at u (else at v), which now covers its area (valid() found
-  // both).
+  // both), and makes it seen when it was. A seen face leaves the target's
+  // count only where its heir was seen already (or there is none).
   for (int d = 0; d < w.n_dying; ++d) {
-    const std::uint32_t g = w.heir[d];
-    merged_into_[w.dying[d]] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
-    if (g != kNone) stands_for_[g] += stands_for_[w.dying[d]];
+    const std::uint32_t g = w.heir[d], f = w.dying[d];
+    merged_into_[f] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
+    if (g != kNone) stands_for_[g] += stands_for_[f];
+    if (seen_[f]) {
+      if (g == kNone || seen_[g])
+        ++counted;
+      else
+        seen_[g] = 1;
+    }
   }
   for (const std::uint32_t f : w.fu) {
     glm::uvec3& t = m_.faces[f];
