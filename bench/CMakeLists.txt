@@ -31,7 +31,7 @@ if(PANOPREP_TESTS)
   add_test(NAME bench.pipeline COMMAND ${smoke} "^  1\\.0 % = [0-9]+ faces: panoprep .*ratio [0-9.]+;^  0\\.2 % = "
                                        $<TARGET_FILE:panoprep_bench_pipeline> 0.02)
   add_test(NAME bench.render
-           COMMAND ${smoke} "^speed dense multiprobe depth;^quality low +scored best probe +mean WS-PSNR [0-9.]+ dB"
+           COMMAND ${smoke} "^speed dense bare embree rays, packets;^speed dense multiprobe depth.*of single rays, [0-9]+ % of packets;^quality low +scored best probe +mean WS-PSNR [0-9.]+ dB"
                    $<TARGET_FILE:panoprep_bench_render> 64)
   add_test(NAME bench.cull COMMAND ${smoke} "^sample at detail;^walk samples +32 +face-ray viewpoints 16 +ring 1 +near eyes on .*holes"
                                    $<TARGET_FILE:panoprep_bench_cull> 0.02 2 64 64)

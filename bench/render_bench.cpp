@@ -31,17 +31,22 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a, b, coverage_mask(a)); }
 
-/// Bare Embree: one primary ray a pixel of the same camera, nothing else.
-double bare_rays_seconds(const RayScene& scene, const Camera& cam, std::size_t* hits) {
+/// Bare Embree: one primary ray a pixel of the same camera, nothing else;
+/// one at a time, or a row's in packets of 16 (as the renderer traces them).
+double bare_rays_seconds(const RayScene& scene, const Camera& cam, bool packets, std::size_t* hits) {
   const int W = cam.width, H = cam.image_height();
   std::vector<char> hit(std::size_t(W) * H);
   const auto t0 = Clock::now();
   tbb::parallel_for(0, H, [&](int y) {
+    std::vector<glm::dvec3> o(static_cast<std::size_t>(W)), d(o.size());
+    std::vector<Hit> h(packets ? o.size() : 0);
     for (int x = 0; x < W; ++x) {
-      glm::dvec3 o, d;
-      cam.ray(x + 0.5, y + 0.5, o, d);
-      hit[std::size_t(y) * W + x] = scene.intersect(o, d).hit();
+      cam.ray(x + 0.5, y + 0.5, o[std::size_t(x)], d[std::size_t(x)]);
+      if (!packets) hit[std::size_t(y) * W + x] = scene.intersect(o[std::size_t(x)], d[std::size_t(x)]).hit();
     }
+    if (!packets) return;
+    scene.intersect(o.data(), d.data(), o.size(), h.data());
+    for (int x = 0; x < W; ++x) hit[std::size_t(y) * W + x] = h[std::size_t(x)].hit();
   });
   const double s = since(t0);
   *hits = 0;
@@ -52,7 +57,7 @@ double bare_rays_seconds(const RayScene& scene, const Camera& cam, std::size_t* 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as each case ends, even into a file
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);               // a line as each case ends, even into a file
   meshprep::log::set_level(meshprep::log::Level::Quiet);  // the rows only: no progress of each call
   const int width = argc > 1 ? std::atoi(argv[1]) : 2048;
   const samples::SampleScene dense = samples::build_sample_scene();
@@ -102,16 +107,21 @@ int main(int argc, char** argv) {
                 scene_mesh->mesh.face_count(), layout.probes.size(), setup, r.probe_memory_bytes() / 1e6);
     // Speed at a walk view, best of three.
     cam.position = layout.views[1];
-    double bare = 1e30, ours = 1e30;
+    double single = 1e30, bare = 1e30, ours = 1e30;
     std::size_t hits = 0, px = std::size_t(cam.width) * cam.image_height();
     for (int i = 0; i < (std::getenv("PANOPREP_SPEED_ONLY") ? 20 : 3); ++i) {
-      bare = std::min(bare, bare_rays_seconds(r.scene(), cam, &hits));
+      single = std::min(single, bare_rays_seconds(r.scene(), cam, false, &hits));
+      bare = std::min(bare, bare_rays_seconds(r.scene(), cam, true, &hits));
       ours = std::min(ours, r.render(cam, opt).seconds_render);
     }
-    std::printf("speed %-5s bare embree primary rays  %d x %d: %.3f s  %.2f Mrays/s (%.0f %% hit)\n", name, cam.width,
-                cam.image_height(), bare, px / bare / 1e6, 100.0 * hits / px);
-    std::printf("speed %-5s multiprobe depth, 9 probes %d x %d: %.3f s  %.2f Mpx/s  = %.0f %% of bare rays\n", name,
-                cam.width, cam.image_height(), ours, px / ours / 1e6, 100.0 * bare / ours);
+    std::printf("speed %-5s bare embree rays, single  %d x %d: %.3f s  %.2f Mrays/s (%.0f %% hit)\n", name, cam.width,
+                cam.image_height(), single, px / single / 1e6, 100.0 * hits / px);
+    std::printf("speed %-5s bare embree rays, packets %d x %d: %.3f s  %.2f Mrays/s\n", name, cam.width,
+                cam.image_height(), bare, px / bare / 1e6);
+    std::printf(
+        "speed %-5s multiprobe depth, 9 probes %d x %d: %.3f s  %.2f Mpx/s  = %.0f %% of single rays, %.0f %% of "
+        "packets\n",
+        name, cam.width, cam.image_height(), ours, px / ours / 1e6, 100.0 * single / ours, 100.0 * bare / ours);
     if (std::getenv("PANOPREP_SPEED_ONLY")) continue;  // for profiling the pixel loop
     // Quality at the walk views.
     struct Variant {

@@ -51,10 +51,12 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
   meshprep::Progress progress("culling", vps.size() + 1);  // the face rays as one more
   for (const glm::dvec3& vp : vps) {
     tbb::parallel_for(0, H, [&](int y) {
-      for (int x = 0; x < W; ++x) {
-        const Hit h = scene.intersect(vp, latlong_direction(x + 0.5, y + 0.5, W, H));
+      std::vector<glm::dvec3> dirs(static_cast<std::size_t>(W));
+      std::vector<Hit> hits(static_cast<std::size_t>(W));
+      for (int x = 0; x < W; ++x) dirs[std::size_t(x)] = latlong_direction(x + 0.5, y + 0.5, W, H);
+      scene.intersect(vp, dirs.data(), dirs.size(), hits.data());  // a row's rays in packets
+      for (const Hit& h : hits)
         if (h.hit()) seen[h.face].store(1, std::memory_order_relaxed);
-      }
     });
     progress.advance();
   }
@@ -101,9 +103,9 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
         const glm::dvec3 d = p - vp;
         const double dist = glm::length(d);
         if (!(dist > 0)) continue;
-        // Whatever the ray hits first must be this face (or nothing before it).
-        const Hit h = scene.intersect(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 + 1e-5) + 1e-4));
-        if (h.hit() && (h.face == f || h.t >= dist * (1.0 - 1e-5) - 1e-4)) {
+        // Nothing may lie before the face (any hit ends the test: an
+        // occlusion ray, not a first-hit one).
+        if (!scene.occluded(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 - 1e-5) - 1e-4))) {
           seen[f].store(1, std::memory_order_relaxed);
           ++by_rays;
           return;

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -88,6 +89,42 @@ Hit RayScene::intersect(const glm::dvec3& origin, const glm::dvec3& dir, float t
   h.v = rh.hit.v;
   h.normal = normals_[h.face];
   return h;
+}
+
+void RayScene::trace(const glm::dvec3* origins, bool many_origins, const glm::dvec3* dirs, std::size_t n, Hit* out,
+                     float tnear, float tfar) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  glm::vec3 o(origins[0] - origin_);
+  for (std::size_t at = 0; at < n; at += 16) {
+    const std::size_t m = std::min<std::size_t>(16, n - at);
+    for (std::size_t i = 0; i < 16; ++i) {
+      const bool on = i < m;
+      valid[i] = on ? -1 : 0;
+      const glm::dvec3 d = on ? dirs[at + i] : glm::dvec3(0, 0, 1);
+      if (many_origins && on) o = glm::vec3(origins[at + i] - origin_);
+      rh.ray.org_x[i] = o.x, rh.ray.org_y[i] = o.y, rh.ray.org_z[i] = o.z;
+      rh.ray.dir_x[i] = static_cast<float>(d.x), rh.ray.dir_y[i] = static_cast<float>(d.y),
+      rh.ray.dir_z[i] = static_cast<float>(d.z);
+      rh.ray.tnear[i] = tnear, rh.ray.tfar[i] = tfar;
+      rh.ray.mask[i] = 0xffffffffu, rh.ray.time[i] = 0.0f, rh.ray.flags[i] = 0;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, impl_->scene, &ctx, &rh);
+    for (std::size_t i = 0; i < m; ++i) {
+      Hit& h = out[at + i];
+      h = Hit{};
+      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+      h.t = rh.ray.tfar[i];
+      h.face = rh.hit.primID[i];
+      h.u = rh.hit.u[i];
+      h.v = rh.hit.v[i];
+      h.normal = normals_[h.face];
+    }
+  }
 }
 
 bool RayScene::occluded(const glm::dvec3& origin, const glm::dvec3& dir, float tnear, float tfar) const {

@@ -35,6 +35,20 @@ class RayScene {
   /// [tnear, tfar].
   Hit intersect(const glm::dvec3& origin, const glm::dvec3& dir, float tnear = 0.0f,
                 float tfar = std::numeric_limits<float>::infinity()) const;
+  /// First hits of `n` rays from one origin along `dirs` (unit), into `out`,
+  /// in packets of 16 (Embree's rtcIntersect16): coherent rays, as an
+  /// image's neighbouring pixels, trace 3-4x faster together (one thread,
+  /// the sample's 360 images). The hits are intersect()'s, but for which of
+  /// two faces at the same distance (a shared edge) a ray takes.
+  void intersect(const glm::dvec3& origin, const glm::dvec3* dirs, std::size_t n, Hit* out, float tnear = 0.0f,
+                 float tfar = std::numeric_limits<float>::infinity()) const {
+    trace(&origin, false, dirs, n, out, tnear, tfar);
+  }
+  /// The same, each ray from its own origin.
+  void intersect(const glm::dvec3* origins, const glm::dvec3* dirs, std::size_t n, Hit* out, float tnear = 0.0f,
+                 float tfar = std::numeric_limits<float>::infinity()) const {
+    trace(origins, true, dirs, n, out, tnear, tfar);
+  }
   /// Whether anything lies along `dir` within (tnear, tfar).
   bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, float tnear, float tfar) const;
 
@@ -42,6 +56,9 @@ class RayScene {
   std::size_t face_count() const { return normals_.size(); }
 
  private:
+  void trace(const glm::dvec3* origins, bool many_origins, const glm::dvec3* dirs, std::size_t n, Hit* out, float tnear,
+             float tfar) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   glm::dvec3 origin_;

@@ -243,8 +243,9 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
                                      const std::vector<char>& usable) const {
   const int np = static_cast<int>(layout_.probes.size());
   const std::size_t plane = std::size_t(np) * Batch::kMax;
+  scene_->intersect(b.origin, b.dir, std::size_t(b.n), b.hit);  // in packets
   for (int i = 0; i < b.n; ++i) {
-    const Hit& h = b.hit[i] = scene_->intersect(b.origin[i], b.dir[i]);
+    const Hit& h = b.hit[i];
     if (!h.hit()) {
       b.qx[i] = b.qy[i] = b.qz[i] = 0.0f, b.nx[i] = b.ny[i] = b.nz[i] = 0.0f;
       b.vx[i] = b.vy[i] = b.vz[i] = 0.0f, b.log_fp[i] = 0.0f, b.cos_view[i] = 1.0f;
