@@ -5,14 +5,18 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
+#include "meshprep/clean.h"
 #include "meshprep/decimate.h"
 #include "meshprep/util/memory.h"
 #include "meshprep/util/progress.h"
+#include "projector/cull.h"
 #include "projector/depth_map.h"
 #include "projector/score.h"
 #include "projector/silhouette.h"
@@ -35,6 +39,7 @@ namespace {
 
 struct Setting {
   std::size_t faces = 0;  ///< 0: the mesh as it is
+  bool cull = false;      ///< hidden faces weighed almost nothing, and what stands for them only dropped
   int depth_res = 0;      ///< 0: the renderer's default for the kind
   DepthKind kind = DepthKind::LatLong;
   DepthEncoding encoding = DepthEncoding::F32;
@@ -75,9 +80,12 @@ void apply(const std::string& name, const std::string& v, Setting& s) {
     s.probes = std::size_t(positive(name, v, 2));
   else if (name == "spp")
     s.spp = int(positive(name, v, 1));
-  else
+  else if (name == "cull") {
+    if (v != "off" && v != "on") throw std::invalid_argument("--param cull: '" + v + "' (off | on)");
+    s.cull = v == "on";
+  } else
     throw std::invalid_argument("--param: unknown parameter '" + name +
-                                "' (faces, depth-res, depth-kind, depth-encoding, visibility, probes, spp)");
+                                "' (faces, cull, depth-res, depth-kind, depth-encoding, visibility, probes, spp)");
 }
 
 }  // namespace
@@ -115,8 +123,30 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     meshprep::Mesh mesh;
     double seconds;
   };
-  std::map<std::size_t, Decimated> decimated;
-  std::map<std::pair<std::size_t, std::size_t>, ViewpointSilhouette> silhouettes;
+  std::map<std::pair<std::size_t, bool>, Decimated> decimated;
+  std::map<std::tuple<std::size_t, bool, std::size_t>, ViewpointSilhouette> silhouettes;
+  // The faces no viewer sees, found once (its time counted in each
+  // decimation that uses it).
+  struct Hidden {
+    std::vector<std::uint32_t> sources;
+    double seconds;
+  };
+  std::optional<Hidden> hidden;
+  // What decimation and culling work on, as `decimate` does: welded by
+  // position (real exports are unwelded at UV and normal seams, which the
+  // decimator would hold as borders), made once; its time counted in each
+  // decimation, as the decimation's.
+  std::optional<meshprep::Mesh> welded;
+  double weld_seconds = 0;
+  auto cleaned = [&]() -> const meshprep::Mesh& {
+    if (!welded) {
+      const auto t0 = std::chrono::steady_clock::now();
+      welded = mesh;
+      meshprep::clean(*welded);
+      weld_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return *welded;
+  };
   while (true) {
     SweepRow row;
     Setting s;
@@ -124,20 +154,30 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
       row.values.push_back(params[i].values[at[i]]);
       apply(params[i].name, row.values.back(), s);
     }
-    // Settings that share a face count share its decimation (its time
-    // counted in each), and with the same probes its silhouette.
-    auto dec = decimated.find(s.faces);
+    // Settings that share a face count and culling share their decimation
+    // (its time counted in each), and with the same probes their silhouette.
+    auto dec = decimated.find({s.faces, s.cull});
     if (dec == decimated.end()) {
+      const bool reduce = s.faces > 0 && s.faces < mesh.face_count();
+      if (reduce || s.cull) cleaned();  // timed on its own
+      if (s.cull && !hidden) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<std::uint32_t> sources = hidden_sources(cleaned(), layout, CullOptions{});
+        hidden =
+            Hidden{std::move(sources), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+      }
       const auto t0 = std::chrono::steady_clock::now();
-      Decimated d{mesh, 0.0};
-      if (s.faces > 0 && s.faces < d.mesh.face_count()) {
+      Decimated d{reduce || s.cull ? cleaned() : mesh, 0.0};
+      if (reduce || s.cull) {
         meshprep::DecimateOptions o;
-        o.target_faces = s.faces;
+        o.target_faces = reduce ? s.faces : d.mesh.face_count();  // culling alone: no collapse, the drop
         o.viewing = to_viewing_region(layout);
+        if (s.cull) o.hidden_sources = hidden->sources;
         meshprep::decimate(d.mesh, o);
       }
-      d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      dec = decimated.emplace(s.faces, std::move(d)).first;
+      d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
+                  (reduce || s.cull ? weld_seconds : 0.0) + (s.cull ? hidden->seconds : 0.0);
+      dec = decimated.emplace(std::make_pair(s.faces, s.cull), std::move(d)).first;
     }
     const meshprep::Mesh& m = dec->second.mesh;
     const auto t0 = std::chrono::steady_clock::now();
@@ -159,10 +199,10 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     row.ws_psnr_db = r.mean.ws_psnr_db;
     row.fallback_fraction = r.mean.fallback_fraction;
     if (dense) {
-      auto sil = silhouettes.find({s.faces, s.probes});
+      auto sil = silhouettes.find({s.faces, s.cull, s.probes});
       if (sil == silhouettes.end()) {
         const SilhouetteReport sr = silhouette(*dense, m, l, SilhouetteOptions{});
-        sil = silhouettes.emplace(std::make_pair(s.faces, s.probes), sr.mean).first;
+        sil = silhouettes.emplace(std::make_tuple(s.faces, s.cull, s.probes), sr.mean).first;
       }
       row.wrong_surface = sil->second.wrong_surface;
       row.contour_chamfer_deg = sil->second.contour_chamfer_deg;

@@ -12,8 +12,9 @@
 
 namespace projector {
 
-/// One swept parameter: faces, depth-res, depth-kind, depth-encoding,
-/// visibility, probes, spp. Values as the corresponding flags take them.
+/// One swept parameter: faces, cull, depth-res, depth-kind, depth-encoding,
+/// visibility, probes, spp. Values as the corresponding flags take them
+/// (cull: off | on).
 struct SweepParam {
   std::string name;
   std::vector<std::string> values;
@@ -26,9 +27,10 @@ void validate_sweep(const std::vector<SweepParam>& params);
 
 struct SweepRow {
   std::vector<std::string> values;  ///< one per parameter, in order
-  double seconds = 0;               ///< decimation (with `faces`, done once a count) and the leave-one-out renders
-  double peak_mb = 0;               ///< the process's peak so far (VmHWM): a bound, rising row by row
-  std::size_t faces = 0;            ///< of the mesh projected
+  double seconds = 0;  ///< decimation (with `faces` or `cull`, done once a setting of them, culling included) and the
+                       ///< leave-one-out renders
+  double peak_mb = 0;  ///< the process's peak so far (VmHWM): a bound, rising row by row
+  std::size_t faces = 0;  ///< of the mesh projected
   double ws_psnr_db = 0, fallback_fraction = 0;
   double wrong_surface = -1, contour_chamfer_deg = -1;  ///< -1: no dense mesh to compare with
 };
@@ -39,7 +41,10 @@ std::ostream& operator<<(std::ostream& os, const SweepRow& r);
 
 /// Every combination of `params` (the last one varying fastest):
 /// `faces` decimates `mesh` (with the layout as viewing region; a count at
-/// or above the mesh's keeps it), `probes` keeps the layout's first N
+/// or above the mesh's keeps it), `cull` on weighs the faces no viewer sees
+/// almost nothing in that decimation and drops what stands for them only
+/// (as `decimate --cull`; without `faces` it drops the hidden faces alone;
+/// culling runs once, its time counted in each row that uses it), `probes` keeps the layout's first N
 /// probes (at least 2, for leave one out), depth maps are baked in memory
 /// at `depth-res` / `depth-kind` / `depth-encoding` (maps named in the
 /// layout are not used), `visibility` is depth or ray, `spp` the samples

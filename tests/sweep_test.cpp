@@ -36,6 +36,7 @@ TEST(Sweep, TheParetoFrontKeepsWhatNoCheaperSettingBeats) {
 
 TEST(Sweep, SettingsAreValidatedBeforeAnythingRuns) {
   EXPECT_NO_THROW(validate_sweep({{"faces", {"100", "2000"}},
+                                  {"cull", {"off", "on"}},
                                   {"depth-res", {"256"}},
                                   {"depth-kind", {"latlong", "cubemap"}},
                                   {"depth-encoding", {"f32", "f16", "u16", "rgba8"}},
@@ -48,6 +49,7 @@ TEST(Sweep, SettingsAreValidatedBeforeAnythingRuns) {
       {{{"faces", {"12x"}}}, "'12x' is not an integer"},
       {{{"depth-res", {"257"}}}, "must be even"},
       {{{"depth-kind", {"sphere"}}}, "depth-kind: 'sphere'"},
+      {{{"cull", {"1"}}}, "cull: '1' (off | on)"},
       {{{"spp", {"1"}}, {"spp", {"2"}}}, "spp is given twice"},
       {{{"spp", {}}}, "spp has no values"},
   };

@@ -178,6 +178,21 @@ case "$case_name" in
       fail "sweep.csv header: $(head -1 "$DIR/sw/sweep.csv")"
     [[ "$(cut -d, -f1,2 "$DIR/sw/sweep.csv" | tail -4 | tr '\n' ' ')" == "2,32 2,64 3,32 3,64 " ]] || fail "sweep rows: $(cat "$DIR/sw/sweep.csv")"
     [[ $(grep -c '<circle' "$DIR/sw/sweep.svg") -eq 4 ]] || fail "sweep.svg: not 4 settings"
+    # Culling alone drops faces no probe or view sees: fewer faces, the same silhouette.
+    run 0 sweep "$DIR/s/plaza_dense.glb" --layout "$DIR/ref/layout.json" --dense "$DIR/s/plaza_dense.glb" \
+      --param cull=off,on --param probes=2 --param depth-res=32 --out "$DIR/swc" -q
+    mapfile -t cull_rows < <(tail -n 2 "$DIR/swc/sweep.csv")
+    [[ "$(cut -d, -f1-3,8,9 <<<"${cull_rows[0]}") $(cut -d, -f1-3,8,9 <<<"${cull_rows[1]}")" == "off,2,32,0,0 on,2,32,0,0" ]] ||
+      fail "sweep cull rows: $(cat "$DIR/swc/sweep.csv")"
+    [[ $(cut -d, -f6 <<<"${cull_rows[1]}") -lt $(cut -d, -f6 <<<"${cull_rows[0]}") ]] ||
+      fail "sweep cull=on dropped no face: $(cat "$DIR/swc/sweep.csv")"
+    # ... the faces decimate --cull drops with nothing to collapse (both weld first).
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/swc/culled.glb" --faces 1000000 --layout "$DIR/ref/layout.json" \
+      --cull --report "$DIR/swc/culled.json" -q
+    [[ "$(cut -d, -f6 <<<"${cull_rows[1]}")" == "$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["output_faces"])' "$DIR/swc/culled.json")" ]] ||
+      fail "sweep cull=on kept other faces than decimate --cull: $(cat "$DIR/swc/sweep.csv") $(cat "$DIR/swc/culled.json")"
+    run 2 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --param cull=yes --out "$DIR/sw2"
+    grep -q "cull: 'yes' (off | on)" "$DIR/stderr" || fail "sweep: bad cull value not named"
     run 2 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --param probe=2 --out "$DIR/sw2"
     grep -q "unknown parameter 'probe'" "$DIR/stderr" || fail "sweep: unknown parameter not named"
     run 2 sweep "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --param probes=1 --out "$DIR/sw2"
