@@ -29,7 +29,11 @@ struct CullOptions {
   /// samples (about 1-2e-6 of the solid angle on the sample) and 32 took
   /// 1.6 s more (docs/decimation.md).
   int walk_samples = 8;
-  int image_width = 1024;  ///< width of the 360 ray images of the first pass
+  /// Width of the 360 ray images of the first pass. They only spare face
+  /// rays (every face they miss is tested): from 128 to 2048 the faces
+  /// found hidden were the same on the sample and the 5M scene, and 256
+  /// was the fastest (docs/decimation.md).
+  int image_width = 256;
   int face_test_viewpoints = 16;
   int ring = 1;  ///< faces kept around the visible ones
   /// Face rays also from each walk volume's places nearest the face (at
