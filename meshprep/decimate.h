@@ -124,10 +124,16 @@ struct DecimateOptions {
   /// The face_source ids of faces no viewer sees (projector/cull.h), sorted.
   /// They stay in the mesh while it is decimated, their planes weighted by
   /// kHiddenWeight (so that no border is cut where they were), and the
-  /// output faces that stand for nothing else are dropped at the end. At
-  /// 0.2 % this took 6 % off the wrong surface on the sample and the 5M
-  /// scene, where removing them first added 21 % (docs/decimation.md).
+  /// output faces that stand for nothing else are dropped at the end; the
+  /// target counts the others. At 0.2 % (without culling's ring) this took
+  /// 34 % off the wrong surface on the sample and 10 % on the 5M scene,
+  /// where removing them first added 21 % (docs/decimation.md).
   std::vector<std::uint32_t> hidden_sources;
+  /// Of hidden_sources, those next to seen faces (sorted; culling's ring,
+  /// projector::CullOptions::ring): weighted as hidden, but an output face
+  /// that stands for one of them is kept, a margin against what the
+  /// sampled viewpoints miss.
+  std::vector<std::uint32_t> hidden_margin;
 };
 
 struct DecimateResult {

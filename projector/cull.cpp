@@ -166,22 +166,30 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   return rep;
 }
 
-std::vector<std::uint32_t> hidden_sources(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt,
-                                          CullReport* report) {
+HiddenFaces hidden_faces(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt, CullReport* report) {
   std::vector<char> keep;
   const CullReport rep = find_invisible(m, layout, opt, keep);
   if (report) *report = rep;
-  // A source is hidden when none of its triangles is kept (a polygon's
-  // triangles share one).
-  std::vector<std::uint32_t> kept, hidden;
-  for (std::size_t f = 0; f < m.face_count(); ++f) (keep[f] ? kept : hidden).push_back(m.face_source[f]);
-  std::sort(kept.begin(), kept.end());
-  std::sort(hidden.begin(), hidden.end());
-  hidden.erase(std::unique(hidden.begin(), hidden.end()), hidden.end());
-  hidden.erase(std::remove_if(hidden.begin(), hidden.end(),
-                              [&](std::uint32_t s) { return std::binary_search(kept.begin(), kept.end(), s); }),
-               hidden.end());
-  return hidden;
+  // A source is hidden when none of its triangles is seen (a polygon's
+  // triangles share one), in the margin when one of them is in the ring.
+  std::vector<std::uint32_t> seen, ring;
+  HiddenFaces h;
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    (keep[f] == 1 ? seen : keep[f] == 2 ? ring : h.sources).push_back(m.face_source[f]);
+  auto sorted_unique = [](std::vector<std::uint32_t>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  sorted_unique(seen);
+  auto is_seen = [&](std::uint32_t s) { return std::binary_search(seen.begin(), seen.end(), s); };
+  for (auto* list : {&h.sources, &ring}) {
+    sorted_unique(*list);
+    list->erase(std::remove_if(list->begin(), list->end(), is_seen), list->end());
+  }
+  h.margin = ring;
+  h.sources.insert(h.sources.end(), ring.begin(), ring.end());
+  sorted_unique(h.sources);
+  return h;
 }
 
 }  // namespace projector

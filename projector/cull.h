@@ -59,10 +59,30 @@ std::ostream& operator<<(std::ostream& os, const CullReport& r);
 /// next clean or decimate).
 CullReport cull_invisible(meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {});
 
-/// The same faces, left in place: the sorted face_source ids of which no
-/// face is seen (DecimateOptions::hidden_sources). `report` (optional):
-/// what finding them did, its removed_faces the faces hidden.
-std::vector<std::uint32_t> hidden_sources(const meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {},
-                                          CullReport* report = nullptr);
+/// The faces culling finds, left in place for decimation
+/// (DecimateOptions::hidden_sources and hidden_margin): sorted face_source
+/// ids.
+struct HiddenFaces {
+  std::vector<std::uint32_t> sources;  ///< of which no face is seen (the ring counts as hidden)
+  std::vector<std::uint32_t> margin;   ///< of those, the ones with a face in the ring (CullOptions::ring)
+};
+
+/// Culling's options for decimation (`decimate --cull`, `sweep cull=on`):
+/// no ring. There the hidden faces are not cut but weighted almost nothing
+/// and what stands for them only is dropped; a ring's faces, kept, took
+/// output faces from what is seen: without it the wrong surface at 0.2 %
+/// fell 26 % on the sample and 6 % on the 5M scene, the coverage error
+/// with it (docs/decimation.md).
+inline CullOptions decimation_cull_options() {
+  CullOptions o;
+  o.ring = 0;
+  return o;
+}
+
+/// The same faces as cull_invisible's, and the ring it would keep, left in
+/// place. `report` (optional): what finding them did, its removed_faces
+/// the faces outside the ring.
+HiddenFaces hidden_faces(const meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {},
+                         CullReport* report = nullptr);
 
 }  // namespace projector

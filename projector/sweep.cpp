@@ -128,7 +128,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
   // The faces no viewer sees, found once (its time counted in each
   // decimation that uses it).
   struct Hidden {
-    std::vector<std::uint32_t> sources;
+    HiddenFaces faces;
     double seconds;
   };
   std::optional<Hidden> hidden;
@@ -162,9 +162,8 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
       if (reduce || s.cull) cleaned();  // timed on its own
       if (s.cull && !hidden) {
         const auto t0 = std::chrono::steady_clock::now();
-        std::vector<std::uint32_t> sources = hidden_sources(cleaned(), layout, CullOptions{});
-        hidden =
-            Hidden{std::move(sources), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+        HiddenFaces faces = hidden_faces(cleaned(), layout, decimation_cull_options());
+        hidden = Hidden{std::move(faces), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
       }
       const auto t0 = std::chrono::steady_clock::now();
       Decimated d{reduce || s.cull ? cleaned() : mesh, 0.0};
@@ -172,7 +171,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
         meshprep::DecimateOptions o;
         o.target_faces = reduce ? s.faces : d.mesh.face_count();  // culling alone: no collapse, the drop
         o.viewing = to_viewing_region(layout);
-        if (s.cull) o.hidden_sources = hidden->sources;
+        if (s.cull) o.hidden_sources = hidden->faces.sources, o.hidden_margin = hidden->faces.margin;
         meshprep::decimate(d.mesh, o);
       }
       d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +

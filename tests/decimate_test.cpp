@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -699,12 +700,13 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   o.image_width = 256;  // coarse on purpose: the tile falls between image rays
   // The same faces, found and left in place, by their sources.
   projector::CullReport found;
-  const std::vector<std::uint32_t> hidden = projector::hidden_sources(m, l, o, &found);
+  const projector::HiddenFaces hidden = projector::hidden_faces(m, l, o, &found);
   const projector::CullReport r = projector::cull_invisible(m, l, o);
   EXPECT_EQ(found.removed_faces, r.removed_faces);
   std::vector<std::uint32_t> b_sources;
   for (std::uint32_t s = static_cast<std::uint32_t>(a_faces); s < a_faces + b_faces; ++s) b_sources.push_back(s);
-  EXPECT_EQ(hidden, b_sources);
+  EXPECT_EQ(hidden.sources, b_sources);
+  EXPECT_TRUE(hidden.margin.empty());  // no ring
   EXPECT_EQ(r.removed_faces, b_faces);
   std::size_t a_left = 0, tile_left = 0;
   for (auto s : m.face_source) {
@@ -783,6 +785,77 @@ TEST(Decimate, TheTargetCountsSeenFacesSoTheOutputReachesItAfterTheHiddenOnesGo)
     for (std::uint32_t i = r.sources_start[f]; i < r.sources_start[f + 1]; ++i) seen |= r.sources[i] < seen_faces;
     EXPECT_TRUE(seen) << "output face " << f;
   }
+}
+
+TEST(Cull, TheRingIsAMarginOfTheHiddenFacesNotSeenOnes) {
+  // A closed box before the walk volume: its back and bottom are hidden,
+  // and with a ring of 1 those touching seen faces are the margin. The
+  // hidden sources are the same with or without the ring (the ring is
+  // hidden too); cutting removes the hidden faces outside the margin.
+  Mesh box = testutil::make_cube(glm::dvec3(-1, 0, -4), 2.0);
+  for (int k = 0; k < 2; ++k) {  // each side in 4 x 4 quads: rings to count
+    Mesh finer;
+    for (std::size_t f = 0; f < box.face_count(); ++f) {
+      const glm::uvec3 t = box.faces[f];
+      const glm::dvec3 a = box.positions[t.x], b = box.positions[t.y], c = box.positions[t.z];
+      const glm::dvec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+      for (const auto& tri : {std::array<glm::dvec3, 3>{a, ab, ca}, std::array<glm::dvec3, 3>{ab, b, bc},
+                              std::array<glm::dvec3, 3>{ca, bc, c}, std::array<glm::dvec3, 3>{ab, bc, ca}}) {
+        const std::uint32_t i = static_cast<std::uint32_t>(finer.positions.size());
+        for (const auto& p : tri) finer.positions.push_back(p);
+        finer.faces.push_back({i, i + 1, i + 2});
+        finer.face_source.push_back(static_cast<std::uint32_t>(finer.face_source.size()));
+      }
+    }
+    box = std::move(finer);
+    clean(box);
+  }
+  const projector::Layout l = probe_and_walk_volume({0, 1.7, 5});
+  projector::CullOptions o = projector::decimation_cull_options();
+  EXPECT_EQ(o.ring, 0);
+  const projector::HiddenFaces none = projector::hidden_faces(box, l, o);
+  o.ring = 1;
+  projector::CullReport found;
+  const projector::HiddenFaces ring = projector::hidden_faces(box, l, o, &found);
+  EXPECT_TRUE(none.margin.empty());
+  EXPECT_EQ(none.sources, ring.sources);
+  ASSERT_FALSE(ring.margin.empty());
+  EXPECT_LT(ring.margin.size(), ring.sources.size());  // the back's middle is beyond the ring
+  EXPECT_TRUE(std::includes(ring.sources.begin(), ring.sources.end(), ring.margin.begin(), ring.margin.end()));
+  EXPECT_EQ(found.kept_by_ring, ring.margin.size());
+  EXPECT_GE(ring.sources.size(), box.face_count() / 3);  // the back and the bottom at least
+  Mesh cut = box;
+  const projector::CullReport r = projector::cull_invisible(cut, l, o);
+  EXPECT_EQ(r.removed_faces, ring.sources.size() - ring.margin.size());
+  for (const std::uint32_t s : cut.face_source)
+    EXPECT_TRUE(!std::binary_search(ring.sources.begin(), ring.sources.end(), s) ||
+                std::binary_search(ring.margin.begin(), ring.margin.end(), s))
+        << "source " << s << " is hidden outside the margin, yet kept";
+}
+
+TEST(Decimate, HiddenFacesInTheMarginCountAndStay) {
+  // Wall A seen, wall B behind it hidden and all of it in the margin: B is
+  // weighted as hidden but counts toward the target and is not dropped.
+  auto wall = [](double z) {
+    Mesh w = testutil::make_grid(8, 4.0);
+    for (auto& p : w.positions) p = glm::dvec3(p.x - 2.0, p.z, z);
+    return w;
+  };
+  Mesh m = wall(-2.0);
+  const std::size_t a_faces = m.face_count();
+  m.append(wall(-4.0), glm::dmat4(1.0), static_cast<std::uint32_t>(a_faces));
+  clean(m);
+  DecimateOptions o;
+  o.target_faces = 4;
+  o.viewing.points = {{0, 2, 5}};
+  for (std::uint32_t s = static_cast<std::uint32_t>(a_faces); s < 2 * a_faces; ++s) o.hidden_sources.push_back(s);
+  o.hidden_margin = o.hidden_sources;
+  const DecimateResult r = decimate(m, o);
+  EXPECT_EQ(r.hidden_dropped, 0u) << r.stop_reason;
+  EXPECT_EQ(r.output_faces, 4u) << r.stop_reason;
+  std::size_t b_faces = 0;
+  for (const auto& p : m.positions) b_faces += p.z == -4.0;
+  EXPECT_GT(b_faces, 0u);  // B's vertices are still there
 }
 
 TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {

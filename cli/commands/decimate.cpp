@@ -75,7 +75,7 @@ Command add_decimate_command(CLI::App& app) {
     std::size_t faces = 0;
     double ratio = 0, max_error = -1;  // -1: not given
     bool cull = false;
-    projector::CullOptions cull_opt;
+    projector::CullOptions cull_opt = projector::decimation_cull_options();
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub =
@@ -103,7 +103,7 @@ Command add_decimate_command(CLI::App& app) {
   sub->add_flag("--cull", o->cull,
                 "With a layout, find the faces no viewer can see: they weigh almost nothing, and what stands for "
                 "them only is dropped at the end");
-  sub->add_option("--cull-ring", o->cull_opt.ring, "Faces kept around the visible ones")
+  sub->add_option("--cull-ring", o->cull_opt.ring, "Rings of hidden faces around the seen ones kept at the end, as a margin (they count toward the target)")
       ->capture_default_str()
       ->check(CLI::Range(0, 16));
   sub->add_option("--cull-samples", o->cull_opt.walk_samples, "Viewpoints sampled in the viewing region for culling")
@@ -149,7 +149,9 @@ Command add_decimate_command(CLI::App& app) {
               show(o->cull_opt);
               // Left in the mesh: cut out, they left borders the
               // decimation had to hold (docs/decimation.md).
-              d.hidden_sources = projector::hidden_sources(m, l, o->cull_opt, &cr);
+              projector::HiddenFaces h = projector::hidden_faces(m, l, o->cull_opt, &cr);
+              d.hidden_sources = std::move(h.sources);
+              d.hidden_margin = std::move(h.margin);
               show(cr);
             }
             const double cull_s = lap();

@@ -292,6 +292,14 @@ class Decimator {
            std::binary_search(opt_.hidden_sources.begin(), opt_.hidden_sources.end(), m_.face_source[f]);
   }
 
+  /// Face f is hidden but in the margin next to seen faces
+  /// (DecimateOptions::hidden_margin): it counts as seen for the target
+  /// and the drop.
+  bool in_margin(std::uint32_t f) const {
+    return !opt_.hidden_margin.empty() &&
+           std::binary_search(opt_.hidden_margin.begin(), opt_.hidden_margin.end(), m_.face_source[f]);
+  }
+
   /// The face at the end of f's merges: live (merged_into_ kNone) or gone
   /// (kRemoved). Compresses the path on the way.
   std::uint32_t chain_end(std::uint32_t f);
@@ -316,9 +324,9 @@ class Decimator {
   std::vector<Quadric> q_;
   std::vector<glm::vec3> stands_for_;       ///< per face: the area-weighted normal of the input faces merged into it
   std::vector<std::uint32_t> merged_into_;  ///< per input face: the face it merged into, kNone, or kRemoved
-  /// Per face: it stands for a seen input face (every face without
-  /// DecimateOptions::hidden_sources). A seen face merging into a hidden
-  /// one makes it seen.
+  /// Per face: it stands for a seen input face or one in the margin
+  /// (every face without DecimateOptions::hidden_sources). A seen face
+  /// merging into a hidden one makes it seen.
   std::vector<char> seen_;
   /// The live faces that are seen: what the target counts. Those that
   /// stand for hidden faces only are dropped at the end (drop_hidden), so

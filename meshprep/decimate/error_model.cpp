@@ -74,7 +74,7 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // cannot add up to a fold over many collapses.
   merged_into_.assign(nf, kNone);
   seen_.resize(nf);
-  for (std::uint32_t f = 0; f < nf; ++f) seen_[f] = !hidden(f);
+  for (std::uint32_t f = 0; f < nf; ++f) seen_[f] = !hidden(f) || in_margin(f);
   counted_ = static_cast<std::size_t>(std::count(seen_.begin(), seen_.end(), char(1)));
 }
 

@@ -178,12 +178,18 @@ case "$case_name" in
       fail "sweep.csv header: $(head -1 "$DIR/sw/sweep.csv")"
     [[ "$(cut -d, -f1,2 "$DIR/sw/sweep.csv" | tail -4 | tr '\n' ' ')" == "2,32 2,64 3,32 3,64 " ]] || fail "sweep rows: $(cat "$DIR/sw/sweep.csv")"
     [[ $(grep -c '<circle' "$DIR/sw/sweep.svg") -eq 4 ]] || fail "sweep.svg: not 4 settings"
-    # Culling alone drops faces no probe or view sees: fewer faces, the same silhouette.
+    # Culling alone drops faces no probe or view sees: fewer faces, the same
+    # image, and from the silhouette's own walk samples, which culling did
+    # not look from, next to no error (no ring: docs/decimation.md).
     run 0 sweep "$DIR/s/plaza_dense.glb" --layout "$DIR/ref/layout.json" --dense "$DIR/s/plaza_dense.glb" \
       --param cull=off,on --param probes=2 --param depth-res=32 --out "$DIR/swc" -q
     mapfile -t cull_rows < <(tail -n 2 "$DIR/swc/sweep.csv")
-    [[ "$(cut -d, -f1-3,8,9 <<<"${cull_rows[0]}") $(cut -d, -f1-3,8,9 <<<"${cull_rows[1]}")" == "off,2,32,0,0 on,2,32,0,0" ]] ||
+    [[ "$(cut -d, -f1-3,7-9 <<<"${cull_rows[0]}")" == off,2,32,*,0,0 && "$(cut -d, -f1-3 <<<"${cull_rows[1]}")" == on,2,32 ]] ||
       fail "sweep cull rows: $(cat "$DIR/swc/sweep.csv")"
+    [[ "$(cut -d, -f7 <<<"${cull_rows[0]}")" == "$(cut -d, -f7 <<<"${cull_rows[1]}")" ]] ||
+      fail "sweep cull=on changed the image: $(cat "$DIR/swc/sweep.csv")"
+    python3 -c 'import sys; w, c = map(float, sys.argv[1].split(",")[7:9]); assert w < 1e-5 and c < 1e-3, (w, c)' "${cull_rows[1]}" ||
+      fail "sweep cull=on: silhouette error: $(cat "$DIR/swc/sweep.csv")"
     [[ $(cut -d, -f6 <<<"${cull_rows[1]}") -lt $(cut -d, -f6 <<<"${cull_rows[0]}") ]] ||
       fail "sweep cull=on dropped no face: $(cat "$DIR/swc/sweep.csv")"
     # ... the faces decimate --cull drops with nothing to collapse (both weld first).
