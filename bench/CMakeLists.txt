@@ -26,7 +26,7 @@ target_link_libraries(panoprep_bench_cull PRIVATE projector panoprep_samples TBB
 if(PANOPREP_TESTS)
   set(smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh)
   add_test(NAME bench.decimate
-           COMMAND ${smoke} "^--- target 0\\.2 %;^panoprep decimate \\(layout\\) +faces +[0-9]+ .*chamfer [0-9.]+ deg;^meshopt_simplify +faces +[0-9]+;^CGAL Lindstrom-Turk +faces +[0-9]+"
+           COMMAND ${smoke} "^culling: [0-9]+ of [0-9]+ faces hidden;^--- target 0\\.2 %;^panoprep decimate \\(layout\\) +faces +[0-9]+ .*chamfer [0-9.]+ deg;^panoprep decimate \\(layout, cull\\) +faces +[0-9]+ ;^meshopt_simplify +faces +[0-9]+;^CGAL Lindstrom-Turk +faces +[0-9]+"
                    $<TARGET_FILE:panoprep_bench_decimate> 0.02 2)
   add_test(NAME bench.pipeline COMMAND ${smoke} "^  1\\.0 % = [0-9]+ faces: panoprep .*ratio [0-9.]+;^  0\\.2 % = "
                                        $<TARGET_FILE:panoprep_bench_pipeline> 0.02)

@@ -12,6 +12,8 @@
 // in another order: decimations as good as the first but not the same, whose spread is the scores' own noise
 // (panoprep's rows are decimated in that order, not put in spatial order first, and take 3-4x the time for it).
 // PANOPREP_EYE_SPACING and PANOPREP_THIN_SIZE override contour_eye_spacing and thin_piece_size.
+// The "(layout, cull)" rows are `decimate --cull`'s: the faces no viewer sees (found once, its seconds in each row)
+// weigh almost nothing and what stands for them only is dropped; PANOPREP_NO_CULL leaves them out.
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -29,6 +31,7 @@
 #include "meshprep/spatial_order.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
+#include "projector/cull.h"
 #include "projector/layout.h"
 #include "projector/silhouette.h"
 #include "samples/sample_scene.h"
@@ -131,6 +134,17 @@ int main(int argc, char** argv) {
     }
   }
   const int shuffles = std::getenv("PANOPREP_SHUFFLES") ? std::atoi(std::getenv("PANOPREP_SHUFFLES")) : 0;
+  const bool cull = !std::getenv("PANOPREP_NO_CULL");
+  projector::HiddenFaces hidden;
+  double cull_seconds = 0;
+  if (cull) {
+    const auto t = Clock::now();
+    projector::CullReport cr;
+    hidden = projector::hidden_faces(welded, scene.layout, projector::decimation_cull_options(), &cr);
+    cull_seconds = since(t);
+    std::printf("culling: %zu of %zu faces hidden, %zu viewpoints, %.3f s\n", cr.removed_faces, cr.input_faces,
+                cr.viewpoints, cull_seconds);
+  }
   for (const double fraction : fractions) {
     const std::size_t target = static_cast<std::size_t>(fraction * nf);
     std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
@@ -148,6 +162,15 @@ int main(int argc, char** argv) {
       const auto t = Clock::now();
       meshprep::decimate(m, d);
       score("panoprep decimate (layout)", m, since(t));
+      if (cull) {
+        meshprep::Mesh mc = welded;
+        meshprep::DecimateOptions dc = d;
+        dc.hidden_sources = hidden.sources;
+        dc.hidden_margin = hidden.margin;
+        const auto tc = Clock::now();
+        meshprep::decimate(mc, dc);
+        score("panoprep decimate (layout, cull)", mc, since(tc) + cull_seconds);
+      }
       for (int k = 1; k <= shuffles; ++k) {
         meshprep::Mesh sm = shuffled(welded, std::uint64_t(k));
         meshprep::DecimateOptions ds = d;
