@@ -1,6 +1,7 @@
 // Culling of what no viewer can see: faces hidden from every place a
-// viewer can be are removed before decimation (backs of buildings,
-// undersides, interiors cost nothing).
+// viewer can be are removed (cull_invisible), or found for decimation to
+// weigh almost nothing and drop (hidden_faces): backs of buildings,
+// undersides and interiors cost nothing.
 //
 // Two passes: 360 ray images from the probes, the views and `walk_samples`
 // seeded points of the viewing region mark the faces they hit; every face
@@ -11,7 +12,8 @@
 // face stays when any ray reaches it, or when it is within `ring` faces (by
 // shared vertices) of a face that stays. Measured from held-out viewpoints
 // (bench/cull_bench.cpp): 1e-6 of what a viewer sees on the sample shows a
-// removed face, against 7e-4 from sampled viewpoints alone.
+// removed face (6.5e-6 without the ring), against 7e-4 from sampled
+// viewpoints alone.
 #pragma once
 
 #include <cstdint>

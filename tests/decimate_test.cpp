@@ -858,6 +858,43 @@ TEST(Decimate, HiddenFacesInTheMarginCountAndStay) {
   EXPECT_GT(b_faces, 0u);  // B's vertices are still there
 }
 
+TEST(Decimate, NoHiddenFaceDropLeavesTheMeshEmpty) {
+  // A seen box 30 m away and a dense hidden wall: a target of one face
+  // would remove the box whole once it is a tetrahedron (no collapse is
+  // left in it) and drop the wall's rest, leaving nothing. The box stays.
+  // With every face hidden, none is dropped.
+  auto quad = [](double x, double z, int n, double size) {
+    Mesh q = testutil::make_grid(n, size);
+    for (auto& p : q.positions) p = glm::dvec3(x + p.x, p.z, z);
+    return q;
+  };
+  Mesh m = testutil::make_cube(glm::dvec3(-0.1, 0.0, -30.0), 0.2);
+  const std::size_t seen_faces = m.face_count();
+  m.append(quad(-2.0, -40.0, 12, 4.0), glm::dmat4(1.0), static_cast<std::uint32_t>(seen_faces));
+  clean(m);
+  const Mesh input = m;
+  DecimateOptions o;
+  o.target_faces = 1;
+  o.viewing.points = {{0, 0.1, 0}};
+  for (std::uint32_t s = static_cast<std::uint32_t>(seen_faces); s < input.face_count(); ++s)
+    o.hidden_sources.push_back(s);
+  const DecimateResult r = decimate(m, o);
+  ASSERT_GT(r.output_faces, 0u) << r.stop_reason;
+  for (const std::uint32_t s : m.face_source) EXPECT_LT(s, seen_faces) << r.stop_reason;
+  EXPECT_NE(r.stop_reason.find("removing the last piece would leave nothing"), std::string::npos) << r.stop_reason;
+
+  Mesh all = input;
+  DecimateOptions every = o;
+  every.target_faces = 20;
+  every.hidden_sources.clear();
+  for (std::uint32_t s = 0; s < input.face_count(); ++s) every.hidden_sources.push_back(s);
+  const DecimateResult ra = decimate(all, every);
+  EXPECT_EQ(ra.hidden_dropped, 0u);
+  EXPECT_LE(ra.output_faces, 20u);
+  EXPECT_GE(ra.output_faces, 19u) << ra.stop_reason;
+  EXPECT_NE(ra.stop_reason.find("no face is seen from the viewing region"), std::string::npos) << ra.stop_reason;
+}
+
 TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {
   // A 1 m square well, 1.1 m deep, under the walk volume (whose floor is at
   // 1.2 m): its floor shows only to a viewer nearly above it, never to the

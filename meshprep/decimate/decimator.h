@@ -332,6 +332,7 @@ class Decimator {
   /// stand for hidden faces only are dropped at the end (drop_hidden), so
   /// the output reaches the target in seen faces alone.
   std::size_t counted_ = 0;
+  bool all_hidden_ = false;  ///< every face is hidden: none is dropped (DecimateResult::stop_reason says so)
   std::vector<char> face_alive_, vert_alive_;
   std::vector<char> touched_;  ///< per vertex: in a collapse (its ranking is stale) or a removal this pass
   /// Per vertex, at the pass's start: every vertex of its faces is in its
@@ -353,6 +354,7 @@ class Decimator {
   std::vector<std::uint64_t> mark_;    ///< per vertex: the mark of the valid() call that saw it
   std::vector<std::uint64_t> epochs_;  ///< per walk id (blocks, shifted blocks, the serial part): its mark counter
   std::vector<std::uint32_t> piece_of_, piece_faces_, piece_start_, piece_vertices_;
+  std::vector<std::uint32_t> piece_seen_;  ///< per piece: its live faces the target counts (seen_)
   std::vector<double> piece_cost_;
   std::vector<double> piece_error_deg_;  ///< the angle a piece's removal moves its faces by (price_pieces)
   std::vector<Box3> piece_box_;

@@ -76,6 +76,16 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   seen_.resize(nf);
   for (std::uint32_t f = 0; f < nf; ++f) seen_[f] = !hidden(f) || in_margin(f);
   counted_ = static_cast<std::size_t>(std::count(seen_.begin(), seen_.end(), char(1)));
+  if (counted_ == 0 && nf > 0) {  // nothing seen: nothing to drop, every face counts
+    all_hidden_ = true;
+    std::fill(seen_.begin(), seen_.end(), char(1));
+    counted_ = nf;
+  }
+  // No piece removal leaves nothing seen (the drop at the end would empty
+  // the mesh).
+  piece_seen_.assign(piece_faces_.size(), 0);
+  for (std::uint32_t f = 0; f < nf; ++f)
+    if (seen_[f] && !piece_faces_.empty()) ++piece_seen_[piece_of_[m_.faces[f].x]];
 }
 
 Decimator::Weight Decimator::weight_at(const glm::dvec3& p) const {

@@ -233,9 +233,11 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
     if (block) return w.deferred.push_back(ci);
     const std::uint32_t piece = c.b;
     if (piece_faces_[piece] == 0) return;
-    // Never the last piece: an empty mesh is no answer to any budget,
-    // so the result stays above the target instead, and says why.
-    if (piece_faces_[piece] >= alive_) {
+    // Never the last piece, nor the last seen faces (what stands for
+    // hidden ones only is dropped at the end): an empty mesh is no answer
+    // to any budget, so the result stays above the target instead, and
+    // says why.
+    if (piece_faces_[piece] >= alive_ || piece_seen_[piece] >= counted_) {
       w.kept_last_piece = true;
       return;
     }
@@ -308,7 +310,7 @@ std::size_t Decimator::remove_piece(std::uint32_t p, std::size_t& counted) {
     vert_alive_[v] = 0;
     touched_[v] = 1;
   }
-  piece_faces_[p] = 0;
+  piece_faces_[p] = piece_seen_[p] = 0;
   return removed;
 }
 
@@ -504,10 +506,12 @@ std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dve
     merged_into_[f] = g == kNone ? kRemoved : g;  // nothing left around: gone, like a removed piece
     if (g != kNone) stands_for_[g] += stands_for_[f];
     if (seen_[f]) {
-      if (g == kNone || seen_[g])
+      if (g == kNone || seen_[g]) {
         ++counted;
-      else
-        seen_[g] = 1;
+        if (!piece_seen_.empty()) __atomic_sub_fetch(&piece_seen_[piece_of_[u]], 1, __ATOMIC_RELAXED);
+      } else {
+        seen_[g] = 1;  // the same piece: its count stays
+      }
     }
   }
   for (const std::uint32_t f : w.fu) {
