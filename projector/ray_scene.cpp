@@ -93,6 +93,7 @@ Hit RayScene::intersect(const glm::dvec3& origin, const glm::dvec3& dir, float t
 
 void RayScene::trace(const glm::dvec3* origins, bool many_origins, const glm::dvec3* dirs, std::size_t n, Hit* out,
                      float tnear, float tfar) const {
+  if (n == 0) return;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;

@@ -89,6 +89,7 @@ TEST(RayScene, PacketsHitWhatSingleRaysHit) {
           }
         }
       }
-  EXPECT_GT(hits, std::size_t(W) * H * 2);  // the far limit cuts the cube's faces off
+  EXPECT_GT(hits, std::size_t(W) * H * 2);                                    // the far limit cuts the cube's faces off
+  s.intersect(static_cast<const glm::dvec3*>(nullptr), nullptr, 0, nullptr);  // no rays: nothing read or written
   EXPECT_LT(other_face, hits / 1000);
 }

@@ -84,8 +84,8 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // No piece removal leaves nothing seen (the drop at the end would empty
   // the mesh).
   piece_seen_.assign(piece_faces_.size(), 0);
-  for (std::uint32_t f = 0; f < nf; ++f)
-    if (seen_[f] && !piece_faces_.empty()) ++piece_seen_[piece_of_[m_.faces[f].x]];
+  if (!piece_seen_.empty())
+    for (std::uint32_t f = 0; f < nf; ++f) piece_seen_[piece_of_[m_.faces[f].x]] += seen_[f];
 }
 
 Decimator::Weight Decimator::weight_at(const glm::dvec3& p) const {
