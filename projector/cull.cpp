@@ -52,12 +52,11 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
   meshprep::Progress progress("culling", vps.size() + 1);  // the face rays as one more
   for (const glm::dvec3& vp : vps) {
     tbb::parallel_for(0, H, [&](int y) {
-      std::vector<glm::dvec3> dirs(static_cast<std::size_t>(W));
-      std::vector<Hit> hits(static_cast<std::size_t>(W));
-      for (int x = 0; x < W; ++x) dirs[std::size_t(x)] = latlong_direction(x + 0.5, y + 0.5, W, H);
-      scene.intersect(vp, dirs.data(), dirs.size(), hits.data());  // a row's rays in packets
-      for (const Hit& h : hits)
-        if (h.hit()) seen[h.face].store(1, std::memory_order_relaxed);
+      scene.intersect_row(
+          vp, W, [&](int x) { return latlong_direction(x + 0.5, y + 0.5, W, H); },
+          [&](int, const Hit& h) {
+            if (h.hit()) seen[h.face].store(1, std::memory_order_relaxed);
+          });
     });
     progress.advance();
   }

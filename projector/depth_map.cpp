@@ -115,12 +115,11 @@ DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind k
   m.height = kind == DepthKind::LatLong ? res / 2 : res;
   m.distance.assign(std::size_t(m.width) * m.height, DepthMap::kNone);
   tbb::parallel_for(0, m.height, [&](int y) {
-    std::vector<glm::dvec3> dirs(static_cast<std::size_t>(m.width));
-    std::vector<Hit> hits(dirs.size());
-    for (int x = 0; x < m.width; ++x) dirs[std::size_t(x)] = m.texel_direction(x, y);
-    scene.intersect(center, dirs.data(), dirs.size(), hits.data());  // a row's rays in packets
-    for (int x = 0; x < m.width; ++x)
-      if (hits[std::size_t(x)].hit()) m.distance[std::size_t(y) * m.width + x] = hits[std::size_t(x)].t;
+    scene.intersect_row(
+        center, m.width, [&](int x) { return m.texel_direction(x, y); },
+        [&](int x, const Hit& h) {
+          if (h.hit()) m.distance[std::size_t(y) * m.width + x] = h.t;
+        });
   });
   return m;
 }

@@ -3,6 +3,7 @@
 // in double first, so georeferenced scenes (1e5..1e6 m) keep their detail.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -43,6 +44,16 @@ class RayScene {
   void intersect(const glm::dvec3& origin, const glm::dvec3* dirs, std::size_t n, Hit* out, float tnear = 0.0f,
                  float tfar = std::numeric_limits<float>::infinity()) const {
     trace(&origin, false, dirs, n, out, tnear, tfar);
+  }
+  /// An image row's rays from `origin`: dir(x) for x in [0, width), traced
+  /// in packets (as above); then use(x, hit) for each.
+  template <class Dir, class Use>
+  void intersect_row(const glm::dvec3& origin, int width, Dir dir, Use use) const {
+    std::vector<glm::dvec3> dirs(static_cast<std::size_t>(std::max(width, 0)));
+    std::vector<Hit> hits(dirs.size());
+    for (int x = 0; x < width; ++x) dirs[std::size_t(x)] = dir(x);
+    intersect(origin, dirs.data(), dirs.size(), hits.data());
+    for (int x = 0; x < width; ++x) use(x, hits[std::size_t(x)]);
   }
   /// The same, each ray from its own origin.
   void intersect(const glm::dvec3* origins, const glm::dvec3* dirs, std::size_t n, Hit* out, float tnear = 0.0f,

@@ -25,17 +25,13 @@ DepthView render_depth_view(const RayScene& scene, const glm::dvec3& at, int wid
   v.normal.assign(v.dist.size(), glm::vec3(0.0f));
   v.face.assign(v.dist.size(), 0xffffffffu);
   tbb::parallel_for(0, v.height, [&](int y) {
-    std::vector<glm::dvec3> dirs(static_cast<std::size_t>(v.width));
-    std::vector<Hit> hits(dirs.size());
-    for (int x = 0; x < v.width; ++x) dirs[std::size_t(x)] = latlong_direction(x + 0.5, y + 0.5, v.width, v.height);
-    scene.intersect(at, dirs.data(), dirs.size(), hits.data());  // a row's rays in packets
-    for (int x = 0; x < v.width; ++x) {
-      const Hit& h = hits[std::size_t(x)];
-      if (!h.hit()) continue;
-      v.dist[std::size_t(y) * v.width + x] = h.t;
-      v.normal[std::size_t(y) * v.width + x] = h.normal;
-      v.face[std::size_t(y) * v.width + x] = h.face;
-    }
+    scene.intersect_row(
+        at, v.width, [&](int x) { return latlong_direction(x + 0.5, y + 0.5, v.width, v.height); },
+        [&](int x, const Hit& h) {
+          if (!h.hit()) return;
+          const std::size_t i = std::size_t(y) * v.width + x;
+          v.dist[i] = h.t, v.normal[i] = h.normal, v.face[i] = h.face;
+        });
   });
   return v;
 }
