@@ -3,10 +3,11 @@
 // of the same viewing region (another seed) in 360 ray images finer than
 // culling's own: the share of the solid angle where a removed face was the
 // first surface (a hole the culled mesh would open there), the faces
-// removed, and the time. One line a case; the cases vary the walk samples,
-// the face rays' viewpoints and the ring.
-//   build/bin/panoprep_bench_cull [DETAIL] [HELD_OUT] [WIDTH] [CULL_WIDTH]
-// (defaults 1, 16, 2048 and culling's own 1024: the held-out images are
+// removed, the face rays and the time. One line a case; the cases vary the
+// walk samples, the face rays' viewpoints, the ring, and whether solids' back
+// faces are spared rays (on the file as read and welded).
+//   [PANOPREP_CULL_ROCKS=N] build/bin/panoprep_bench_cull [DETAIL] [HELD_OUT] [WIDTH] [CULL_WIDTH]
+// (defaults 1, 16, 2048 and culling's own 256: the held-out images are
 // finer than culling's, so small faces between its rays count).
 #include <tbb/parallel_for.h>
 
@@ -20,11 +21,13 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "meshprep/clean.h"
 #include "meshprep/util/log.h"
 #include "projector/cull.h"
 #include "projector/latlong.h"
 #include "projector/layout.h"
 #include "projector/ray_scene.h"
+#include "samples/builder.h"
 #include "samples/sample_scene.h"
 
 int main(int argc, char** argv) {
@@ -37,6 +40,37 @@ int main(int argc, char** argv) {
   const int cull_width = argc > 4 ? std::atoi(argv[4]) : projector::CullOptions{}.image_width;
   samples::SampleScene scene = samples::build_sample_scene(so);
   meshprep::Mesh& dense = scene.mesh;
+  // PANOPREP_CULL_ROCKS=N: N closed rocks (UV spheres of 2,208 faces, 0.3-1
+  // m across, sunk to half their radius) strewn over the plaza, the closed
+  // props that real sets hold and the sample has few of.
+  if (const char* env = std::getenv("PANOPREP_CULL_ROCKS")) {
+    samples::Rng rng(99);
+    const int nu = 48, nv = 24;
+    for (int k = 0, n = std::atoi(env); k < n; ++k) {
+      const double r = rng.uniform(0.15, 0.5);
+      const glm::dvec3 c(rng.uniform(-19, 19), 0.5 * r, rng.uniform(-19, 19));
+      meshprep::Mesh rock;
+      rock.positions.push_back(c + glm::dvec3(0, r, 0));
+      for (int j = 1; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+          const double th = glm::pi<double>() * j / nv, ph = 2 * glm::pi<double>() * i / nu;
+          rock.positions.push_back(
+              c + r * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+        }
+      rock.positions.push_back(c - glm::dvec3(0, r, 0));
+      auto at = [&](int j, int i) { return std::uint32_t(1 + (j - 1) * nu + (i % nu)); };
+      for (int i = 0; i < nu; ++i) rock.faces.emplace_back(0, at(1, i + 1), at(1, i));
+      for (int j = 1; j < nv - 1; ++j)
+        for (int i = 0; i < nu; ++i) {
+          rock.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
+          rock.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
+        }
+      const auto last = std::uint32_t(rock.positions.size() - 1);
+      for (int i = 0; i < nu; ++i) rock.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
+      rock.face_source.assign(rock.face_count(), 0);
+      dense.append(rock, glm::dmat4(1.0), 0);
+    }
+  }
   dense.face_source.resize(dense.face_count());
   std::iota(dense.face_source.begin(), dense.face_source.end(), 0u);  // culled faces keep their input index
   // Held-out viewpoints: from a seed culling never uses.
@@ -69,11 +103,30 @@ int main(int argc, char** argv) {
   struct Case {
     int walk_samples, face_test_viewpoints, ring;
     bool near_eyes;
+    bool solids = true;   ///< CullOptions::solids_hide_their_backs
+    bool welded = false;  ///< culls the welded mesh (meshprep::clean), as decimate --cull does
   };
-  const Case cases[] = {{0, 1, 0, false},  {8, 1, 0, false},   {32, 1, 0, false},   {128, 1, 0, false},
-                        {0, 16, 0, false}, {32, 16, 0, false}, {128, 16, 0, false}, {32, 16, 1, false},
-                        {0, 16, 0, true},  {8, 16, 0, true},   {32, 16, 0, true},   {0, 16, 1, true},
-                        {8, 16, 1, true},  {32, 16, 1, true},  {128, 16, 1, true}};
+  const Case cases[] = {{0, 1, 0, false},
+                        {8, 1, 0, false},
+                        {32, 1, 0, false},
+                        {128, 1, 0, false},
+                        {0, 16, 0, false},
+                        {32, 16, 0, false},
+                        {128, 16, 0, false},
+                        {32, 16, 1, false},
+                        {0, 16, 0, true},
+                        {8, 16, 0, true},
+                        {32, 16, 0, true},
+                        {0, 16, 1, true},
+                        {8, 16, 1, true},
+                        {32, 16, 1, true},
+                        {128, 16, 1, true},
+                        // Solids' back faces spared from rays, or not: the
+                        // unwelded file is open at every seam, the welded one
+                        // (what decimate culls) has closed parts.
+                        {8, 16, 0, true, false},
+                        {8, 16, 0, true, false, true},
+                        {8, 16, 0, true, true, true}};
   for (const Case c : cases) {
     projector::CullOptions opt;
     opt.walk_samples = c.walk_samples;
@@ -81,7 +134,9 @@ int main(int argc, char** argv) {
     opt.ring = c.ring;
     opt.near_eyes = c.near_eyes;
     opt.image_width = cull_width;
+    opt.solids_hide_their_backs = c.solids;
     meshprep::Mesh m = dense;
+    if (c.welded) meshprep::clean(m);
     const auto t0 = std::chrono::steady_clock::now();
     const projector::CullReport r = projector::cull_invisible(m, scene.layout, opt);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -106,11 +161,12 @@ int main(int argc, char** argv) {
     double hole = 0;
     for (const double r : hole_rows) hole += r;
     std::printf(
-        "walk samples %3d  face-ray viewpoints %2d  ring %d  near eyes %-3s  viewpoints %3zu  removed %8zu faces "
-        "(%5.2f %%)  "
+        "walk samples %3d  face-ray viewpoints %2d  ring %d  near eyes %-3s  solids %-3s  %-8s  viewpoints %3zu  "
+        "removed %8zu faces (%5.2f %%)  %9zu face rays  "
         "%6.2f s  holes %.3g of the seen solid angle (%zu pixels; %zu showed a removed face)\n",
-        c.walk_samples, c.face_test_viewpoints, c.ring, c.near_eyes ? "on" : "off", r.viewpoints, r.removed_faces,
-        100.0 * double(r.removed_faces) / double(dense.face_count()), seconds, hole / std::max(hit_weight, 1e-300),
-        hole_pixels.load(), removed_pixels.load());
+        c.walk_samples, c.face_test_viewpoints, c.ring, c.near_eyes ? "on" : "off", c.solids ? "on" : "off",
+        c.welded ? "welded" : "as read", r.viewpoints, r.removed_faces,
+        100.0 * double(r.removed_faces) / double(dense.face_count()), r.face_rays, seconds,
+        hole / std::max(hit_weight, 1e-300), hole_pixels.load(), removed_pixels.load());
   }
 }

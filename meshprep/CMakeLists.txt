@@ -7,6 +7,7 @@ add_library(meshprep
   decimate/passes.cpp
   decimate/output.cpp
   manifold.cpp
+  solids.cpp
   spatial_order.cpp
   viewing_region.cpp
   util/radix_sort.cpp

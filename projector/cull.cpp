@@ -9,6 +9,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "meshprep/solids.h"
 #include "meshprep/util/progress.h"
 #include "projector/latlong.h"
 #include "projector/ray_scene.h"
@@ -19,13 +20,15 @@ std::ostream& operator<<(std::ostream& os, const CullOptions& o) {
   os << "CullOptions[" << o.walk_samples << " walk samples, images " << o.image_width << " wide, "
      << o.face_test_viewpoints << " viewpoints a face test";
   if (o.near_eyes) os << " and the nearest places of the walk volumes (" << o.near_eye_spacing << " m apart)";
+  if (o.solids_hide_their_backs) os << ", solids hide their backs";
   return os << ", ring " << o.ring << ", seed " << o.seed << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const CullReport& r) {
   return os << "CullReport[" << r.removed_faces << " of " << r.input_faces << " faces removed, " << r.viewpoints
             << " viewpoints; seen in the images " << r.found_by_images << ", by face rays " << r.found_by_face_rays
-            << ", kept by the ring " << r.kept_by_ring << "; " << r.seconds << " s]";
+            << " (" << r.face_rays << " rays, " << r.spared_by_solids << " eyes spared by solids), kept by the ring "
+            << r.kept_by_ring << "; " << r.seconds << " s]";
 }
 
 namespace {
@@ -37,6 +40,7 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
   CullReport rep;
   rep.input_faces = m.face_count();
   const RayScene scene(m);
+  const meshprep::Solids solids = opt.solids_hide_their_backs ? meshprep::find_solids(m) : meshprep::Solids{};
   std::vector<glm::dvec3> vps;
   for (const auto& p : layout.probes) vps.push_back(p.position);
   for (const auto& v : layout.views) vps.push_back(v);
@@ -62,11 +66,11 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
   }
   for (auto& x : seen) rep.found_by_images += x.load();
   // Pass 2: direct rays to the faces the images missed.
-  std::atomic<std::size_t> by_rays{0};
+  std::atomic<std::size_t> by_rays{0}, n_rays{0}, n_spared{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& range) {
     std::vector<std::pair<double, int>> order;  // reused by the range's faces
     std::vector<glm::dvec3> eyes;
-    std::size_t found = 0;
+    std::size_t found = 0, rays = 0, spared = 0;
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       if (seen[f].load(std::memory_order_relaxed)) continue;
       const glm::uvec3 t = m.faces[f];
@@ -99,6 +103,18 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
             for (const double d : {-10.0, -3.0, -1.0, 1.0, 3.0, 10.0})
               eyes.push_back(glm::clamp(ctr + d * n, v.min, v.max));
         }
+      // A solid's face turned away from an eye outside its bounds is
+      // behind the solid's front from there.
+      if (!solids.face_solid.empty() && solids.face_solid[f] != meshprep::Solids::kNotSolid && std::isfinite(n.x)) {
+        const std::uint32_t s = solids.face_solid[f];
+        const std::size_t before = eyes.size();
+        eyes.erase(std::remove_if(eyes.begin(), eyes.end(),
+                                  [&](const glm::dvec3& e) {
+                                    return solids.outside(s, e) && glm::dot(n, e - ctr) < -1e-6 * glm::length(e - ctr);
+                                  }),
+                   eyes.end());
+        spared += before - eyes.size();
+      }
       // The centroid from every eye before the corners: 27 % fewer rays
       // than each eye's four points in turn, and 24 % less time, on the
       // sample (the answer does not depend on the order).
@@ -108,6 +124,7 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
             const glm::dvec3 d = p - vp;
             const double dist = glm::length(d);
             if (!(dist > 0)) continue;
+            ++rays;
             // Nothing may lie before the face (any hit ends the test: an
             // occlusion ray, not a first-hit one).
             if (!scene.occluded(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 - 1e-5) - 1e-4))) return true;
@@ -119,9 +136,10 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
         ++found;
       }
     }
-    by_rays += found;
+    by_rays += found, n_rays += rays, n_spared += spared;
   });
   rep.found_by_face_rays = by_rays.load();
+  rep.face_rays = n_rays.load(), rep.spared_by_solids = n_spared.load();
   progress.finish();
   // Keep a ring around what is seen (by shared vertices).
   keep.assign(nf, 0);

@@ -8,7 +8,9 @@
 // not marked is then tested directly, with rays to its centroid and to
 // points near its corners (small faces that image rays step over are found
 // this way) from its `face_test_viewpoints` nearest viewpoints and from the
-// viewing region's places nearest it and along its normal (`near_eyes`). A
+// viewing region's places nearest it and along its normal (`near_eyes`),
+// except the eyes it is known hidden from without rays: a back face of a
+// solid, seen from outside the solid's bounds (meshprep/solids.h). A
 // face stays when any ray reaches it, or when it is within `ring` faces (by
 // shared vertices) of a face that stays. Measured from held-out viewpoints
 // (bench/cull_bench.cpp): 1e-6 of what a viewer sees on the sample shows a
@@ -45,12 +47,19 @@ struct CullOptions {
   /// one facing them, sees.
   bool near_eyes = true;
   double near_eye_spacing = 0.75;
+  /// A face of a solid (meshprep/solids.h: closed, consistently oriented,
+  /// normals out) turned away from an eye outside the solid's bounds is
+  /// hidden from it by the solid's own front: no rays from that eye.
+  /// Backs and undersides of closed objects then cost no rays at all.
+  bool solids_hide_their_backs = true;
   std::uint64_t seed = 1;
 };
 
 struct CullReport {
   std::size_t input_faces = 0, removed_faces = 0, viewpoints = 0;
   std::size_t found_by_images = 0, found_by_face_rays = 0, kept_by_ring = 0;
+  std::size_t face_rays = 0;         ///< rays of the second pass (to the faces the images missed)
+  std::size_t spared_by_solids = 0;  ///< eyes a face's rays were spared: it is a back face of a solid from there
   double seconds = 0;
 };
 

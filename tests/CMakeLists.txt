@@ -22,6 +22,7 @@ add_executable(panoprep_tests
   radix_sort_test.cpp
   spatial_order_test.cpp
   manifold_test.cpp
+  solids_test.cpp
   viewing_region_test.cpp
   art_drop_test.cpp
   sweep_test.cpp

@@ -660,6 +660,7 @@ TEST(Decimate, SmallFarPiecesVanishWholeBeforeNearOnesAreDistorted) {
   EXPECT_GE(kept.face_count(), 31u * 4u);
 }
 
+#include "meshprep/solids.h"
 #include "projector/cull.h"
 
 namespace {
@@ -721,6 +722,64 @@ TEST(Cull, AWallHiddenBehindAnotherFromEveryViewpointIsCulled) {
   const std::string removed =
       std::to_string(r.removed_faces) + " of " + std::to_string(r.input_faces) + " faces removed";
   EXPECT_NE(s.str().find(removed), std::string::npos) << s.str();
+}
+
+TEST(Cull, ASolidsBackFacesCostNoRaysAndTheSameFacesAreFound) {
+  // A closed sphere 1 m across before a wall, both seen from the walk
+  // volume in front: the sphere's back is hidden by its own front, which
+  // the solid test knows from each eye without rays; what is found hidden
+  // is the same as with rays alone.
+  Mesh m = testutil::make_sphere(48, 24, 0.5);
+  for (auto& p : m.positions) p += glm::dvec3(0.3, 1.6, -1.0);
+  const std::size_t sphere_faces = m.face_count();
+  Mesh wall = testutil::make_grid(10, 8.0);
+  for (auto& p : wall.positions) p = glm::dvec3(p.x - 4.0, p.z - 2.0, -3.0);
+  m.append(wall, glm::dmat4(1.0), static_cast<std::uint32_t>(sphere_faces));
+  const projector::Layout l = probe_and_walk_volume({0, 1.7, 5});
+  projector::CullOptions with = projector::decimation_cull_options(), without = with;
+  without.solids_hide_their_backs = false;
+  projector::CullReport rw, ro;
+  const projector::HiddenFaces hw = projector::hidden_faces(m, l, with, &rw);
+  const projector::HiddenFaces ho = projector::hidden_faces(m, l, without, &ro);
+  EXPECT_EQ(hw.sources, ho.sources);
+  std::size_t sphere_hidden = 0;
+  for (const std::uint32_t s : hw.sources) sphere_hidden += s < sphere_faces;
+  EXPECT_GT(sphere_hidden, sphere_faces / 4) << rw;  // its back, seen from z > 2
+  EXPECT_LT(sphere_hidden, sphere_faces * 3 / 4) << rw;
+  EXPECT_GT(rw.spared_by_solids, sphere_hidden) << rw;
+  EXPECT_EQ(ro.spared_by_solids, 0u) << ro;
+  EXPECT_LT(rw.face_rays, ro.face_rays) << rw << "\n" << ro;
+  std::ostringstream os;
+  os << with;
+  EXPECT_NE(os.str().find("solids hide their backs"), std::string::npos) << os.str();
+}
+
+TEST(Cull, AnInsideOutBoxIsNoSolidSoItsNearSideStays) {
+  // A closed box with its normals in (a room, seen from outside): its near
+  // side is turned away from the viewers yet is what they see. A test of
+  // turning alone would cull it; the solid test checks the orientation.
+  Mesh box = testutil::make_cube({-1, 1, -2}, 1.0);
+  for (auto& t : box.faces) std::swap(t.y, t.z);
+  const projector::Layout l = probe_and_walk_volume({0, 1.7, 5});
+  projector::CullOptions o = projector::decimation_cull_options();
+  o.image_width = 8;  // the images see next to nothing: every face is left to the face rays, where the test is
+  const projector::HiddenFaces h = projector::hidden_faces(box, l, o);
+  // The near side (z = -1) is faces whose three corners have z = -1.
+  for (std::uint32_t f = 0; f < box.face_count(); ++f) {
+    const glm::uvec3 t = box.faces[f];
+    const bool near_side = box.positions[t.x].z == -1 && box.positions[t.y].z == -1 && box.positions[t.z].z == -1;
+    const bool hidden = std::binary_search(h.sources.begin(), h.sources.end(), box.face_source[f]);
+    if (near_side) EXPECT_FALSE(hidden) << "face " << f;
+  }
+  EXPECT_FALSE(h.sources.empty());  // the far side is behind the near one
+  // A solid the viewers stand inside (outward normals, around the whole
+  // viewing region): every face is turned away from them and every face is
+  // what they see. Only eyes outside a solid's bounds are spared.
+  const Mesh around = testutil::make_cube({-10, -1, -10}, 20.0);
+  EXPECT_EQ(meshprep::find_solids(around).faces_in_solids, 12u);
+  projector::CullReport r;
+  EXPECT_TRUE(projector::hidden_faces(around, l, o, &r).sources.empty()) << r;
+  EXPECT_GT(r.found_by_face_rays, 0u) << r;
 }
 
 TEST(Decimate, HiddenFacesWeighAlmostNothingAndWhatStandsForThemOnlyIsDropped) {

@@ -103,7 +103,9 @@ Command add_decimate_command(CLI::App& app) {
   sub->add_flag("--cull", o->cull,
                 "With a layout, find the faces no viewer can see: they weigh almost nothing, and what stands for "
                 "them only is dropped at the end");
-  sub->add_option("--cull-ring", o->cull_opt.ring, "Rings of hidden faces around the seen ones kept at the end, as a margin (they count toward the target)")
+  sub->add_option(
+         "--cull-ring", o->cull_opt.ring,
+         "Rings of hidden faces around the seen ones kept at the end, as a margin (they count toward the target)")
       ->capture_default_str()
       ->check(CLI::Range(0, 16));
   sub->add_option("--cull-samples", o->cull_opt.walk_samples, "Viewpoints sampled in the viewing region for culling")
@@ -201,9 +203,14 @@ Command add_decimate_command(CLI::App& app) {
                                     {"write", write_s}, {"total", read_s + clean_s + cull_s + decimate_s + write_s}};
               j["peak_memory_mb"] = meshprep::peak_memory_mb();
               if (cull)
-                j["cull"] = {{"viewpoints", cr.viewpoints},           {"hidden_faces", cr.removed_faces},
-                             {"found_by_images", cr.found_by_images}, {"found_by_face_rays", cr.found_by_face_rays},
-                             {"kept_by_ring", cr.kept_by_ring},       {"seconds", cr.seconds}};
+                j["cull"] = {{"viewpoints", cr.viewpoints},
+                             {"hidden_faces", cr.removed_faces},
+                             {"found_by_images", cr.found_by_images},
+                             {"found_by_face_rays", cr.found_by_face_rays},
+                             {"face_rays", cr.face_rays},
+                             {"spared_by_solids", cr.spared_by_solids},
+                             {"kept_by_ring", cr.kept_by_ring},
+                             {"seconds", cr.seconds}};
               meshprep::write_file_atomic(o->report, j.dump(2) + "\n");
             }
             std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s\n", o->out.c_str(), input,
