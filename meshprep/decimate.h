@@ -35,8 +35,9 @@
 // about the centre of the bounds (far from the origin they keep their
 // digits); positions that do not move keep their exact input values.
 //
-// Returns what it achieved: faces, the largest error of the collapses made,
-// and why it stopped.
+// Returns what it achieved: faces, the largest error of the collapses made
+// (as seen: when some faces are hidden, over the seen faces alone), and why
+// it stopped.
 #pragma once
 
 #include <iosfwd>
@@ -53,7 +54,10 @@ struct DecimateOptions {
   std::size_t target_faces = 0;  ///< stop at or below this many faces (0: no face target)
   /// Make no collapse (or piece removal) above this error. Infinite: no
   /// error limit; 0: only what moves nothing (coplanar tessellation,
-  /// collinear border vertices), a lossless reduction.
+  /// collinear border vertices), a lossless reduction. With
+  /// hidden_sources, a collapse's error is that of the seen faces alone
+  /// (their planes' part of the quadrics), so collapses among hidden faces
+  /// only are free of the limit.
   double max_error_deg = std::numeric_limits<double>::infinity();
   ViewingRegion viewing;  ///< empty: ViewingRegion::around(the mesh's bounds)
   /// Metres: D is never taken below this (an eye is not closer than that to
@@ -138,7 +142,11 @@ struct DecimateOptions {
 
 struct DecimateResult {
   std::size_t input_faces = 0, output_faces = 0;
-  double max_error_deg = 0;  ///< the largest error of the collapses made
+  /// The largest error of the collapses (and piece removals) made. With
+  /// hidden_sources, of the seen faces alone: the RMS angle over the seen
+  /// faces a survivor stands for (0 among hidden faces only; a piece no
+  /// viewer sees goes at no error).
+  double max_error_deg = 0;
   std::size_t collapses = 0;
   std::size_t pieces_removed = 0;  ///< connected pieces removed whole
   std::size_t passes = 0;          ///< passes over the mesh that collapsed something

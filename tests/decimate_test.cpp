@@ -815,6 +815,48 @@ TEST(Decimate, HiddenFacesWeighAlmostNothingAndWhatStandsForThemOnlyIsDropped) {
   for (std::size_t s = 0; s < listed.size(); ++s) EXPECT_EQ(listed[s], s < a_faces ? 1 : 0) << "source " << s;
 }
 
+TEST(Decimate, CollapsesAmongHiddenFacesOnlyAreFreeOfTheErrorLimitAndUnreported) {
+  // A flat wall in front (seen) and a sphere behind it (hidden). The
+  // sphere's collapses move nothing a viewer sees: under an error limit
+  // of 0.01 deg they are taken all the same (before, it kept every face
+  // until the drop at the end), and the reported error is the wall's: 0.
+  Mesh m = testutil::make_grid(8, 4.0);
+  for (auto& p : m.positions) p = glm::dvec3(p.x - 2.0, p.z, -2.0);
+  const std::size_t wall_faces = m.face_count();
+  Mesh sphere = testutil::make_sphere(24, 12, 1.0);
+  for (auto& p : sphere.positions) p += glm::dvec3(0, 2, -4);
+  m.append(sphere, glm::dmat4(1.0), static_cast<std::uint32_t>(wall_faces));
+  clean(m);
+  const std::size_t sphere_faces = m.face_count() - wall_faces;
+  DecimateOptions o;
+  o.max_error_deg = 0.01;
+  o.viewing.points = {{0, 2, 5}};
+  for (std::uint32_t s = static_cast<std::uint32_t>(wall_faces); s < wall_faces + sphere_faces; ++s)
+    o.hidden_sources.push_back(s);
+  Mesh limited = m;
+  const DecimateResult r = decimate(limited, o);
+  EXPECT_EQ(r.output_faces, 2u) << r;
+  EXPECT_EQ(r.max_error_deg, 0.0) << r;
+  EXPECT_LT(r.hidden_dropped, sphere_faces / 4) << r;  // what was left of the sphere, collapsed
+  // With a target, the sphere collapses too, and the error is still the
+  // wall's.
+  o.max_error_deg = std::numeric_limits<double>::infinity();
+  o.target_faces = 2;
+  Mesh targeted = m;
+  const DecimateResult t = decimate(targeted, o);
+  EXPECT_EQ(t.output_faces, 2u) << t;
+  EXPECT_EQ(t.max_error_deg, 0.0) << t;
+  // Seen, the sphere's collapses are limited and counted.
+  o.hidden_sources.clear();
+  o.target_faces = 0;
+  o.max_error_deg = 0.01;
+  Mesh seen = m;
+  const DecimateResult u = decimate(seen, o);
+  EXPECT_GT(u.output_faces, sphere_faces / 2) << u;
+  EXPECT_GT(u.max_error_deg, 0.0) << u;
+  EXPECT_LE(u.max_error_deg, 0.01) << u;
+}
+
 TEST(Decimate, TheTargetCountsSeenFacesSoTheOutputReachesItAfterTheHiddenOnesGo) {
   // A sphere 3 m in front of the viewer, seen, and a dense wall behind it,
   // hidden. The target counts the faces that stand for seen ones: the

@@ -292,6 +292,21 @@ class Decimator {
            std::binary_search(opt_.hidden_sources.begin(), opt_.hidden_sources.end(), m_.face_source[f]);
   }
 
+  /// The part of x's quadric that seen faces made (with hidden faces: the
+  /// planes of hidden faces, and of edges between hidden faces only, left
+  /// out).
+  const Quadric& seen_quadric(std::uint32_t x) const { return seen_slot_[x] == kNone ? q_[x] : seen_q_[seen_slot_[x]]; }
+
+  /// A collapse's error as seen: the RMS angle over the seen faces the
+  /// survivor stands for (their weighted area), degrees. Without hidden
+  /// faces, the collapse's error. Collapses among hidden faces only move
+  /// nothing a viewer sees: 0.
+  double seen_error_deg(std::uint32_t u, std::uint32_t v, const glm::dvec3& p) const {
+    Quadric s = seen_quadric(u);
+    s += seen_quadric(v);
+    return rms_deg(angle_cost(s.eval(p - centre_), s.area), s.area);
+  }
+
   /// Face f is hidden but in the margin next to seen faces
   /// (DecimateOptions::hidden_margin): it counts as seen for the target
   /// and the drop.
@@ -333,6 +348,14 @@ class Decimator {
   /// the output reaches the target in seen faces alone.
   std::size_t counted_ = 0;
   bool all_hidden_ = false;  ///< every face is hidden: none is dropped (DecimateResult::stop_reason says so)
+  /// Some faces are hidden (DecimateOptions::hidden_sources) and some not:
+  /// errors are judged on the seen faces' part of the quadrics.
+  bool has_hidden_ = false;
+  /// Per vertex: its slot in seen_q_, or kNone when its quadric is all of
+  /// seen faces. Only vertices that stand for some hidden face have one (a
+  /// survivor takes over the slot of the vertex it absorbs).
+  std::vector<std::uint32_t> seen_slot_;
+  std::vector<Quadric> seen_q_;
   std::vector<char> face_alive_, vert_alive_;
   std::vector<char> touched_;  ///< per vertex: in a collapse (its ranking is stale) or a removal this pass
   /// Per vertex, at the pass's start: every vertex of its faces is in its

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +62,11 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // was 1e-14 / diagonal^2 x length^2: without units, so at 1e-3 scale it
   // outweighed real errors and changed the result; tested.)
   tie_scale_ = 1e-18;
+  if (!opt.hidden_sources.empty()) {
+    std::size_t n_hidden = 0;
+    for (std::uint32_t f = 0; f < nf; ++f) n_hidden += hidden(f);
+    has_hidden_ = n_hidden > 0 && n_hidden < nf;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   build_quadrics();
   const auto t1 = std::chrono::steady_clock::now();
@@ -140,13 +146,35 @@ void Decimator::build_quadrics() {
   for (std::size_t p = 0; p < piece_weight_.size(); ++p)
     contour_weight[p] = opt_.contour_weight * std::pow(piece_weight_[p], kThinContourPower);
   q_.assign(nv, Quadric{});
+  // With hidden faces, each vertex at one also keeps the seen faces' part
+  // of its quadric (seen_quadric), in a slot of its own.
+  std::vector<char> face_hidden;
+  std::atomic<std::uint32_t> slots{0};
+  seen_slot_.assign(has_hidden_ ? nv : 0, kNone);
+  if (has_hidden_) {
+    face_hidden.resize(nf);
+    std::vector<char> at_hidden(nv, 0);
+    for (std::uint32_t f = 0; f < nf; ++f)
+      if ((face_hidden[f] = hidden(f)))
+        for (int k = 0; k < 3; ++k) at_hidden[m_.faces[f][k]] = 1;
+    seen_q_.resize(static_cast<std::size_t>(std::count(at_hidden.begin(), at_hidden.end(), char(1))));
+  }
   const std::uint32_t blocks = (nv + kBlock - 1) / kBlock;
   std::vector<std::size_t> edge_planes(blocks, 0);
   tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t blk) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;  // (neighbour, face)
     std::size_t& count = edge_planes[blk];
     for (std::uint32_t x = blk * kBlock; x < std::min(nv, (blk + 1) * kBlock); ++x) {
-      Quadric qx;
+      Quadric qx, qs;  // all of it, and the seen faces' part (has_hidden_)
+      bool at_hidden = false;
+      auto add = [&](const Quadric& q, bool hidden_only) {
+        qx += q;
+        if (!has_hidden_) return;
+        if (hidden_only)
+          at_hidden = true;
+        else
+          qs += q;
+      };
       ring.clear();
       if (piece_of_[x] == kNone) continue;  // in no face
       const double weight = piece_weight_[piece_of_[x]], contour_w = contour_weight[piece_of_[x]];
@@ -161,7 +189,7 @@ void Decimator::build_quadrics() {
         // at 1 / weight and 1 / sqrt(weight).)
         Quadric q = Quadric::plane(pl.n, pl.d, pl.w * weight);
         q.area = area[f] * weight * face_weight[f].importance;
-        qx += q;
+        add(q, has_hidden_ && face_hidden[f]);
         for (int k = 0; k < 3; ++k)
           if (m_.faces[f][k] != x) ring.emplace_back(m_.faces[f][k], f);
       }
@@ -183,7 +211,7 @@ void Decimator::build_quadrics() {
             n /= len;
             const Weight at = weight_at(0.5 * (a + b));
             const double w = opt_.border_weight * el * el * at.inv_d2 * at.importance;
-            qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
+            add(Quadric::plane(n, -glm::dot(n, a - centre_), w), has_hidden_ && face_hidden[ring[i].second]);
             ++count;
           }
         } else if (j - i == 2 && el > 0 && opt_.contour_weight > 0) {
@@ -206,15 +234,21 @@ void Decimator::build_quadrics() {
               n /= len;
               const double D = std::max(glm::length(0.5 * (a + b) - e), opt_.min_view_distance);
               const double w = eyes.weight[ei] * contour_w * el * el / (D * D);
-              qx += Quadric::plane(n, -glm::dot(n, a - centre_), w);
+              add(Quadric::plane(n, -glm::dot(n, a - centre_), w), has_hidden_ && face_hidden[f1] && face_hidden[f2]);
               ++count;
             }
         }
         i = j;
       }
       q_[x] = qx;
+      if (at_hidden) {
+        const std::uint32_t slot = slots.fetch_add(1, std::memory_order_relaxed);
+        seen_q_[slot] = qs;  // slots go to vertices in any order: each holds its own vertex's sums
+        seen_slot_[x] = slot;
+      }
     }
   });
+  PANOPREP_DCHECK(slots.load() <= seen_q_.size());
   std::size_t n_edge_planes = 0;
   for (const std::size_t c : edge_planes) n_edge_planes += c;
   if (trace_) std::fprintf(stderr, "%zu edge planes, %zu viewpoints for contours\n", n_edge_planes / 2, eyes.size());

@@ -241,12 +241,14 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
       w.kept_last_piece = true;
       return;
     }
-    if (c.error_deg > opt_.max_error_deg) {
+    // A piece no viewer sees moves nothing seen: no limit, no error.
+    const bool seen = piece_seen_[piece] > 0 || !has_hidden_;
+    if (seen && c.error_deg > opt_.max_error_deg) {
       w.over_limit = true;
       return;
     }
     w.removed_faces += remove_piece(piece, w.removed_counted);
-    w.max_error = std::max(w.max_error, double(c.error_deg));
+    if (seen) w.max_error = std::max(w.max_error, double(c.error_deg));
     ++w.pieces;
     return;
   }
@@ -259,7 +261,9 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   // neighbours locked each other, not where the errors rose.
   if (!vert_alive_[c.a] || !vert_alive_[c.b]) return;
   const bool stale = touched_[c.a] || touched_[c.b];
-  if (!stale && c.error_deg > opt_.max_error_deg) {
+  // With hidden faces the limit is on the error as seen, known once the
+  // placement is (below).
+  if (!has_hidden_ && !stale && c.error_deg > opt_.max_error_deg) {
     w.over_limit = true;
     return;
   }
@@ -271,7 +275,13 @@ void Decimator::take(const Candidate& c, std::uint32_t ci, Walk& w, std::uint32_
   if (stale) {
     if (sort_key(pl.cost) > key_goal_ || pl.cost > kRepriceBound * key_cost(c.key)) return;
     err = error_deg(pl.error, c.a, c.b);
-    if (err > opt_.max_error_deg) return;
+  }
+  // What a viewer sees move: collapses among hidden faces only are free of
+  // the limit and report nothing.
+  if (has_hidden_) err = seen_error_deg(pl.u, pl.v, pl.target);
+  if (err > opt_.max_error_deg) {
+    if (!stale) w.over_limit = true;
+    return;
   }
   ++w.tried;
   if (have_faces && pl.u != c.a) std::swap(w.fu, w.fv);  // valid() wants u's first
@@ -531,6 +541,14 @@ std::size_t Decimator::collapse(std::uint32_t u, std::uint32_t v, const glm::dve
   chain_next_[chain_tail_[v]] = u;  // u's lists hold faces of v now
   chain_tail_[v] = chain_tail_[u];
   m_.positions[v] = p;
+  if (has_hidden_ && (seen_slot_[u] != kNone || seen_slot_[v] != kNone)) {
+    // v now stands for what both stood for; u's slot is free to take.
+    Quadric seen = seen_quadric(v);
+    seen += seen_quadric(u);
+    const std::uint32_t slot = seen_slot_[v] != kNone ? seen_slot_[v] : seen_slot_[u];
+    seen_q_[slot] = seen;
+    seen_slot_[v] = slot;
+  }
   q_[v] += q_[u];
   changed_at_[v] = pass_;
   return removed;
