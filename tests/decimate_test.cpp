@@ -857,6 +857,69 @@ TEST(Decimate, CollapsesAmongHiddenFacesOnlyAreFreeOfTheErrorLimitAndUnreported)
   EXPECT_LE(u.max_error_deg, 0.01) << u;
 }
 
+namespace {
+
+/// The largest angle, seen from `eye`, by which the unit sphere's surface
+/// at the input vertices with z above `z_min` moved in `out` (along the
+/// ray from the sphere's centre; 90 deg where the ray meets nothing).
+double sphere_displacement_deg(const Mesh& in, const Mesh& out, const glm::dvec3& eye, double z_min) {
+  double worst = 0;
+  for (const glm::dvec3& p : in.positions) {
+    if (p.z <= z_min) continue;
+    const glm::dvec3 d = glm::normalize(p);
+    double r = -1;
+    for (const glm::uvec3& t : out.faces) {  // Moller-Trumbore from the centre
+      const glm::dvec3 a = out.positions[t.x], e1 = out.positions[t.y] - a, e2 = out.positions[t.z] - a;
+      const glm::dvec3 h = glm::cross(d, e2);
+      const double det = glm::dot(e1, h);
+      if (std::abs(det) < 1e-14) continue;
+      const glm::dvec3 s = -a;
+      const double u = glm::dot(s, h) / det;
+      const glm::dvec3 q = glm::cross(s, e1);
+      const double v = glm::dot(d, q) / det, t_hit = glm::dot(e2, q) / det;
+      if (u >= -1e-9 && v >= -1e-9 && u + v <= 1 + 1e-9 && t_hit > 0) r = std::max(r, t_hit);
+    }
+    const double angle = r < 0 ? 90.0 : std::atan(std::abs(r - 1.0) / glm::length(eye - p)) * 57.29577951308232;
+    worst = std::max(worst, angle);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Decimate, WithHiddenFacesTheLimitHoldsOnTheSeenOnes) {
+  // One sphere, its back hidden from the viewer in front: the collapses
+  // that reach from the seen front into the hidden back carry both in
+  // their quadrics, and the limit is on the seen part. The front moves by
+  // no more than when nothing is hidden (within 10 %: a survivor's seen
+  // part left out of the merge gave 2.7x, a collapse's other end left out
+  // of its error 1.23x), the back goes at the drop, and the error reported
+  // is within the limit.
+  const Mesh sphere = testutil::make_sphere(64, 32, 1.0);
+  Mesh turned = sphere;  // the poles on the z axis, facing the viewer and away
+  for (auto& p : turned.positions) p = glm::dvec3(p.x, -p.z, p.y);
+  const glm::dvec3 eye(0, 0, 5);
+  DecimateOptions o;
+  o.max_error_deg = 0.1;
+  o.viewing.points = {eye};
+  Mesh all_seen = turned;
+  const DecimateResult ra = decimate(all_seen, o);
+  for (std::uint32_t f = 0; f < turned.face_count(); ++f) {
+    const glm::uvec3 t = turned.faces[f];
+    if (turned.positions[t.x].z + turned.positions[t.y].z + turned.positions[t.z].z < -0.6)
+      o.hidden_sources.push_back(f);
+  }
+  Mesh part_seen = turned;
+  const DecimateResult rh = decimate(part_seen, o);
+  EXPECT_LE(rh.max_error_deg, 0.1) << rh;
+  EXPECT_GT(rh.hidden_dropped, 0u) << rh;
+  EXPECT_LT(rh.output_faces, ra.output_faces) << rh << "\n" << ra;
+  const double moved_all = sphere_displacement_deg(turned, all_seen, eye, 0.0);
+  const double moved_part = sphere_displacement_deg(turned, part_seen, eye, 0.0);
+  EXPECT_GT(moved_all, 0.0);
+  EXPECT_LE(moved_part, 1.1 * moved_all) << "all seen: " << ra << "\npart seen: " << rh;
+}
+
 TEST(Decimate, TheTargetCountsSeenFacesSoTheOutputReachesItAfterTheHiddenOnesGo) {
   // A sphere 3 m in front of the viewer, seen, and a dense wall behind it,
   // hidden. The target counts the faces that stand for seen ones: the
