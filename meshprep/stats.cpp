@@ -4,6 +4,7 @@
 #include <ostream>
 #include <unordered_map>
 
+#include "meshprep/solids.h"
 #include "meshprep/util/disjoint_sets.h"
 
 namespace meshprep {
@@ -104,7 +105,15 @@ MeshStats compute_stats(const Mesh& mesh) {
     if (glm::cross(b - a, c - a) == glm::dvec3(0.0)) ++s.degenerate_faces;
   }
   s.as_indexed = count_topology(mesh.faces, mesh.vertex_count());
-  s.welded = count_topology(mesh.faces, mesh.vertex_count(), exact_position_weld(mesh.positions));
+  const std::vector<std::uint32_t> weld = exact_position_weld(mesh.positions);
+  s.welded = count_topology(mesh.faces, mesh.vertex_count(), weld);
+  Mesh welded;
+  welded.positions = mesh.positions;
+  welded.faces.reserve(mesh.face_count());
+  for (const auto& f : mesh.faces) welded.faces.emplace_back(weld[f.x], weld[f.y], weld[f.z]);
+  const Solids solids = find_solids(welded);
+  s.welded_solids = solids.bounds.size();
+  s.welded_faces_in_solids = solids.faces_in_solids;
   return s;
 }
 
@@ -134,7 +143,8 @@ std::ostream& operator<<(std::ostream& os, const MeshStats& s) {
   };
   topo("as indexed:", s.as_indexed);
   topo("welded by position:", s.welded);
-  return os;
+  return os << "  solids            " << s.welded_solids << " (" << s.welded_faces_in_solids
+            << " faces; closed, normals out)\n";
 }
 
 }  // namespace meshprep

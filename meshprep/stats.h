@@ -22,6 +22,10 @@ struct MeshStats {
   std::size_t degenerate_faces = 0;  ///< a repeated vertex or zero area
   TopologyCounts as_indexed;         ///< topology of the indices as stored
   TopologyCounts welded;             ///< after welding exactly coincident positions
+  /// Welded: the solids (meshprep/solids.h: closed, consistently oriented,
+  /// normals out; culling knows their back faces hidden without rays) and
+  /// the faces in them.
+  std::size_t welded_solids = 0, welded_faces_in_solids = 0;
   bool has_normals = false, has_uv0 = false, has_colors = false;
   std::size_t textured_materials = 0;
 };

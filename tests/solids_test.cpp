@@ -5,6 +5,8 @@
 
 #include <sstream>
 
+#include "meshprep/stats.h"
+
 #include "test_util.h"
 
 using meshprep::Mesh;
@@ -86,4 +88,22 @@ TEST(Solids, FarFromTheOriginASmallCubeIsStillOne) {
   const Mesh cube = testutil::make_cube({1e6, 2e6, -1e6}, 0.01);
   EXPECT_EQ(meshprep::find_solids(cube).faces_in_solids, 12u);
   EXPECT_EQ(meshprep::find_solids(flipped(cube)).faces_in_solids, 0u);
+}
+
+TEST(Solids, InfoCountsThemWeldedByPosition) {
+  // A cube exported unwelded (each face its own corners) is open as
+  // indexed; welded by position it is one solid, as compute_stats (and
+  // panoprep info) reports it. Turned inside out it is none.
+  const Mesh cube = testutil::make_cube({0, 0, 0}, 1.0);
+  Mesh loose;
+  for (const auto& t : cube.faces) {
+    const auto base = static_cast<std::uint32_t>(loose.positions.size());
+    for (int k = 0; k < 3; ++k) loose.positions.push_back(cube.positions[t[k]]);
+    loose.faces.emplace_back(base, base + 1, base + 2);
+  }
+  EXPECT_EQ(meshprep::find_solids(loose).faces_in_solids, 0u);
+  const meshprep::MeshStats s = meshprep::compute_stats(loose);
+  EXPECT_EQ(s.welded_solids, 1u);
+  EXPECT_EQ(s.welded_faces_in_solids, 12u);
+  EXPECT_EQ(meshprep::compute_stats(flipped(loose)).welded_solids, 0u);
 }

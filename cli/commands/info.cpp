@@ -17,6 +17,12 @@ nlohmann::json topology_json(const meshprep::TopologyCounts& t) {
           {"border_edges", t.border_edges},
           {"non_manifold_edges", t.non_manifold_edges}};
 }
+nlohmann::json welded_json(const meshprep::MeshStats& s) {
+  nlohmann::json j = topology_json(s.welded);
+  j["solids"] = s.welded_solids;
+  j["faces_in_solids"] = s.welded_faces_in_solids;
+  return j;
+}
 }  // namespace
 
 Command add_info_command(CLI::App& app) {
@@ -49,7 +55,7 @@ Command add_info_command(CLI::App& app) {
                   {"border_edges", s.as_indexed.border_edges},
                   {"non_manifold_edges", s.as_indexed.non_manifold_edges},
                   {"unreferenced_vertices", s.as_indexed.unreferenced_vertices},
-                  {"welded", topology_json(s.welded)},
+                  {"welded", welded_json(s)},
                   {"warnings", diag.warnings}};
               std::cout << j.dump(2) << "\n";
             } else {
