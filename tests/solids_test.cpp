@@ -19,6 +19,18 @@ Mesh flipped(Mesh m) {
   return m;
 }
 
+/// The same faces, each with corners of its own (an export unwelded at
+/// every edge).
+Mesh unwelded(const Mesh& m) {
+  Mesh loose;
+  for (const auto& t : m.faces) {
+    const auto base = static_cast<std::uint32_t>(loose.positions.size());
+    for (int k = 0; k < 3; ++k) loose.positions.push_back(m.positions[t[k]]);
+    loose.faces.emplace_back(base, base + 1, base + 2);
+  }
+  return loose;
+}
+
 }  // namespace
 
 TEST(Solids, AClosedCubeIsOneAndAnOpenOrInsideOutOrMisorientedOneIsNone) {
@@ -72,13 +84,7 @@ TEST(Solids, PartsJoinAcrossEdgesNotVertices) {
 
   const Mesh sphere = testutil::make_sphere(24, 12, 1.0);
   EXPECT_EQ(meshprep::find_solids(sphere).faces_in_solids, sphere.face_count());
-  Mesh loose;
-  for (const auto& t : sphere.faces) {
-    const auto base = static_cast<std::uint32_t>(loose.positions.size());
-    for (int k = 0; k < 3; ++k) loose.positions.push_back(sphere.positions[t[k]]);
-    loose.faces.emplace_back(base, base + 1, base + 2);
-  }
-  EXPECT_EQ(meshprep::find_solids(loose).faces_in_solids, 0u);
+  EXPECT_EQ(meshprep::find_solids(unwelded(sphere)).faces_in_solids, 0u);
 }
 
 TEST(Solids, FarFromTheOriginASmallCubeIsStillOne) {
@@ -94,13 +100,7 @@ TEST(Solids, InfoCountsThemWeldedByPosition) {
   // A cube exported unwelded (each face its own corners) is open as
   // indexed; welded by position it is one solid, as compute_stats (and
   // panoprep info) reports it. Turned inside out it is none.
-  const Mesh cube = testutil::make_cube({0, 0, 0}, 1.0);
-  Mesh loose;
-  for (const auto& t : cube.faces) {
-    const auto base = static_cast<std::uint32_t>(loose.positions.size());
-    for (int k = 0; k < 3; ++k) loose.positions.push_back(cube.positions[t[k]]);
-    loose.faces.emplace_back(base, base + 1, base + 2);
-  }
+  const Mesh loose = unwelded(testutil::make_cube({0, 0, 0}, 1.0));
   EXPECT_EQ(meshprep::find_solids(loose).faces_in_solids, 0u);
   const meshprep::MeshStats s = meshprep::compute_stats(loose);
   EXPECT_EQ(s.welded_solids, 1u);
