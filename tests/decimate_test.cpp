@@ -599,9 +599,16 @@ TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
     DecimateOptions o;
     o.target_faces = 1 + static_cast<std::size_t>(rnd() * m.face_count());
     if (trial % 3 == 0) o.max_error_deg = 0.01 + rnd();
+    if (trial % 4 >= 2) {  // some faces hidden (culling's), their errors judged apart
+      for (const std::uint32_t src : m.face_source)
+        if (rnd() < 0.3) o.hidden_sources.push_back(src);
+      std::sort(o.hidden_sources.begin(), o.hidden_sources.end());
+      o.hidden_sources.erase(std::unique(o.hidden_sources.begin(), o.hidden_sources.end()), o.hidden_sources.end());
+    }
     DecimateResult r;
     ASSERT_NO_THROW(r = decimate(m, o));
     ASSERT_NO_THROW(m.validate());
+    ASSERT_LE(r.max_error_deg, o.max_error_deg) << "trial " << trial;
     // Flipped: facing away from the surface it stands for (the area-weighted
     // normal of its sources in the input). Field faces all face up, so the
     // surface they stand for does too.

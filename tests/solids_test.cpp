@@ -107,3 +107,59 @@ TEST(Solids, InfoCountsThemWeldedByPosition) {
   EXPECT_EQ(s.welded_faces_in_solids, 12u);
   EXPECT_EQ(meshprep::compute_stats(flipped(loose)).welded_solids, 0u);
 }
+
+TEST(Solids, InRandomSoupsEverySolidIsClosedOrientedAndOutward) {
+  // Cubes, some inside out, some sharing a corner or an edge with a soup
+  // of random triangles over their corners: every face found in a solid
+  // has each edge run back by exactly one face and the same way by none,
+  // its solid encloses a positive volume, and the cubes the soup left
+  // alone are all found.
+  std::uint64_t r = 99;
+  auto rnd = [&] {
+    r ^= r << 13, r ^= r >> 7, r ^= r << 17;
+    return double(r >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    Mesh m;
+    std::vector<int> kind;  // per cube: 0 outward, 1 inside out
+    for (int c = 0; c < 6; ++c) {
+      Mesh cube = testutil::make_cube({3.0 * c, 0, 0}, 1.0);
+      kind.push_back(rnd() < 0.3);
+      if (kind.back()) cube = flipped(cube);
+      m.append(cube, glm::dmat4(1.0), static_cast<std::uint32_t>(m.face_count()));
+    }
+    std::vector<char> touched(6, 0);
+    for (int i = 0, n = int(rnd() * 6); i < n; ++i) {
+      glm::uvec3 t;
+      for (int k = 0; k < 3; ++k) t[k] = static_cast<std::uint32_t>(rnd() * 48);
+      m.faces.push_back(t);
+      m.face_source.push_back(static_cast<std::uint32_t>(m.face_source.size()));
+      for (int k = 0; k < 3; ++k) touched[t[k] / 8] = 1;
+    }
+    const Solids s = meshprep::find_solids(m);
+    std::vector<double> volume(s.bounds.size(), 0.0);
+    for (std::uint32_t f = 0; f < m.face_count(); ++f) {
+      if (s.face_solid[f] == Solids::kNotSolid) continue;
+      const glm::uvec3 t = m.faces[f];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        int same = 0, back = 0;
+        for (std::uint32_t g = 0; g < m.face_count(); ++g)
+          for (int kk = 0; kk < 3; ++kk) {
+            same += g != f && m.faces[g][kk] == a && m.faces[g][(kk + 1) % 3] == b;
+            back += m.faces[g][kk] == b && m.faces[g][(kk + 1) % 3] == a;
+          }
+        ASSERT_EQ(same, 0) << "trial " << trial << " face " << f;
+        ASSERT_EQ(back, 1) << "trial " << trial << " face " << f;
+      }
+      const glm::dvec3 c = s.bounds[s.face_solid[f]].center();
+      volume[s.face_solid[f]] += glm::dot(m.positions[t.x] - c, glm::cross(m.positions[t.y] - c, m.positions[t.z] - c));
+    }
+    for (const double v : volume) EXPECT_GT(v, 0.0) << "trial " << trial;
+    for (int c = 0; c < 6; ++c)
+      if (!touched[c] && kind[c] == 0)
+        EXPECT_NE(s.face_solid[12 * c], Solids::kNotSolid) << "trial " << trial;
+      else if (kind[c] == 1 && !touched[c])
+        EXPECT_EQ(s.face_solid[12 * c], Solids::kNotSolid) << "trial " << trial;
+  }
+}
