@@ -574,11 +574,8 @@ TEST(Decimate, ThinGeometryNearTheViewerSurvivesWhileFarFlatGroundCollapses) {
 }
 
 TEST(Decimate, RandomisedMeshesNeverCrashOrFlip) {
-  std::uint64_t s = 12345;
-  auto rnd = [&] {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return double(s >> 11) / 9007199254740992.0;
-  };
+  testutil::Xorshift rng(12345);
+  auto rnd = [&] { return rng.uniform(); };
   for (int trial = 0; trial < 400; ++trial) {
     // A noisy height field plus a soup of random triangles over shared
     // points (non-manifold, degenerate, anything).

@@ -109,11 +109,8 @@ TEST(SplitNonManifold, AGroundGridWeldedUnderABoxSeparatesFromIt) {
 }
 
 TEST(SplitNonManifold, RandomSoupsEndWithOneFanAVertexAndNothingElseChanged) {
-  std::uint64_t s = 99;
-  auto rnd = [&](std::uint32_t n) {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return static_cast<std::uint32_t>((s >> 11) % n);
-  };
+  testutil::Xorshift rng(99);
+  auto rnd = [&](std::uint32_t n) { return rng.below(n); };
   for (int trial = 0; trial < 200; ++trial) {
     // Random triangles over few points: books, bowties, fans joined at
     // vertices, every kind of non-manifold contact.

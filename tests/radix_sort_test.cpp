@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "test_util.h"
+
 namespace meshprep {
 namespace {
 
@@ -16,11 +18,8 @@ struct Item {
 };
 
 TEST(RadixSort, MatchesAStableSortOnRandomKeys) {
-  std::uint64_t s = 99;
-  auto rnd = [&] {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return s;
-  };
+  testutil::Xorshift rng(99);
+  auto rnd = [&] { return rng.next(); };
   for (const std::size_t n : {0u, 1u, 7u, 5000u, 300000u}) {  // the last: many chunks, in parallel
     for (const int spread : {3, 32}) {                        // many ties; then full 32-bit keys
       std::vector<Item> items(n), scratch;
@@ -43,11 +42,10 @@ TEST(RadixSort, SortsByWideKeysToTheBitsAsked) {
     std::uint64_t key;
     std::uint32_t id;
   };
-  std::uint64_t s = 7;
+  testutil::Xorshift rng(7);
   std::vector<Wide> items(100000), scratch;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    items[i] = {s & ((std::uint64_t(1) << 48) - 1), std::uint32_t(i)};
+    items[i] = {rng.next() & ((std::uint64_t(1) << 48) - 1), std::uint32_t(i)};
     if (i % 3 == 0) items[i].key = items[i / 2].key;  // ties
   }
   std::vector<Wide> expect = items;

@@ -114,11 +114,8 @@ TEST(Solids, InRandomSoupsEverySolidIsClosedOrientedAndOutward) {
   // has each edge run back by exactly one face and the same way by none,
   // its solid encloses a positive volume, and the cubes the soup left
   // alone are all found.
-  std::uint64_t r = 99;
-  auto rnd = [&] {
-    r ^= r << 13, r ^= r >> 7, r ^= r << 17;
-    return double(r >> 11) / 9007199254740992.0;
-  };
+  testutil::Xorshift rng(99);
+  auto rnd = [&] { return rng.uniform(); };
   for (int trial = 0; trial < 200; ++trial) {
     Mesh m;
     std::vector<int> kind;  // per cube: 0 outward, 1 inside out

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "test_util.h"
+
 namespace meshprep {
 namespace {
 
@@ -34,11 +36,8 @@ TEST(ContourEyes, FacingBitsEqualEachEyesOwnTestForPlanesMissingCuttingOrThrough
   r.boxes = {{{-10, 1, -10}, {10, 2, 10}}, {{20, 0, 20}, {21, 1, 60}}, {{-3, 0, -3}, {3, 6, 3}}};
   const ContourEyes e(r, 1.5);  // > 64 eyes: several words; the last box has layers in y
   ASSERT_GT(e.words(), 1u);
-  std::uint64_t s = 7;
-  auto rnd = [&] {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return double(s >> 11) / 9007199254740992.0;
-  };
+  testutil::Xorshift rng(7);
+  auto rnd = [&] { return rng.uniform(); };
   for (int trial = 0; trial < 2000; ++trial) {
     // Planes through random points, some through the boxes, some far off;
     // a third axis-aligned, exactly through a layer of eyes (ties).
