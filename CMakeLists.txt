@@ -29,7 +29,7 @@ include(cmake/Dependencies.cmake)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC 12's SLP vectorizer folds the double -> float -> double round trip in
-# loops at -O2 (seen with Debian's 12.2: tests/toolchain_test.cpp), which
+# loops at -O2 (seen with Debian's 12.2: tests/meshprep/toolchain_test.cpp), which
 # breaks float-exactness checks in the writers. Newer GCCs are not affected.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-fno-tree-slp-vectorize)

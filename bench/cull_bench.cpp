@@ -23,10 +23,11 @@
 
 #include "meshprep/clean.h"
 #include "meshprep/util/log.h"
-#include "projector/cull.h"
-#include "projector/latlong.h"
-#include "projector/layout.h"
-#include "projector/ray_scene.h"
+#include "projector/raytrace/cull.h"
+#include "projector/raytrace/latlong.h"
+#include "projector/raytrace/ray_scene.h"
+#include "projector/scene/layout.h"
+#include "projector/scene/viewing_region.h"
 #include "samples/builder.h"
 #include "samples/sample_scene.h"
 

@@ -27,13 +27,15 @@
 #include "bench/cgal_peer.h"
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
+#include "meshprep/decimate/spatial_order.h"
 #include "meshprep/io/mesh_io.h"
-#include "meshprep/spatial_order.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
-#include "projector/cull.h"
-#include "projector/layout.h"
-#include "projector/silhouette.h"
+#include "meshprep/util/random.h"
+#include "projector/evaluate/silhouette.h"
+#include "projector/raytrace/cull.h"
+#include "projector/scene/layout.h"
+#include "projector/scene/viewing_region.h"
 #include "samples/sample_scene.h"
 
 using Clock = std::chrono::steady_clock;
@@ -55,11 +57,8 @@ meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsi
 /// `m` with its vertices and faces in a seeded random order (the same
 /// surface: each face keeps its corners' positions and its source id).
 meshprep::Mesh shuffled(const meshprep::Mesh& m, std::uint64_t seed) {
-  std::uint64_t s = seed * 0x9E3779B97F4A7C15ull + 1;
-  auto next = [&] {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return s;
-  };
+  meshprep::Xorshift64 rng(meshprep::seed_state(seed, 1));
+  auto next = [&] { return rng.next(); };
   auto permutation = [&](std::size_t n) {
     std::vector<std::uint32_t> p(n);
     for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint32_t>(i);

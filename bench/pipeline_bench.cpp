@@ -27,7 +27,7 @@
 
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/memory.h"
-#include "projector/layout.h"
+#include "projector/scene/layout.h"
 #include "samples/sample_scene.h"
 
 namespace fs = std::filesystem;

@@ -12,14 +12,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "meshprep/util/log.h"
-#include "projector/image_metrics.h"
-#include "projector/latlong.h"
-#include "projector/reference.h"
-#include "projector/renderer.h"
+#include "projector/evaluate/image_metrics.h"
+#include "projector/raytrace/latlong.h"
+#include "projector/render/reference.h"
+#include "projector/render/renderer.h"
 #include "samples/sample_scene.h"
 
 using namespace projector;
@@ -98,13 +99,14 @@ int main(int argc, char** argv) {
 
   for (const auto* scene_mesh : {&dense, &low}) {
     const char* name = scene_mesh == &dense ? "dense" : "low";
-    RenderOptions opt;
-    opt.bake_res = width;
+    RendererOptions setup;
+    setup.bake_res = width;
+    const RenderOptions opt;
     const auto t_setup = Clock::now();
-    const MultiProbeRenderer r(scene_mesh->mesh, layout, colors, {}, opt);
-    const double setup = since(t_setup);
+    const MultiProbeRenderer r(scene_mesh->mesh, layout, colors, {}, setup);
+    const double setup_seconds = since(t_setup);
     std::printf("%s mesh: %zu faces, %zu probes, depth maps baked in %.2f s, probe memory %.0f MB\n", name,
-                scene_mesh->mesh.face_count(), layout.probes.size(), setup, r.probe_memory_bytes() / 1e6);
+                scene_mesh->mesh.face_count(), layout.probes.size(), setup_seconds, r.probe_memory_bytes() / 1e6);
     // Speed at a walk view, best of three.
     cam.position = layout.views[1];
     double single = 1e30, bare = 1e30, ours = 1e30;
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
     struct Variant {
       const char* label;
       RenderOptions o;
+      const MultiProbeRenderer* renderer = nullptr;  ///< null: r
     };
     RenderOptions naive = opt, best = opt, blend = opt;
     naive.nearest_probe = true;
@@ -139,11 +142,14 @@ int main(int argc, char** argv) {
                                      {"scored best probe, bilinear", bilinear}};
     static std::vector<std::string> labels;
     labels.reserve(64);
+    std::unique_ptr<MultiProbeRenderer> ray_renderer;
     if (std::getenv("PANOPREP_RAY_VARIANTS")) {
-      RenderOptions nr = naive, br = best;
-      nr.visibility = br.visibility = Visibility::Ray;
-      variants.push_back({"naive, ray visibility", nr});
-      variants.push_back({"scored, ray visibility", br});
+      RendererOptions ray = setup;
+      ray.visibility = Visibility::Ray;
+      ray_renderer =
+          std::make_unique<MultiProbeRenderer>(scene_mesh->mesh, layout, colors, std::vector<DepthMap>{}, ray);
+      variants.push_back({"naive, ray visibility", naive, ray_renderer.get()});
+      variants.push_back({"scored, ray visibility", best, ray_renderer.get()});
       RenderOptions bc = best;
       bc.score.closer = 0.0;
       variants.push_back({"scored, no closer gain", bc});
@@ -165,7 +171,7 @@ int main(int argc, char** argv) {
       std::string per;
       for (std::size_t i = 0; i < layout.views.size(); ++i) {
         cam.position = layout.views[i];
-        const Image img = r.render(cam, v.o).image;
+        const Image img = (v.renderer ? *v.renderer : r).render(cam, v.o).image;
         const double q = hit_ws_psnr(img, view_refs[i]);
         sum += q;
         char b[32];

@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
+
+#include "meshprep/util/enum_names.h"
 
 namespace panoprep::cli {
 
@@ -12,5 +15,19 @@ namespace panoprep::cli {
 glm::dvec3 parse_vec3(const std::string& text, const std::string& flag);
 /// "a,b,c" -> {"a","b","c"} (empty items dropped).
 std::vector<std::string> split_list(const std::string& text);
+
+/// An option whose value is one of `table`'s names, parsed into `value`
+/// (which must outlive the parse); the help shows `what`, the names and
+/// `value`'s name as the default.
+template <class E, std::size_t N>
+CLI::Option* add_choice(CLI::App* sub, const std::string& flag, E& value, const std::string& what,
+                        const meshprep::EnumTable<E, N>& table) {
+  return sub
+      ->add_option_function<std::string>(
+          flag, [&value, &table](const std::string& s) { meshprep::enum_parse(table, s, value); },
+          what + ": " + meshprep::enum_list(table))
+      ->default_str(meshprep::enum_name(table, value))
+      ->check(CLI::IsMember(meshprep::enum_names(table)));
+}
 
 }  // namespace panoprep::cli

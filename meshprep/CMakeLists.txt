@@ -2,14 +2,14 @@ add_library(meshprep
   mesh.cpp
   stats.cpp
   clean.cpp
-  decimate.cpp
+  decimate/decimate.cpp
   decimate/error_model.cpp
   decimate/passes.cpp
   decimate/output.cpp
-  manifold.cpp
+  decimate/manifold.cpp
   solids.cpp
-  spatial_order.cpp
-  viewing_region.cpp
+  decimate/spatial_order.cpp
+  decimate/viewing_region.cpp
   util/radix_sort.cpp
   io/mesh_io.cpp
   io/gltf_read.cpp

@@ -45,8 +45,8 @@
 #include <string>
 #include <vector>
 
+#include "meshprep/decimate/viewing_region.h"
 #include "meshprep/mesh.h"
-#include "meshprep/viewing_region.h"
 
 namespace meshprep {
 

@@ -9,26 +9,13 @@
 #include <string>
 
 #include "meshprep/mesh.h"
+#include "meshprep/util/random.h"
 
 namespace samples {
 
-/// Small deterministic generator (splitmix64): the same seed gives the same
-/// scene on every machine and standard library.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }
-  double uniform(double a, double b) { return a + (b - a) * uniform(); }
-
- private:
-  std::uint64_t s_;
-};
+/// The sample's generator (splitmix64): the same seed gives the same scene
+/// on every machine and standard library.
+using Rng = meshprep::SplitMix64;
 
 /// Smooth band-limited noise in about [-1, 1]: a sum of random plane waves.
 class WaveNoise {

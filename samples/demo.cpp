@@ -10,13 +10,14 @@
 #include "meshprep/stats.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
-#include "projector/bake.h"
-#include "projector/fallback_authoring.h"
-#include "projector/layout.h"
-#include "projector/reference.h"
-#include "projector/renderer.h"
-#include "projector/score.h"
-#include "projector/silhouette.h"
+#include "projector/evaluate/score.h"
+#include "projector/evaluate/silhouette.h"
+#include "projector/pipeline/bake.h"
+#include "projector/pipeline/fallback_authoring.h"
+#include "projector/render/reference.h"
+#include "projector/render/renderer.h"
+#include "projector/scene/layout.h"
+#include "projector/scene/viewing_region.h"
 #include "samples/html_report.h"
 #include "samples/sample_scene.h"
 
@@ -157,11 +158,12 @@ DemoResult run_demo(const DemoOptions& opt) {
   authored_matched = projector::author_fallbacks(matched, dense, layout);
   meshprep::write_mesh(authored.mesh, (out / "plaza_low_fallbacks.glb").string());
   const meshprep::Mesh& low_colored = authored.mesh;
-  projector::RenderOptions ro;
+  const projector::RendererOptions setup;
+  const projector::RenderOptions ro;
   double render_seconds = 0;
   std::size_t render_pixels = 0;
   timed("render: 6 modes x " + std::to_string(layout.views.size()) + " walk views, low-poly mesh", [&] {
-    const projector::MultiProbeRenderer renderer(low_colored, with_depth, ro);
+    const projector::MultiProbeRenderer renderer(low_colored, with_depth, setup);
     projector::Camera cam;
     cam.width = opt.preview_width;
     for (std::size_t v = 0; v < layout.views.size(); ++v) {
@@ -185,7 +187,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   // Both low-poly meshes through the probes at every walk view, side by side.
   std::vector<std::pair<std::string, std::string>> side_by_side;
   {
-    const projector::MultiProbeRenderer renderer(authored_matched.mesh, with_depth_matched, ro);
+    const projector::MultiProbeRenderer renderer(authored_matched.mesh, with_depth_matched, setup);
     projector::Camera cam;
     cam.width = opt.preview_width;
     for (std::size_t v = 0; v < layout.views.size(); ++v) {
@@ -202,7 +204,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     }
   }
   timed("render: the dense mesh through the probes at view 0 (exact geometry)", [&] {
-    const projector::MultiProbeRenderer renderer(dense, with_color, ro);
+    const projector::MultiProbeRenderer renderer(dense, with_color, setup);
     projector::Camera cam;
     cam.width = opt.preview_width;
     cam.position = layout.views[0];

@@ -7,16 +7,17 @@
 #include <nlohmann/json.hpp>
 
 #include "meshprep/io/mesh_io.h"
+#include "meshprep/util/constants.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
-#include "projector/bake.h"
+#include "projector/pipeline/bake.h"
 #include "samples/builder.h"
 
 namespace samples {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using meshprep::kPi;
 /// Bumped whenever the generated scene changes, so caches are rebuilt.
 constexpr int kGeneratorVersion = 2;
 

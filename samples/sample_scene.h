@@ -13,7 +13,7 @@
 #include <string>
 
 #include "meshprep/mesh.h"
-#include "projector/layout.h"
+#include "projector/scene/layout.h"
 
 namespace samples {
 

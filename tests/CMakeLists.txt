@@ -2,31 +2,31 @@ include(GoogleTest)
 
 add_executable(panoprep_tests
   test_util.cpp
-  io_roundtrip_test.cpp
-  io_formats_test.cpp
-  io_malformed_test.cpp
-  io_fuzz_test.cpp
-  gltf_validator_test.cpp
-  real_files_test.cpp
-  cgal_reference_test.cpp
-  latlong_test.cpp
-  layout_test.cpp
-  ray_scene_test.cpp
-  sample_scene_test.cpp
-  toolchain_test.cpp
-  depth_map_test.cpp
-  renderer_test.cpp
-  probe_image_test.cpp
-  metrics_test.cpp
-  decimate_test.cpp
-  radix_sort_test.cpp
-  spatial_order_test.cpp
-  manifold_test.cpp
-  solids_test.cpp
-  viewing_region_test.cpp
-  art_drop_test.cpp
-  sweep_test.cpp
-  progress_test.cpp
+  meshprep/io/io_roundtrip_test.cpp
+  meshprep/io/io_formats_test.cpp
+  meshprep/io/io_malformed_test.cpp
+  meshprep/io/io_fuzz_test.cpp
+  meshprep/io/gltf_validator_test.cpp
+  meshprep/io/real_files_test.cpp
+  meshprep/cgal_reference_test.cpp
+  raytrace/latlong_test.cpp
+  scene/layout_test.cpp
+  raytrace/ray_scene_test.cpp
+  samples/sample_scene_test.cpp
+  meshprep/toolchain_test.cpp
+  render/depth_map_test.cpp
+  render/renderer_test.cpp
+  render/probe_image_test.cpp
+  evaluate/metrics_test.cpp
+  meshprep/decimate_test.cpp
+  meshprep/radix_sort_test.cpp
+  meshprep/spatial_order_test.cpp
+  meshprep/manifold_test.cpp
+  meshprep/solids_test.cpp
+  meshprep/viewing_region_test.cpp
+  pipeline/check_test.cpp
+  pipeline/sweep_test.cpp
+  meshprep/progress_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest
                                              GTest::gtest_main)

@@ -12,6 +12,7 @@
 
 #include "meshprep/error.h"
 #include "meshprep/mesh.h"
+#include "meshprep/util/random.h"
 
 namespace testutil {
 
@@ -30,21 +31,8 @@ class ScratchDir {
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 
-/// xorshift64: the tests' seeded random numbers, the same on every machine
-/// and standard library.
-class Xorshift {
- public:
-  explicit Xorshift(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    s_ ^= s_ << 13, s_ ^= s_ >> 7, s_ ^= s_ << 17;
-    return s_;
-  }
-  double uniform() { return double(next() >> 11) / 9007199254740992.0; }  ///< in [0, 1)
-  std::uint32_t below(std::uint32_t n) { return static_cast<std::uint32_t>((next() >> 11) % n); }
-
- private:
-  std::uint64_t s_;
-};
+/// The tests' seeded random numbers: the library's xorshift64.
+using Xorshift = meshprep::Xorshift64;
 
 /// A closed unit cube [0,1]^3, 8 shared vertices, 12 outward faces.
 meshprep::Mesh make_cube(const glm::dvec3& lo = glm::dvec3(0.0), double size = 1.0);

@@ -3,7 +3,7 @@
 
 #include "cli/command.h"
 #include "meshprep/io/mesh_io.h"
-#include "projector/fallback_authoring.h"
+#include "projector/pipeline/fallback_authoring.h"
 
 namespace panoprep::cli {
 

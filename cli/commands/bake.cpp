@@ -2,14 +2,16 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "cli/parse.h"
 #include "meshprep/io/mesh_io.h"
-#include "projector/bake.h"
+#include "projector/pipeline/bake.h"
 
 namespace panoprep::cli {
 
 Command add_bake_depth_command(CLI::App& app) {
   struct Opts {
-    std::string mesh, layout, out_dir, kind = "latlong", encoding = "f32";
+    std::string mesh, layout, out_dir;
+    projector::BakeDepthOptions bake;
     int res = 0;
   };
   auto o = std::make_shared<Opts>();
@@ -19,17 +21,11 @@ Command add_bake_depth_command(CLI::App& app) {
   sub->add_option("--out-dir", o->out_dir, "Folder for <probe>.exr|.png and layout.json")->required();
   sub->add_option("--res", o->res, "Lat-long width, or cube face size (default 2048 / 512)")
       ->check(CLI::Range(8, 32768));
-  sub->add_option("--kind", o->kind, "latlong | cubemap")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"latlong", "cubemap"}));
-  sub->add_option("--encoding", o->encoding, "f32 | f16 | u16 | rgba8")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"f32", "f16", "u16", "rgba8"}));
+  add_choice(sub, "--kind", o->bake.kind, "Map kind", projector::kDepthKindNames);
+  add_choice(sub, "--encoding", o->bake.encoding, "Encoding", projector::kDepthEncodingNames);
   add_verbosity_flags(sub);
   return {sub, [o]() {
-            projector::BakeDepthOptions opt;
-            projector::parse_depth_kind(o->kind, opt.kind);
-            projector::parse_depth_encoding(o->encoding, opt.encoding);
+            projector::BakeDepthOptions opt = o->bake;
             opt.res = o->res > 0 ? o->res : projector::default_depth_res(opt.kind);
             if (opt.kind == projector::DepthKind::LatLong && opt.res % 2)
               throw UsageError("--res must be even for latlong");

@@ -11,8 +11,8 @@
 #include "cli/json_number.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/progress.h"
-#include "projector/art_drop.h"
-#include "projector/json_input.h"
+#include "projector/pipeline/check.h"
+#include "projector/scene/json_input.h"
 #include "samples/html_report.h"
 
 namespace panoprep::cli {

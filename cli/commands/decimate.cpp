@@ -8,15 +8,16 @@
 #include "cli/command.h"
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
+#include "meshprep/decimate/manifold.h"
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
-#include "meshprep/manifold.h"
 #include "meshprep/stats.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
-#include "projector/cull.h"
-#include "projector/layout.h"
+#include "projector/raytrace/cull.h"
+#include "projector/scene/layout.h"
+#include "projector/scene/viewing_region.h"
 
 namespace panoprep::cli {
 

@@ -7,10 +7,11 @@
 
 #include "cli/command.h"
 #include "cli/json_number.h"
+#include "cli/parse.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
-#include "projector/score.h"
-#include "projector/silhouette.h"
+#include "projector/evaluate/score.h"
+#include "projector/evaluate/silhouette.h"
 
 namespace panoprep::cli {
 
@@ -103,7 +104,7 @@ Command add_silhouette_command(CLI::App& app) {
 
 Command add_score_command(CLI::App& app) {
   struct Opts {
-    std::string mesh, layout, report, visibility = "depth";
+    std::string mesh, layout, report;
     projector::ScoreOptions s;
     double min_psnr = -1, min_ssim = -1, max_fallback = -1;
   };
@@ -114,9 +115,7 @@ Command add_score_command(CLI::App& app) {
   sub->add_option("--report", o->report, "JSON report")->required();
   sub->add_flag("--leave-one-out", o->s.leave_one_out, "Render each probe without that probe");
   sub->add_option("--images", o->s.images_dir, "Folder for <probe>.exr renders and <probe>_error.png heatmaps");
-  sub->add_option("--visibility", o->visibility, "depth | ray")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"depth", "ray"}));
+  add_choice(sub, "--visibility", o->s.renderer.visibility, "Visibility", projector::kVisibilityNames);
   sub->add_option("--blend", o->s.render.blend_k, "Blend the best K probes")
       ->capture_default_str()
       ->check(CLI::Range(1, 7));
@@ -126,7 +125,6 @@ Command add_score_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   add_verbosity_flags(sub);
   return {sub, [o]() {
-            o->s.render.visibility = o->visibility == "ray" ? projector::Visibility::Ray : projector::Visibility::Depth;
             const projector::Layout layout = projector::read_layout(o->layout);
             const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
             const projector::ScoreReport r = projector::score(mesh, o->layout, layout, o->s);

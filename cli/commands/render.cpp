@@ -8,16 +8,16 @@
 #include "cli/parse.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
-#include "projector/renderer.h"
+#include "projector/render/renderer.h"
 
 namespace panoprep::cli {
 
 Command add_render_command(CLI::App& app) {
   struct Opts {
-    std::string mesh, layout, at, probe, out, camera = "equirect", mode = "shaded", visibility = "depth", exclude,
-                                              report, depth_kind = "latlong", filter = "footprint";
-    int width = 2048, height = 0, depth_res = 2048;
+    std::string mesh, layout, at, probe, out, camera = "equirect", exclude, report;
+    int width = 2048, height = 0;
     double fov = 90, yaw = 0, pitch = 0, ipd = 0;
+    projector::RendererOptions setup;
     projector::RenderOptions r;
   };
   auto o = std::make_shared<Opts>();
@@ -40,12 +40,9 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--pitch", o->pitch, "Pinhole pitch, degrees")->capture_default_str()->check(CLI::Range(-89.0, 89.0));
   sub->add_option("--ipd", o->ipd, "Stereo pair (over-under, left on top) with this eye distance, metres")
       ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--mode", o->mode, "shaded | probe-index | visible-count | incidence | uv | fallback")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"shaded", "probe-index", "visible-count", "incidence", "uv", "fallback"}));
-  sub->add_option("--visibility", o->visibility, "depth (through depth maps) | ray (exact occlusion rays)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"depth", "ray"}));
+  add_choice(sub, "--mode", o->r.mode, "View mode", projector::kViewModeNames);
+  add_choice(sub, "--visibility", o->setup.visibility, "Visibility through depth maps or by exact occlusion rays",
+             projector::kVisibilityNames);
   sub->add_option("--exclude", o->exclude, "Probes to leave out: NAME,...");
   sub->add_option("--spp", o->r.spp, "Samples per pixel along each axis")
       ->capture_default_str()
@@ -53,32 +50,24 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--blend", o->r.blend_k, "Blend the best K probes (1: the best alone)")
       ->capture_default_str()
       ->check(CLI::Range(1, 7));
-  sub->add_option("--filter", o->filter,
-                  "Probe image lookups: footprint (bicubic or mip-mapped to the pixel's footprint) | bilinear | "
-                  "nearest")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"footprint", "bilinear", "nearest"}));
-  sub->add_option("--depth-res", o->depth_res, "Resolution of depth maps baked in memory")
+  add_choice(sub, "--filter", o->r.filter,
+             "Probe image lookups (footprint: bicubic or mip-mapped to the pixel's footprint)",
+             projector::kLookupFilterNames);
+  sub->add_option("--depth-res", o->setup.bake_res, "Resolution of depth maps baked in memory")
       ->capture_default_str()
       ->check(CLI::Range(8, 32768));
-  sub->add_option("--depth-kind", o->depth_kind, "Kind of depth maps baked in memory")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"latlong", "cubemap"}));
+  add_choice(sub, "--depth-kind", o->setup.bake_kind, "Kind of depth maps baked in memory", projector::kDepthKindNames);
   sub->add_option("--report", o->report, "JSON report (pixels, seconds, fallbacks, legend)");
   add_verbosity_flags(sub);
   return {sub, [o]() {
             using Clock = std::chrono::steady_clock;
             const auto t0 = Clock::now();
             if (o->at.empty() && o->probe.empty()) throw UsageError("give --at X,Y,Z or --probe NAME");
-            projector::RenderOptions& r = o->r;
-            projector::parse_view_mode(o->mode, r.mode);
-            r.visibility = o->visibility == "ray" ? projector::Visibility::Ray : projector::Visibility::Depth;
-            r.exclude = split_list(o->exclude);
-            r.bake_res = o->depth_res;
-            projector::parse_depth_kind(o->depth_kind, r.bake_kind);
-            projector::parse_lookup_filter(o->filter, r.filter);
+            const projector::RenderOptions& r = o->r;
+            projector::RendererOptions& setup = o->setup;
+            setup.exclude = split_list(o->exclude);
             const projector::Layout layout = projector::read_layout(o->layout);
-            for (const auto& name : r.exclude)
+            for (const auto& name : setup.exclude)
               if (layout.find(name) < 0) throw UsageError("--exclude: no probe is named '" + name + "'");
             projector::Camera cam;
             if (!o->probe.empty()) {
@@ -98,7 +87,7 @@ Command add_render_command(CLI::App& app) {
             if (cam.type == projector::Camera::Type::Equirect && cam.width % 2)
               throw UsageError("--width must be even for equirect");
             const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
-            const projector::MultiProbeRenderer renderer(mesh, layout, r);
+            const projector::MultiProbeRenderer renderer(mesh, layout, setup);
             const projector::RenderResult res = renderer.render(cam, r);
             projector::write_image(o->out, res.image);
             const double total = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -120,8 +109,8 @@ Command add_render_command(CLI::App& app) {
                                         {"seconds_render", res.seconds_render},
                                         {"seconds_setup", renderer.seconds_setup()},
                                         {"fallback_fraction", res.fallback_fraction},
-                                        {"mode", o->mode},
-                                        {"visibility", o->visibility},
+                                        {"mode", projector::to_string(r.mode)},
+                                        {"visibility", projector::to_string(setup.visibility)},
                                         {"camera",
                                          {{"type", o->camera},
                                           {"position", {cam.position.x, cam.position.y, cam.position.z}},

@@ -8,8 +8,8 @@
 #include "cli/parse.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
-#include "projector/layout.h"
-#include "projector/sweep.h"
+#include "projector/pipeline/sweep.h"
+#include "projector/scene/layout.h"
 
 namespace panoprep::cli {
 

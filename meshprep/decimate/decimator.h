@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "meshprep/decimate.h"
-#include "meshprep/manifold.h"
-#include "meshprep/quadric.h"
+#include "meshprep/decimate/manifold.h"
+#include "meshprep/decimate/quadric.h"
+#include "meshprep/decimate/viewing_region.h"
 #include "meshprep/util/check.h"
-#include "meshprep/viewing_region.h"
 
 namespace meshprep::decimation {
 

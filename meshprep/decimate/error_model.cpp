@@ -13,7 +13,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "meshprep/decimate/decimator.h"
-#include "meshprep/manifold.h"
+#include "meshprep/decimate/manifold.h"
 #include "meshprep/stats.h"
 #include "meshprep/util/group_by.h"
 

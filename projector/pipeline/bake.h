@@ -1,0 +1,40 @@
+// Batch bakes over a layout: what `bake-depth` and `bake-reference` do.
+// Each writes its files (atomically) and a copy of the layout pointing at
+// them, and returns that layout.
+#pragma once
+
+#include <string>
+
+#include "meshprep/mesh.h"
+#include "projector/render/depth_map.h"
+#include "projector/scene/layout.h"
+#include "projector/render/reference.h"
+
+namespace projector {
+
+struct BakeDepthOptions {
+  DepthKind kind = DepthKind::LatLong;
+  int res = 2048;  ///< lat-long width (height res/2), or cube face size
+  DepthEncoding encoding = DepthEncoding::F32;
+};
+
+/// `out_dir`/<probe>.exr (or .png for u16/rgba8) for every probe, and
+/// `out_dir`/layout.json with each probe's "depth" pointing at its map.
+Layout bake_depth_maps(const meshprep::Mesh& mesh, const Layout& layout, const std::string& out_dir,
+                       const BakeDepthOptions& opt);
+
+struct BakeReferenceOptions {
+  int width = 2048;  ///< 360 image width (height width/2)
+  ShadeOptions shade;
+  bool views = true;  ///< also `out_dir`/views/view_<i>.exr for each layout view
+};
+
+/// `out_dir`/<probe>.exr (linear colour) for every probe (and each view),
+/// and `out_dir`/layout.json with each probe's "color" pointing at its image.
+Layout bake_references(const meshprep::Mesh& mesh, const Layout& layout, const std::string& out_dir,
+                       const BakeReferenceOptions& opt);
+
+/// Where bake_references puts the image of view `i`.
+std::string view_image_path(const std::string& out_dir, std::size_t i);
+
+}  // namespace projector

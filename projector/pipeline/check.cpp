@@ -1,0 +1,163 @@
+#include "projector/pipeline/check.h"
+
+#include <chrono>
+#include <ostream>
+#include <set>
+#include <vector>
+
+#include "meshprep/error.h"
+#include "meshprep/io/mesh_io.h"
+#include "projector/scene/json_input.h"
+#include "projector/scene/layout.h"
+#include "projector/evaluate/score.h"
+#include "projector/evaluate/silhouette.h"
+
+namespace projector {
+
+namespace {
+/// Calls f(key, field) for every budget, in the manifest's order (reading
+/// and printing walk the same list).
+template <class B, class F>
+void for_each_budget(B& b, F f) {
+  f("max_faces", b.max_faces);
+  f("max_wrong_surface", b.max_wrong_surface);
+  f("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
+  f("min_ws_psnr_db", b.min_ws_psnr_db);
+  f("max_fallback_fraction", b.max_fallback_fraction);
+}
+}  // namespace
+
+std::ostream& operator<<(std::ostream& os, const Budgets& b) {
+  os << "Budgets[";
+  bool any = false;
+  for_each_budget(b, [&](const char* name, const std::optional<double>& v) {
+    if (!v) return;
+    os << (any ? ", " : "") << name << " " << *v;
+    any = true;
+  });
+  return os << (any ? "" : "none") << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const DropScene& s) {
+  return os << "DropScene[" << s.name << ": dense " << s.dense << ", simple " << s.simple << ", layout " << s.layout
+            << ", " << s.budgets << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const DropCheck& c) {
+  os << c.code << " " << c.status << ": " << c.value << " against " << c.limit;
+  if (!c.message.empty()) os << " (" << c.message << ")";
+  return os;
+}
+
+std::ostream& operator<<(std::ostream& os, const SceneVerdict& v) {
+  os << "SceneVerdict[" << v.name << " " << v.status << ", " << v.checks.size() << " checks";
+  for (std::size_t i = 0; i < v.checks.size(); ++i) os << (i ? "; " : ": ") << v.checks[i];
+  return os << ", " << v.seconds << " s]";
+}
+
+namespace {
+
+using nlohmann::json;
+
+void read_budgets(const JsonInput& in, const json& j, const std::string& where, Budgets& b) {
+  std::vector<const char*> keys;  // the budgets' own names, from the one walk over them
+  for_each_budget(b, [&](const char* key, const std::optional<double>&) { keys.push_back(key); });
+  in.only_keys(j, where, keys);
+  for_each_budget(b, [&](const char* key, std::optional<double>& out) {
+    if (!j.contains(key)) return;
+    const double v = in.number(j[key], where + "." + key);
+    if (v < 0) in.fail(where + "." + key, "must not be negative");
+    out = v;
+  });
+}
+
+/// A budget's verdict: `upper` limits are maxima.
+DropCheck judge(const std::string& code, double value, double limit, bool upper, double margin,
+                const std::string& what) {
+  DropCheck c{code, "pass", value, limit, ""};
+  const bool met = upper ? value <= limit : value >= limit;
+  const bool close = upper ? value > limit * (1 - margin) : value < limit * (1 + margin);
+  c.status = !met ? "fail" : close ? "warn" : "pass";
+  c.message = what +
+              (met ? (close ? " is within " + std::to_string(int(margin * 100 + 0.5)) + " % of" : " meets")
+                   : (upper ? " is above" : " is below")) +
+              " the budget";
+  return c;
+}
+
+}  // namespace
+
+Manifest read_manifest(const std::string& path) {
+  const json j = read_json_file(path);
+  const JsonInput in(path);
+  in.only_keys(j, "manifest", {"version", "budgets", "scenes"});
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<long long>() != 1)
+    in.fail("version", "must be 1");
+  Budgets drop;
+  if (j.contains("budgets")) read_budgets(in, j["budgets"], "budgets", drop);
+  if (!j.contains("scenes") || !j["scenes"].is_array() || j["scenes"].empty())
+    in.fail("scenes", "missing, not an array, or empty");
+  Manifest m;
+  m.path = path;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < j["scenes"].size(); ++i) {
+    const json& sj = j["scenes"][i];
+    const std::string where = "scenes[" + std::to_string(i) + "]";
+    in.only_keys(sj, where, {"name", "dense", "simple", "layout", "budgets"});
+    for (const char* key : {"name", "dense", "simple", "layout"})
+      if (!sj.contains(key)) in.fail(where, std::string("has no ") + key);
+    DropScene s;
+    s.name = in.string(sj["name"], where + ".name");
+    if (s.name.empty()) in.fail(where + ".name", "is empty");
+    if (!names.insert(s.name).second) in.fail(where + ".name", "a second scene named '" + s.name + "'");
+    s.dense = in.resolve(in.string(sj["dense"], where + ".dense"));
+    s.simple = in.resolve(in.string(sj["simple"], where + ".simple"));
+    s.layout = in.resolve(in.string(sj["layout"], where + ".layout"));
+    s.budgets = drop;
+    if (sj.contains("budgets")) read_budgets(in, sj["budgets"], where + ".budgets", s.budgets);
+    m.scenes.push_back(std::move(s));
+  }
+  return m;
+}
+
+SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SceneVerdict v;
+  v.name = scene.name;
+  const Budgets& b = scene.budgets;
+  try {
+    const Layout layout = read_layout(scene.layout);
+    const meshprep::Mesh simple = meshprep::read_mesh(scene.simple);
+    auto add = [&](const char* code, const std::optional<double>& budget, double value, bool upper, const char* what) {
+      if (budget) v.checks.push_back(judge(code, value, *budget, upper, opt.warn_margin, what));
+    };
+    add("faces", b.max_faces, double(simple.face_count()), true, "faces");
+    if (b.max_wrong_surface || b.max_contour_chamfer_deg) {
+      const meshprep::Mesh dense = meshprep::read_mesh(scene.dense);
+      SilhouetteOptions so;
+      so.width = opt.silhouette_width;
+      const SilhouetteReport r = silhouette(dense, simple, layout, so);
+      add("wrong_surface", b.max_wrong_surface, r.mean.wrong_surface, true, "wrong surface against the dense mesh");
+      add("contour_chamfer_deg", b.max_contour_chamfer_deg, r.mean.contour_chamfer_deg, true,
+          "contour chamfer against the dense mesh");
+    }
+    if (b.min_ws_psnr_db || b.max_fallback_fraction) {
+      ScoreOptions so;
+      so.leave_one_out = true;
+      const ScoreReport r = score(simple, scene.layout, layout, so);
+      add("ws_psnr_db", b.min_ws_psnr_db, r.mean.ws_psnr_db, false,
+          "WS-PSNR against the probes' images (leave one out)");
+      add("fallback_fraction", b.max_fallback_fraction, r.mean.fallback_fraction, true,
+          "fallback fraction (leave one out)");
+    }
+  } catch (const meshprep::InputError& e) {
+    v.checks.push_back({"input", "fail", 0, 0, e.what()});
+  }
+  v.status = "pass";
+  for (const DropCheck& c : v.checks)
+    if (c.status == "fail" || (c.status == "warn" && v.status == "pass")) v.status = c.status;
+  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+}  // namespace projector

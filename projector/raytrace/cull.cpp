@@ -1,0 +1,214 @@
+#include "projector/raytrace/cull.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+#include "meshprep/solids.h"
+#include "meshprep/util/progress.h"
+#include "meshprep/util/random.h"
+#include "projector/raytrace/latlong.h"
+#include "projector/scene/viewing_region.h"
+#include "projector/raytrace/ray_scene.h"
+
+namespace projector {
+
+std::ostream& operator<<(std::ostream& os, const CullOptions& o) {
+  os << "CullOptions[" << o.walk_samples << " walk samples, images " << o.image_width << " wide, "
+     << o.face_test_viewpoints << " viewpoints a face test";
+  if (o.near_eyes) os << " and the nearest places of the walk volumes (" << o.near_eye_spacing << " m apart)";
+  if (o.solids_hide_their_backs) os << ", solids hide their backs";
+  return os << ", ring " << o.ring << ", seed " << o.seed << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const CullReport& r) {
+  return os << "CullReport[" << r.removed_faces << " of " << r.input_faces << " faces removed, " << r.viewpoints
+            << " viewpoints; seen in the images " << r.found_by_images << ", by face rays " << r.found_by_face_rays
+            << " (" << r.face_rays << " rays, " << r.spared_by_solids << " eyes spared by solids), kept by the ring "
+            << r.kept_by_ring << "; " << r.seconds << " s]";
+}
+
+namespace {
+
+/// keep[f]: 1 seen, 2 in the ring around what is seen, 0 hidden.
+CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt,
+                          std::vector<char>& keep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CullReport rep;
+  rep.input_faces = m.face_count();
+  const RayScene scene(m);
+  const meshprep::Solids solids = opt.solids_hide_their_backs ? meshprep::find_solids(m) : meshprep::Solids{};
+  std::vector<glm::dvec3> vps;
+  for (const auto& p : layout.probes) vps.push_back(p.position);
+  for (const auto& v : layout.views) vps.push_back(v);
+  const std::vector<Volume> region = layout.viewing_region();
+  for (const glm::dvec3& p : sample_viewing_region(layout, opt.walk_samples, meshprep::seed_state(opt.seed, 3)))
+    vps.push_back(p);
+  rep.viewpoints = vps.size();
+  const std::size_t nf = m.face_count();
+  std::vector<std::atomic<char>> seen(nf);
+  for (auto& x : seen) x.store(0, std::memory_order_relaxed);
+  // Pass 1: ray images.
+  const int W = opt.image_width, H = W / 2;
+  meshprep::Progress progress("culling", vps.size() + 1);  // the face rays as one more
+  for (const glm::dvec3& vp : vps) {
+    tbb::parallel_for(0, H, [&](int y) {
+      scene.intersect_row(
+          vp, W, [&](int x) { return latlong_direction(x + 0.5, y + 0.5, W, H); },
+          [&](int, const Hit& h) {
+            if (h.hit()) seen[h.face].store(1, std::memory_order_relaxed);
+          });
+    });
+    progress.advance();
+  }
+  for (auto& x : seen) rep.found_by_images += x.load();
+  // Pass 2: direct rays to the faces the images missed.
+  std::atomic<std::size_t> by_rays{0}, n_rays{0}, n_spared{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& range) {
+    std::vector<std::pair<double, int>> order;  // reused by the range's faces
+    std::vector<glm::dvec3> eyes;
+    std::size_t found = 0, rays = 0, spared = 0;
+    for (std::size_t f = range.begin(); f != range.end(); ++f) {
+      if (seen[f].load(std::memory_order_relaxed)) continue;
+      const glm::uvec3 t = m.faces[f];
+      const glm::dvec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
+      const glm::dvec3 ctr = (a + b + c) / 3.0;
+      const glm::dvec3 pts[4] = {ctr, a + 0.1 * (ctr - a), b + 0.1 * (ctr - b), c + 0.1 * (ctr - c)};
+      // The nearest viewpoints first.
+      order.clear();
+      for (std::size_t i = 0; i < vps.size(); ++i) order.emplace_back(glm::length(vps[i] - ctr), int(i));
+      const std::size_t k = std::min<std::size_t>(order.size(), std::max(1, opt.face_test_viewpoints));
+      std::partial_sort(order.begin(), order.begin() + k, order.end());
+      eyes.clear();
+      for (std::size_t i = 0; i < k; ++i) eyes.push_back(vps[order[i].second]);
+      // Then each walk volume's places nearest the face, which see what
+      // only a viewer close by sees (a basin's floor behind its rim,
+      // looking down over it), and the places it faces (along its normal,
+      // either side), which see a column's flank that the places in front
+      // of it see edge-on. No sampled viewpoint need stand there.
+      const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+      if (opt.near_eyes)
+        for (const Volume& v : region) {
+          for (const double top : {0.0, 1.0}) {
+            glm::dvec3 q = glm::clamp(ctr, v.min, v.max);
+            if (top > 0) q.y = v.max.y;
+            for (const glm::dvec2 o :
+                 {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
+              eyes.push_back(glm::clamp(q + opt.near_eye_spacing * glm::dvec3(o.x, 0.0, o.y), v.min, v.max));
+          }
+          if (std::isfinite(n.x))
+            for (const double d : {-10.0, -3.0, -1.0, 1.0, 3.0, 10.0})
+              eyes.push_back(glm::clamp(ctr + d * n, v.min, v.max));
+        }
+      // A solid's face turned away from an eye outside its bounds is
+      // behind the solid's front from there.
+      if (!solids.face_solid.empty() && solids.face_solid[f] != meshprep::Solids::kNotSolid && std::isfinite(n.x)) {
+        const std::uint32_t s = solids.face_solid[f];
+        const std::size_t before = eyes.size();
+        eyes.erase(std::remove_if(eyes.begin(), eyes.end(),
+                                  [&](const glm::dvec3& e) {
+                                    return solids.outside(s, e) && glm::dot(n, e - ctr) < -1e-6 * glm::length(e - ctr);
+                                  }),
+                   eyes.end());
+        spared += before - eyes.size();
+      }
+      // The centroid from every eye before the corners: 27 % fewer rays
+      // than each eye's four points in turn, and 24 % less time, on the
+      // sample (the answer does not depend on the order).
+      auto reached = [&] {
+        for (const glm::dvec3& p : pts)
+          for (const glm::dvec3& vp : eyes) {
+            const glm::dvec3 d = p - vp;
+            const double dist = glm::length(d);
+            if (!(dist > 0)) continue;
+            ++rays;
+            // Nothing may lie before the face (any hit ends the test: an
+            // occlusion ray, not a first-hit one).
+            if (!scene.occluded(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 - 1e-5) - 1e-4))) return true;
+          }
+        return false;
+      };
+      if (reached()) {
+        seen[f].store(1, std::memory_order_relaxed);
+        ++found;
+      }
+    }
+    by_rays += found, n_rays += rays, n_spared += spared;
+  });
+  rep.found_by_face_rays = by_rays.load();
+  rep.face_rays = n_rays.load(), rep.spared_by_solids = n_spared.load();
+  progress.finish();
+  // Keep a ring around what is seen (by shared vertices).
+  keep.assign(nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) keep[f] = seen[f].load();
+  for (int r = 0; r < opt.ring; ++r) {
+    std::vector<char> vert(m.vertex_count(), 0);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (keep[f])
+        for (int k = 0; k < 3; ++k) vert[m.faces[f][k]] = 1;
+    for (std::size_t f = 0; f < nf; ++f)
+      if (!keep[f] && (vert[m.faces[f].x] || vert[m.faces[f].y] || vert[m.faces[f].z])) {
+        keep[f] = 2;
+        ++rep.kept_by_ring;
+      }
+  }
+  for (std::size_t f = 0; f < nf; ++f) rep.removed_faces += !keep[f];
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace
+
+CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<char> keep;
+  CullReport rep = find_invisible(m, layout, opt, keep);
+  meshprep::Mesh out;
+  out.positions = m.positions;
+  out.normals = m.normals;
+  out.uv0 = m.uv0;
+  out.colors = m.colors;
+  out.materials = m.materials;
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    if (!keep[f]) continue;
+    out.faces.push_back(m.faces[f]);
+    out.face_source.push_back(m.face_source[f]);
+    if (m.has_face_materials()) out.face_material.push_back(m.face_material[f]);
+  }
+  m = std::move(out);  // unreferenced vertices go in the next clean or decimate
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+HiddenFaces hidden_faces(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt, CullReport* report) {
+  std::vector<char> keep;
+  const CullReport rep = find_invisible(m, layout, opt, keep);
+  if (report) *report = rep;
+  // A source is hidden when none of its triangles is seen (a polygon's
+  // triangles share one), in the margin when one of them is in the ring.
+  std::vector<std::uint32_t> seen, ring;
+  HiddenFaces h;
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    (keep[f] == 1 ? seen : keep[f] == 2 ? ring : h.sources).push_back(m.face_source[f]);
+  auto sorted_unique = [](std::vector<std::uint32_t>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  sorted_unique(seen);
+  auto is_seen = [&](std::uint32_t s) { return std::binary_search(seen.begin(), seen.end(), s); };
+  for (auto* list : {&h.sources, &ring}) {
+    sorted_unique(*list);
+    list->erase(std::remove_if(list->begin(), list->end(), is_seen), list->end());
+  }
+  h.margin = ring;
+  h.sources.insert(h.sources.end(), ring.begin(), ring.end());
+  sorted_unique(h.sources);
+  return h;
+}
+
+}  // namespace projector

@@ -1,0 +1,99 @@
+// Culling of what no viewer can see: faces hidden from every place a
+// viewer can be are removed (cull_invisible), or found for decimation to
+// weigh almost nothing and drop (hidden_faces): backs of buildings,
+// undersides and interiors cost nothing.
+//
+// Two passes: 360 ray images from the probes, the views and `walk_samples`
+// seeded points of the viewing region mark the faces they hit; every face
+// not marked is then tested directly, with rays to its centroid and to
+// points near its corners (small faces that image rays step over are found
+// this way) from its `face_test_viewpoints` nearest viewpoints and from the
+// viewing region's places nearest it and along its normal (`near_eyes`),
+// except the eyes it is known hidden from without rays: a back face of a
+// solid, seen from outside the solid's bounds (meshprep/solids.h). A
+// face stays when any ray reaches it, or when it is within `ring` faces (by
+// shared vertices) of a face that stays. Measured from held-out viewpoints
+// (bench/cull_bench.cpp): 1e-6 of what a viewer sees on the sample shows a
+// removed face (6.5e-6 without the ring), against 7e-4 from sampled
+// viewpoints alone.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "meshprep/mesh.h"
+#include "projector/scene/layout.h"
+
+namespace projector {
+
+struct CullOptions {
+  /// Extra viewpoints in the viewing region. 8: with the near places
+  /// (below) the holes a held-out viewer sees were the same from 0 to 128
+  /// samples (about 1-2e-6 of the solid angle on the sample) and 32 took
+  /// 1.6 s more (docs/decimation.md).
+  int walk_samples = 8;
+  /// Width of the 360 ray images of the first pass. They only spare face
+  /// rays (every face they miss is tested): from 128 to 2048 the faces
+  /// found hidden were the same on the sample and the 5M scene, and 256
+  /// was the fastest (docs/decimation.md).
+  int image_width = 256;
+  int face_test_viewpoints = 16;
+  int ring = 1;  ///< faces kept around the visible ones
+  /// Face rays also from each walk volume's places nearest the face (at
+  /// its height and at the volume's top, and near_eye_spacing metres to
+  /// either side along X and Z) and along its normal (1, 3 and 10 m, either
+  /// side, clamped into the volume): surfaces only a viewer close by, or
+  /// one facing them, sees.
+  bool near_eyes = true;
+  double near_eye_spacing = 0.75;
+  /// A face of a solid (meshprep/solids.h: closed, consistently oriented,
+  /// normals out) turned away from an eye outside the solid's bounds is
+  /// hidden from it by the solid's own front: no rays from that eye.
+  /// Backs and undersides of closed objects then cost no rays at all.
+  bool solids_hide_their_backs = true;
+  std::uint64_t seed = 1;
+};
+
+struct CullReport {
+  std::size_t input_faces = 0, removed_faces = 0, viewpoints = 0;
+  std::size_t found_by_images = 0, found_by_face_rays = 0, kept_by_ring = 0;
+  std::size_t face_rays = 0;         ///< rays of the second pass (to the faces the images missed)
+  std::size_t spared_by_solids = 0;  ///< eyes a face's rays were spared: it is a back face of a solid from there
+  double seconds = 0;
+};
+
+std::ostream& operator<<(std::ostream& os, const CullOptions& o);
+std::ostream& operator<<(std::ostream& os, const CullReport& r);
+
+/// Removes the faces no viewer sees from `mesh` (its vertices stay, for the
+/// next clean or decimate).
+CullReport cull_invisible(meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {});
+
+/// The faces culling finds, left in place for decimation
+/// (DecimateOptions::hidden_sources and hidden_margin): sorted face_source
+/// ids.
+struct HiddenFaces {
+  std::vector<std::uint32_t> sources;  ///< of which no face is seen (the ring counts as hidden)
+  std::vector<std::uint32_t> margin;   ///< of those, the ones with a face in the ring (CullOptions::ring)
+};
+
+/// Culling's options for decimation (`decimate --cull`, `sweep cull=on`):
+/// no ring. There the hidden faces are not cut but weighted almost nothing
+/// and what stands for them only is dropped; a ring's faces, kept, took
+/// output faces from what is seen: without it the wrong surface at 0.2 %
+/// fell 26 % on the sample and 6 % on the 5M scene, the coverage error
+/// with it (docs/decimation.md).
+inline CullOptions decimation_cull_options() {
+  CullOptions o;
+  o.ring = 0;
+  return o;
+}
+
+/// The same faces as cull_invisible's, and the ring it would keep, left in
+/// place. `report` (optional): what finding them did, its removed_faces
+/// the faces outside the ring.
+HiddenFaces hidden_faces(const meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {},
+                         CullReport* report = nullptr);
+
+}  // namespace projector

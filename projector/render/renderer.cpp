@@ -1,0 +1,606 @@
+#include "projector/render/renderer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <ostream>
+
+#include "meshprep/error.h"
+#include "meshprep/util/constants.h"
+#include "meshprep/util/log.h"
+#include "projector/render/fast_math.h"
+
+namespace projector {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// log2 of the side of a sample's footprint seen from a probe, in texels of
+/// the probe's image: the pixel's angle x the viewer's distance t /
+/// sqrt(cos view) on the surface, x sqrt(cos incidence) / the probe's
+/// distance, over a texel's side (pi / H) sqrt(cos latitude); `horiz2` is
+/// dx^2 + dz^2 of the probe's unit direction (cos^2 latitude). Inline: the
+/// fast path's loop over rays vectorises with it.
+inline float footprint_lod(float pixel_angle, float t, float cos_view, float dist, float cos_inc, float horiz2,
+                           float probe_height) {
+  const float cos2_lat = std::max(horiz2, 1.0f / (probe_height * probe_height));
+  const float ratio = pixel_angle * t * std::sqrt(std::max(cos_inc, 0.05f) / cos_view) / dist * (probe_height / kPiF);
+  return 1.44269504f * (fast_log(ratio) - 0.25f * fast_log(cos2_lat));
+}
+
+glm::vec3 ramp(float t) {
+  // A perceptually ordered ramp (dark blue -> teal -> yellow), viridis-like.
+  t = std::clamp(t, 0.0f, 1.0f);
+  const glm::vec3 a(0.27f, 0.0f, 0.33f), b(0.13f, 0.57f, 0.55f), c(0.99f, 0.91f, 0.14f);
+  return t < 0.5f ? glm::mix(a, b, t * 2) : glm::mix(b, c, t * 2 - 1);
+}
+}  // namespace
+
+std::ostream& operator<<(std::ostream& os, const RendererOptions& o) {
+  os << "RendererOptions[" << to_string(o.visibility) << " visibility, " << o.bias;
+  if (!o.exclude.empty()) {
+    os << ", without";
+    for (const std::string& e : o.exclude) os << " " << e;
+  }
+  return os << ", baked " << to_string(o.bake_kind) << " " << o.bake_res << " " << to_string(o.bake_encoding) << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
+  os << "RenderOptions[" << to_string(o.mode) << ", " << o.spp << " x " << o.spp << " spp, "
+     << (o.nearest_probe ? "nearest visible probe"
+         : o.blend_k > 1 ? "blend of the best "
+                         : "the best probe");
+  if (!o.nearest_probe && o.blend_k > 1) os << o.blend_k;
+  os << ", " << to_string(o.filter) << " lookups, score weights (angle " << o.score.angle << ", resolution "
+     << o.score.resolution << ", closer " << o.score.closer << ", incidence " << o.score.incidence
+     << ", outside volume " << o.score.outside_volume << ")";
+  if (!o.leave_out.empty()) {
+    os << ", leaving out";
+    for (const std::string& e : o.leave_out) os << " " << e;
+  }
+  return os << "]";
+}
+
+std::ostream& operator<<(std::ostream& os, const RenderResult& r) {
+  os << "RenderResult[" << r.image.width << " x " << r.image.height << ", " << r.hit_pixels << " of " << r.pixels
+     << " pixels hit, fallback " << r.fallback_fraction << ", probes' pixels";
+  for (const std::size_t n : r.probe_pixels) os << " " << n;
+  return os << ", " << r.seconds_render << " s]";
+}
+
+
+glm::vec3 MultiProbeRenderer::probe_color(int i) {
+  static const glm::vec3 palette[] = {{0.90f, 0.10f, 0.29f}, {0.24f, 0.71f, 0.29f}, {0.26f, 0.39f, 0.85f},
+                                      {1.00f, 0.88f, 0.10f}, {0.96f, 0.51f, 0.19f}, {0.57f, 0.12f, 0.71f},
+                                      {0.27f, 0.94f, 0.94f}, {0.94f, 0.20f, 0.90f}, {0.74f, 0.96f, 0.05f},
+                                      {0.98f, 0.75f, 0.83f}, {0.00f, 0.50f, 0.50f}, {0.67f, 0.43f, 0.16f}};
+  constexpr int n = sizeof palette / sizeof *palette;
+  if (i < 0) return glm::vec3(0.2f);
+  const glm::vec3 c = palette[i % n];
+  return i < n ? c : c * (i / n % 2 ? 0.6f : 1.0f);
+}
+
+glm::vec3 MultiProbeRenderer::fallback_color(Fallback f) {
+  switch (f) {
+    case Fallback::None:
+      return {0.55f, 0.55f, 0.55f};
+    case Fallback::GlobalProbe:
+      return {0.15f, 0.35f, 1.0f};
+    case Fallback::VertexProbe:
+      return {0.1f, 0.9f, 0.9f};
+    case Fallback::VertexColor:
+      return {0.15f, 0.85f, 0.2f};
+    case Fallback::FlatColor:
+      return {1.0f, 0.1f, 0.8f};
+    case Fallback::Miss:
+      return {0.0f, 0.0f, 0.0f};
+  }
+  return {0, 0, 0};
+}
+
+MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RendererOptions& opt)
+    : mesh_(mesh), layout_(layout), setup_(opt) {
+  const auto t0 = Clock::now();
+  scene_ = std::make_unique<RayScene>(mesh_);
+  colors_.resize(layout_.probes.size());
+  depths_.resize(layout_.probes.size());
+  for (std::size_t i = 0; i < layout_.probes.size(); ++i) {
+    const Probe& p = layout_.probes[i];
+    if (std::find(opt.exclude.begin(), opt.exclude.end(), p.name) != opt.exclude.end()) continue;
+    if (!p.color.empty())
+      colors_[i] = ProbeImage(read_image(p.color));
+    else
+      meshprep::log::warn("probe " + p.name + " has no colour image: it cannot colour anything");
+    if (opt.visibility == Visibility::Depth) {
+      if (!p.depth.empty()) {
+        depths_[i] = read_depth_map(p.depth);
+      } else {
+        meshprep::log::debug("baking a depth map for probe " + p.name);
+        depths_[i] = encode_decode(bake_depth(*scene_, p.position, opt.bake_kind, opt.bake_res), opt.bake_encoding);
+      }
+    }
+  }
+  init();
+  seconds_setup_ = since(t0);
+}
+
+MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, std::vector<ProbeImage> colors,
+                                       std::vector<DepthMap> depths, const RendererOptions& opt)
+    : mesh_(mesh), layout_(layout), setup_(opt), colors_(std::move(colors)), depths_(std::move(depths)) {
+  const auto t0 = Clock::now();
+  scene_ = std::make_unique<RayScene>(mesh_);
+  colors_.resize(layout_.probes.size());
+  depths_.resize(layout_.probes.size());
+  if (opt.visibility == Visibility::Depth)
+    for (std::size_t i = 0; i < layout_.probes.size(); ++i)
+      if (depths_[i].distance.empty())
+        depths_[i] = encode_decode(bake_depth(*scene_, layout_.probes[i].position, opt.bake_kind, opt.bake_res),
+                                   opt.bake_encoding);
+  init();
+  seconds_setup_ = since(t0);
+}
+
+MultiProbeRenderer::~MultiProbeRenderer() = default;
+
+void MultiProbeRenderer::init() {
+  global_probe_ = layout_.global_probe.empty() ? -1 : layout_.find(layout_.global_probe);
+  // Per-pixel work is in float, relative to the scene's origin (kept in
+  // double), so far-from-origin scenes lose nothing.
+  probes_ = ProbeSoA{};
+  has_volumes_.clear();
+  any_volumes_ = false;
+  probe_height_.clear();
+  for (std::size_t k = 0; k < layout_.probes.size(); ++k) {
+    const glm::vec3 rel(layout_.probes[k].position - scene_->origin());
+    probes_.x.push_back(rel.x), probes_.y.push_back(rel.y), probes_.z.push_back(rel.z);
+    probes_.log_weight.push_back(static_cast<float>(std::log(std::max(layout_.probes[k].weight, 1e-6))));
+    probes_.exact_angle.push_back(0.5f * kPiF / std::max(colors_[k].height(), 1));
+    has_volumes_.push_back(!layout_.probes[k].volumes.empty());
+    any_volumes_ = any_volumes_ || has_volumes_.back();
+    probe_height_.push_back(float(std::max(colors_[k].height(), 1)));
+  }
+}
+
+std::vector<char> MultiProbeRenderer::active_probes(const RenderOptions& opt) const {
+  auto named = [](const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  for (const std::string& name : opt.leave_out)
+    if (layout_.find(name) < 0) throw std::invalid_argument("render: no probe is named '" + name + "' to leave out");
+  std::vector<char> active(layout_.probes.size(), 1);
+  for (std::size_t k = 0; k < layout_.probes.size(); ++k)
+    if (named(setup_.exclude, layout_.probes[k].name) || named(opt.leave_out, layout_.probes[k].name)) active[k] = 0;
+  return active;
+}
+
+std::size_t MultiProbeRenderer::probe_memory_bytes() const {
+  std::size_t b = 0;
+  for (const auto& c : colors_) b += c.bytes();
+  for (const auto& d : depths_) b += d.distance.size() * sizeof(float);
+  return b;
+}
+
+struct MultiProbeRenderer::Sample {
+  glm::vec3 color{0.0f};
+  float alpha = 0.0f;
+  int probe = -1;
+  Fallback fallback = Fallback::Miss;
+};
+
+/// A probe that may colour a point: its cost and what it sees of the point.
+struct MultiProbeRenderer::Cand {
+  float cost;
+  int k;
+  glm::vec3 dir;
+  float dist, cos_inc;
+  glm::vec2 uv;  ///< lat-long coordinates of dir, once computed
+  bool has_uv;
+};
+
+// Scratch for a batch of rays: hit points in a structure of arrays, scored
+// against every probe in one vectorised pass (probe-major: k * kMax + i).
+struct MultiProbeRenderer::Batch {
+  static constexpr int kMax = 64;
+  int n = 0;
+  glm::dvec3 origin[kMax], dir[kMax];
+  Hit hit[kMax];
+  float qx[kMax], qy[kMax], qz[kMax], nx[kMax], ny[kMax], nz[kMax], vx[kMax], vy[kMax], vz[kMax];
+  float log_fp[kMax], cos_view[kMax];
+  float pixel_angle[kMax];          ///< side of the sample's footprint, radians
+  std::unique_ptr<float[]> scores;  ///< 6 arrays of np x kMax: dist, cos, cost, dx, dy, dz (not zeroed)
+  explicit Batch(int np) : scores(new float[6 * std::size_t(np) * kMax]) {}
+  Sample out[kMax];
+};
+
+void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const std::vector<char>& active,
+                                     const std::vector<char>& usable) const {
+  const int np = static_cast<int>(layout_.probes.size());
+  const std::size_t plane = std::size_t(np) * Batch::kMax;
+  scene_->intersect(b.origin, b.dir, std::size_t(b.n), b.hit);  // in packets
+  for (int i = 0; i < b.n; ++i) {
+    const Hit& h = b.hit[i];
+    if (!h.hit()) {
+      b.qx[i] = b.qy[i] = b.qz[i] = 0.0f, b.nx[i] = b.ny[i] = b.nz[i] = 0.0f;
+      b.vx[i] = b.vy[i] = b.vz[i] = 0.0f, b.log_fp[i] = 0.0f, b.cos_view[i] = 1.0f;
+      continue;
+    }
+    const glm::vec3 vdir(b.dir[i]);
+    glm::vec3 n = h.normal;
+    if (glm::dot(n, vdir) > 0) n = -n;  // the side the viewer sees
+    const float cos_view = std::max(-glm::dot(n, vdir), 0.05f);
+    // Relative to the scene's origin (kept in double), so far-from-origin
+    // scenes lose nothing in float.
+    const glm::vec3 q(b.origin[i] - scene_->origin() + b.dir[i] * double(h.t));
+    b.qx[i] = q.x, b.qy[i] = q.y, b.qz[i] = q.z, b.nx[i] = n.x, b.ny[i] = n.y, b.nz[i] = n.z;
+    b.vx[i] = vdir.x, b.vy[i] = vdir.y, b.vz[i] = vdir.z;
+    b.cos_view[i] = cos_view;
+    b.log_fp[i] = fast_log(h.t / cos_view);
+  }
+  float* sc = b.scores.get();
+  score_probes(probes_, PointBatch{b.n, b.qx, b.qy, b.qz, b.nx, b.ny, b.nz, b.vx, b.vy, b.vz, b.log_fp}, opt.score,
+               ProbeScores{sc, sc + plane, sc + 2 * plane, sc + 3 * plane, sc + 4 * plane, sc + 5 * plane},
+               Batch::kMax);
+  const bool fast = opt.mode == ViewMode::Shaded && opt.blend_k <= 1 && !opt.nearest_probe &&
+                    setup_.visibility == Visibility::Depth && !any_volumes_;
+  if (!fast) {
+    for (int i = 0; i < b.n; ++i) b.out[i] = finish(b, i, opt, active, usable);
+    return;
+  }
+  // The common case without the general machinery: each ray's lowest-cost
+  // probe (probe-major, over the rays in vector lanes; ties keep the lower
+  // index, as finish() does), one depth test and one lookup. Rays it does
+  // not settle (a miss, no candidate, the best occluded, a cube map) go to
+  // finish(), which gives the same answer for the others.
+  float best_cost[Batch::kMax];
+  int best_k[Batch::kMax];
+  for (int i = 0; i < b.n; ++i) best_cost[i] = std::numeric_limits<float>::infinity(), best_k[i] = -1;
+  for (int k = 0; k < np; ++k) {
+    if (!usable[k]) continue;
+    const float* dist = sc + std::size_t(k) * Batch::kMax;
+    const float* cosi = dist + plane;
+    const float* cost = dist + 2 * plane;
+    for (int i = 0; i < b.n; ++i) {
+      const bool better = cosi[i] > 0.0f && dist[i] > 1e-6f && cost[i] < best_cost[i];
+      best_cost[i] = better ? cost[i] : best_cost[i];
+      best_k[i] = better ? k : best_k[i];
+    }
+  }
+  // The winners' directions, then their lat-long coordinates and footprints
+  // in one loop that vectorises.
+  float dx[Batch::kMax], dy[Batch::kMax], dz[Batch::kMax], dd[Batch::kMax], dc[Batch::kMax], ph[Batch::kMax];
+  for (int i = 0; i < b.n; ++i) {
+    const int k = best_k[i];
+    const std::size_t o = std::size_t(std::max(k, 0)) * Batch::kMax + i;
+    const bool ok = k >= 0 && b.hit[i].hit();
+    dd[i] = ok ? sc[o] : 1.0f, dc[i] = ok ? sc[plane + o] : 1.0f;
+    dx[i] = ok ? sc[3 * plane + o] : 0.0f, dy[i] = ok ? sc[4 * plane + o] : 1.0f, dz[i] = ok ? sc[5 * plane + o] : 0.0f;
+    ph[i] = probe_height_[std::max(k, 0)];
+  }
+  float u[Batch::kMax], v[Batch::kMax], lod[Batch::kMax];
+  for (int i = 0; i < b.n; ++i) {
+    const float horiz2 = dx[i] * dx[i] + dz[i] * dz[i];
+    const float lon = fast_atan2(dx[i], -dz[i]), lat = fast_atan2(dy[i], std::sqrt(horiz2));
+    const float uu = (lon + kPiF) * (0.5f / kPiF);
+    u[i] = uu >= 1.0f ? uu - 1.0f : uu;
+    v[i] = (0.5f * kPiF - lat) * (1.0f / kPiF);
+    lod[i] = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], dd[i], dc[i], horiz2, ph[i]);
+  }
+  for (int i = 0; i < b.n; ++i) {
+    const int k = best_k[i];
+    if (!b.hit[i].hit() || k < 0 || depths_[k].kind != DepthKind::LatLong) {
+      b.out[i] = finish(b, i, opt, active, usable);
+      continue;
+    }
+    const glm::vec2 uv(u[i], v[i]);
+    if (!depth_visible_uv(depths_[k], uv, dd[i], dc[i], setup_.bias)) {
+      b.out[i] = finish(b, i, opt, active, usable);
+      continue;
+    }
+    Sample& s = b.out[i];
+    s.alpha = 1.0f;
+    s.probe = k;
+    s.fallback = Fallback::None;
+    if (opt.filter == LookupFilter::Footprint) {
+      s.color = colors_[k].sample_footprint(uv, lod[i]);
+    } else {
+      Cand c;
+      c.cost = best_cost[i], c.k = k, c.dir = glm::vec3(dx[i], dy[i], dz[i]), c.dist = dd[i], c.cos_inc = dc[i];
+      c.uv = uv, c.has_uv = true;
+      s.color = lookup_color(b, i, c, opt);
+    }
+  }
+}
+
+glm::vec3 MultiProbeRenderer::lookup_color(const Batch& b, int i, const Cand& c, const RenderOptions& opt) const {
+  const ProbeImage& im = colors_[c.k];
+  switch (opt.filter) {
+    case LookupFilter::Nearest:
+      return im.sample_nearest(c.dir);
+    case LookupFilter::Bilinear:
+      return c.has_uv ? im.sample_uv(c.uv) : im.sample(c.dir);
+    case LookupFilter::Footprint:
+      break;
+  }
+  const float lod = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], c.dist, c.cos_inc,
+                                  c.dir.x * c.dir.x + c.dir.z * c.dir.z, float(im.height()));
+  return im.sample_footprint(c.has_uv ? c.uv : fast_latlong_uv(c.dir), lod);
+}
+
+MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, const RenderOptions& opt,
+                                                      const std::vector<char>& active,
+                                                      const std::vector<char>& usable_in) const {
+  Sample s;
+  const Hit& h = b.hit[i];
+  const glm::dvec3& origin = b.origin[i];
+  const glm::dvec3& dir = b.dir[i];
+  if (!h.hit()) {
+    // The environment (sky) along the ray, from the global probe, or black.
+    if (opt.mode == ViewMode::Shaded && global_probe_ >= 0 && !colors_[global_probe_].empty())
+      s.color = colors_[global_probe_].sample(glm::vec3(dir));
+    return s;
+  }
+  s.alpha = 1.0f;
+  const glm::dvec3 p = origin + dir * double(h.t);
+  const float cos_view = b.cos_view[i];
+
+  // Every probe is scored (cheap, in shade_batch); visibility (the expensive
+  // part) is tested in order of cost, stopping once enough are found.
+  // Per-probe scratch lives on the stack; layouts beyond kStack probes spill.
+  constexpr int kStack = 64;
+  const ScoreWeights& w = opt.score;
+  const bool count_all = opt.mode == ViewMode::VisibleCount;
+  const int np = static_cast<int>(layout_.probes.size());
+  const std::size_t plane = std::size_t(np) * Batch::kMax;
+  const float* dist_a = b.scores.get() + i;  // probe k at [k * kMax]
+  const float *cos_a = dist_a + plane, *cost_a = cos_a + plane, *dx_a = cost_a + plane, *dy_a = dx_a + plane,
+              *dz_a = dy_a + plane;
+  constexpr int S = Batch::kMax;
+  // Pass 2: the probes that can take part, with influence volumes if any.
+  // Keys order by (cost, probe index) as plain integers: the cost's bits made
+  // monotonic, above the index; the selection below is then branch-free.
+  auto make_key = [](float cost, int k) {
+    std::uint32_t b;
+    std::memcpy(&b, &cost, 4);
+    b = (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+    return (std::uint64_t(b) << 32) | std::uint32_t(k);
+  };
+  auto key_cost = [](std::uint64_t key) {
+    std::uint32_t b = std::uint32_t(key >> 32);
+    b = (b & 0x80000000u) ? (b & 0x7FFFFFFFu) : ~b;
+    float c;
+    std::memcpy(&c, &b, 4);
+    return c;
+  };
+  using Key = std::uint64_t;
+  Key skeys[kStack];
+  thread_local std::vector<Key> spill_k;
+  Key* keys = skeys;
+  if (np > kStack) {
+    spill_k.resize(np);
+    keys = spill_k.data();
+  }
+  const char* usable = count_all ? active.data() : usable_in.data();
+  // Branch-free: a probe that cannot take part (unusable, at the point, or
+  // seeing its back) gets the largest key, after every candidate.
+  constexpr Key kOut = ~Key(0);
+  for (int k = 0; k < np; ++k) {
+    const bool part = usable[k] && dist_a[k * S] > 1e-6f && cos_a[k * S] > 0.0f;
+    float cost = opt.nearest_probe ? dist_a[k * S] : cost_a[k * S];
+    if (has_volumes_[k] && part && !opt.nearest_probe && cost > -1e29f) {
+      double influence = 0.0;
+      for (const Volume& vol : layout_.probes[k].volumes)
+        if (vol.contains(p)) influence = std::max(influence, vol.weight);
+      if (influence <= 0.0) influence = w.outside_volume;
+      cost -= static_cast<float>(std::log(std::max(influence, 1e-6)));
+    }
+    if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();  // counted, never chosen
+    keys[k] = part ? make_key(cost, k) : kOut;
+  }
+  const int ncand = np;  // non-candidates hold kOut and sort last
+  // Visibility in order of cost, by selection (usually the first or second
+  // is visible, so a full sort would be wasted); ties keep the lower index.
+  const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
+  Cand best[8];
+  int nbest = 0, visible = 0;
+  for (int ci = 0; ci < ncand; ++ci) {
+    if (nbest >= want && !count_all) break;
+    int m = ci;
+    for (int j = ci + 1; j < ncand; ++j) m = keys[j] < keys[m] ? j : m;
+    if (keys[m] == kOut) break;  // no candidate left
+    std::swap(keys[ci], keys[m]);
+    const int k = static_cast<int>(keys[ci] & 0xFFFFFFFFu);
+    Cand c;
+    c.cost = key_cost(keys[ci]);
+    c.k = k;
+    c.dir = glm::vec3(dx_a[k * S], dy_a[k * S], dz_a[k * S]);
+    c.dist = dist_a[k * S];
+    c.cos_inc = cos_a[k * S];
+    c.has_uv = false;
+    bool vis;
+    if (setup_.visibility == Visibility::Depth) {
+      const DepthMap& dm = depths_[k];
+      if (dm.kind == DepthKind::LatLong) {
+        c.uv = fast_latlong_uv(c.dir);
+        c.has_uv = true;
+        vis = depth_visible_uv(dm, c.uv, c.dist, c.cos_inc, setup_.bias);
+      } else {
+        vis = depth_visible(dm, c.dir, c.dist, c.cos_inc, setup_.bias);
+      }
+    } else {
+      const float eps = 1e-4f * (1.0f + c.dist);
+      vis = !scene_->occluded(layout_.probes[k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
+    }
+    if (!vis) continue;
+    ++visible;
+    if (nbest < want && std::isfinite(c.cost)) best[nbest++] = c;
+  }
+
+  auto lookup = [&](const Cand& c) { return lookup_color(b, i, c, opt); };
+  if (nbest > 0) {
+    s.probe = best[0].k;
+    s.fallback = Fallback::None;
+    const int k = std::min(opt.blend_k, nbest);
+    if (k <= 1) {
+      s.color = lookup(best[0]);
+    } else {
+      // Soft weights falling with the log-cost above the best, cut to zero
+      // at the next-best candidate (the unstructured-lumigraph threshold).
+      const float thresh = nbest > k ? best[k].cost : best[k - 1].cost + 1.0f;
+      float wsum = 0.0f;
+      glm::vec3 acc(0.0f);
+      for (int i = 0; i < k; ++i) {
+        const float span = std::max(thresh - best[0].cost, 1e-4f);
+        const float wi = std::max(1.0f - (best[i].cost - best[0].cost) / span, 0.0f) + (i == 0 ? 1e-3f : 0.0f);
+        acc += wi * lookup(best[i]);
+        wsum += wi;
+      }
+      s.color = wsum > 0 ? acc / wsum : lookup(best[0]);
+    }
+  } else if (global_probe_ >= 0 && !colors_[global_probe_].empty()) {
+    s.fallback = Fallback::GlobalProbe;
+    s.probe = global_probe_;
+    s.color = colors_[global_probe_].sample(glm::normalize(glm::vec3(p - layout_.probes[global_probe_].position)));
+  } else if (mesh_.has_colors()) {
+    const glm::uvec3 f = mesh_.faces[h.face];
+    const glm::vec4 vc = (1.0f - h.u - h.v) * mesh_.colors[f.x] + h.u * mesh_.colors[f.y] + h.v * mesh_.colors[f.z];
+    const int idx = static_cast<int>(std::lround(vc.a * 255.0f)) - 1;
+    if (idx >= 0 && idx < 254 && static_cast<std::size_t>(idx) < colors_.size() && !colors_[idx].empty()) {
+      s.fallback = Fallback::VertexProbe;
+      s.probe = idx;
+      s.color = colors_[idx].sample(glm::normalize(glm::vec3(p - layout_.probes[idx].position)));
+    } else {
+      s.fallback = Fallback::VertexColor;
+      s.color = glm::vec3(vc);
+    }
+  } else {
+    s.fallback = Fallback::FlatColor;
+    s.color = layout_.fallback_color ? glm::vec3(*layout_.fallback_color) : glm::vec3(0.0f);
+  }
+
+  // Debug views replace the colour; shading by the view angle keeps shapes readable.
+  const float shade = 0.45f + 0.55f * cos_view;
+  switch (opt.mode) {
+    case ViewMode::Shaded:
+      break;
+    case ViewMode::ProbeIndex:
+      s.color = (s.fallback == Fallback::None ? probe_color(s.probe) : glm::vec3(0.15f)) * shade;
+      break;
+    case ViewMode::VisibleCount:
+      s.color = (visible == 0 ? glm::vec3(0.9f, 0.1f, 0.1f)
+                              : ramp(float(visible - 1) / float(std::max<std::size_t>(layout_.probes.size() - 1, 1)))) *
+                shade;
+      break;
+    case ViewMode::Incidence:
+      s.color = nbest ? ramp(std::acos(std::clamp(best[0].cos_inc, 0.0f, 1.0f)) / (0.5f * kPiF)) * shade
+                      : glm::vec3(0.15f) * shade;
+      break;
+    case ViewMode::Uv:
+      if (nbest) {
+        const glm::vec2 uv = best[0].has_uv ? best[0].uv : colors_[best[0].k].uv(best[0].dir);
+        s.color = glm::vec3(uv.x, uv.y, 0.0f);
+      } else {
+        s.color = glm::vec3(0.0f, 0.0f, 0.3f);
+      }
+      break;
+    case ViewMode::Fallback:
+      s.color = fallback_color(s.fallback) * shade;
+      break;
+  }
+  return s;
+}
+
+RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& opt) const {
+  const int W = cam.width, H = cam.image_height();
+  RenderResult r;
+  r.image = Image(W, H, 4);
+  r.probe.assign(std::size_t(W) * H, -1);
+  r.fallback.assign(std::size_t(W) * H, Fallback::Miss);
+  r.pixels = std::size_t(W) * H;
+  std::vector<char> active = active_probes(opt);
+  // Probes that can colour a point: active, with an image.
+  std::vector<char> usable(active);
+  for (std::size_t k = 0; k < usable.size(); ++k) usable[k] = active[k] && !colors_[k].empty();
+  if (setup_.visibility == Visibility::Depth)
+    for (std::size_t k = 0; k < active.size(); ++k)
+      if (active[k] && depths_[k].distance.empty())
+        throw std::logic_error("probe " + layout_.probes[k].name + " has no depth map");
+  const int spp = std::max(1, opt.spp);
+  const auto t0 = Clock::now();
+  const int per_pixel = spp * spp;
+  const bool footprint = opt.filter == LookupFilter::Footprint;  // the only user of the pixels' angles
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
+    Batch batch(static_cast<int>(layout_.probes.size()));  // ~10 KB on the stack, scores on the heap
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      // The row's samples in batches; sample j is pixel j / per_pixel.
+      const int total = W * per_pixel;
+      glm::vec3 acc(0.0f), background(0.0f);
+      float alpha = 0.0f;
+      Sample first;
+      // (x, sx, sy) of the next sample to trace and to gather, counted up
+      // (no divisions in the loop).
+      int tx = 0, tsx = 0, tsy = 0, gx = 0, gsx = 0, gsy = 0;
+      // The pixel's angular size (equirect: the same along a row).
+      const float row_angle =
+          cam.type == Camera::Type::Equirect ? float(std::sqrt(cam.pixel_solid_angle(0, y)) / spp) : 0.0f;
+      auto next = [spp](int& x, int& sx, int& sy) {
+        if (++sx == spp) {
+          sx = 0;
+          if (++sy == spp) sy = 0, ++x;
+        }
+      };
+      for (int j0 = 0; j0 < total; j0 += Batch::kMax) {
+        batch.n = std::min(Batch::kMax, total - j0);
+        for (int i = 0; i < batch.n; ++i, next(tx, tsx, tsy))
+          cam.ray(tx + (tsx + 0.5) / spp, y + (tsy + 0.5) / spp, batch.origin[i], batch.dir[i]),
+              batch.pixel_angle[i] =
+                  row_angle > 0 || !footprint ? row_angle : float(std::sqrt(cam.pixel_solid_angle(tx, y)) / spp);
+        shade_batch(batch, opt, active, usable);
+        for (int i = 0; i < batch.n; ++i, next(gx, gsx, gsy)) {
+          const int x = gx, sub = gsy * spp + gsx;
+          const Sample& s = batch.out[i];
+          // Categorical views keep the sample nearest the centre.
+          if (gsx == spp / 2 && gsy == spp / 2) first = s;
+          acc += s.color * s.alpha;
+          background += s.color * (1.0f - s.alpha);
+          alpha += s.alpha;
+          if (sub + 1 < per_pixel) continue;
+          float* px = r.image.at(x, y);
+          // Covered samples give the colour; uncovered ones (sky) only where no
+          // sample hit, so that the alpha channel alone carries coverage.
+          const glm::vec3 c = alpha > 0 ? acc / alpha : background / float(per_pixel);
+          px[0] = c.x;
+          px[1] = c.y;
+          px[2] = c.z;
+          px[3] = alpha / float(per_pixel);
+          r.probe[std::size_t(y) * W + x] = static_cast<std::int16_t>(first.probe);
+          r.fallback[std::size_t(y) * W + x] = first.fallback;
+          acc = background = glm::vec3(0.0f);
+          alpha = 0.0f;
+        }
+      }
+    }
+  });
+  r.seconds_render = since(t0);
+  double hit_area = 0, fallback_area = 0;
+  r.probe_pixels.assign(layout_.probes.size(), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (r.fallback[i] == Fallback::Miss) continue;
+      const double a = cam.pixel_solid_angle(x, y);
+      ++r.hit_pixels;
+      hit_area += a;
+      if (r.fallback[i] != Fallback::None)
+        fallback_area += a;
+      else
+        ++r.probe_pixels[r.probe[i]];
+    }
+  r.fallback_fraction = hit_area > 0 ? fallback_area / hit_area : 0.0;
+  return r;
+}
+
+}  // namespace projector

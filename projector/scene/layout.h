@@ -1,0 +1,60 @@
+// Probe layouts: the JSON file of CONTRACT.md ("Probe layout file").
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "meshprep/mesh.h"
+
+
+namespace projector {
+
+/// An axis-aligned box with a weight (influence volume of a probe).
+struct Volume {
+  glm::dvec3 min{0.0}, max{0.0};
+  double weight = 1.0;
+  bool contains(const glm::dvec3& p) const {
+    return glm::all(glm::greaterThanEqual(p, min)) && glm::all(glm::lessThanEqual(p, max));
+  }
+};
+
+struct Probe {
+  std::string name;
+  glm::dvec3 position{0.0};
+  double weight = 1.0;  ///< default 1
+  std::string color;    ///< 360 colour image, absolute or relative to the cwd (resolved at load); empty = none
+  std::string depth;    ///< depth map, likewise; empty = none
+  std::vector<Volume> volumes;
+};
+
+struct Layout {
+  std::vector<Probe> probes;
+  std::string global_probe;                  ///< empty = none
+  std::optional<glm::dvec3> fallback_color;  ///< linear RGB
+  std::vector<glm::dvec3> views;             ///< extra evaluation viewpoints
+  std::vector<Volume> walk_volumes;          ///< where a viewer can be
+
+  /// Index of the probe called `name`, or -1.
+  int find(const std::string& name) const;
+  /// The walk volumes, or the probes' bounding box grown by 0.5 m (contract).
+  std::vector<Volume> viewing_region() const;
+};
+
+/// Reads and checks a layout (unknown fields, missing names or positions,
+/// duplicate names, non-finite numbers and wrong types are InputErrors).
+/// Image paths come back resolved against the layout's folder.
+Layout read_layout(const std::string& path);
+
+/// Writes `layout` as JSON; image paths are written relative to the file's
+/// folder where they are inside it.
+void write_layout(const std::string& path, const Layout& layout);
+
+std::ostream& operator<<(std::ostream& os, const Volume& v);
+std::ostream& operator<<(std::ostream& os, const Probe& p);
+std::ostream& operator<<(std::ostream& os, const Layout& l);
+
+}  // namespace projector
