@@ -25,17 +25,14 @@
 #include <vector>
 
 #include "bench/cgal_peer.h"
-#include "meshprep/clean.h"
-#include "meshprep/decimate.h"
 #include "meshprep/decimate/spatial_order.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
 #include "meshprep/util/random.h"
 #include "projector/evaluate/silhouette.h"
-#include "projector/raytrace/cull.h"
+#include "projector/pipeline/prepare.h"
 #include "projector/scene/layout.h"
-#include "projector/scene/viewing_region.h"
 #include "samples/sample_scene.h"
 
 using Clock = std::chrono::steady_clock;
@@ -88,8 +85,9 @@ int main(int argc, char** argv) {
   so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
   const int walk = argc > 2 ? std::atoi(argv[2]) : 8;
   const samples::SampleScene scene = samples::build_sample_scene(so);
-  meshprep::Mesh welded = scene.mesh;
-  meshprep::clean(welded);  // every peer gets the same welded input
+  // Every method gets the same welded input; panoprep's culling is found once.
+  projector::Preparer preparer(scene.mesh, &scene.layout);
+  const meshprep::Mesh& welded = preparer.cleaned();
   const std::size_t nf = welded.face_count();
   std::vector<float> pos(welded.vertex_count() * 3);
   for (std::size_t i = 0; i < welded.vertex_count(); ++i)
@@ -134,61 +132,56 @@ int main(int argc, char** argv) {
   }
   const int shuffles = std::getenv("PANOPREP_SHUFFLES") ? std::atoi(std::getenv("PANOPREP_SHUFFLES")) : 0;
   const bool cull = !std::getenv("PANOPREP_NO_CULL");
-  projector::HiddenFaces hidden;
-  double cull_seconds = 0;
+  // Rows of panoprep: the decimation's seconds (and culling's, found once, in each row that uses it).
+  auto run = [](projector::Preparer& p, const projector::PrepareOptions& o) {
+    projector::Prepared r = p.run(o);
+    return std::make_pair(std::move(r.mesh), r.seconds.decimate + r.seconds.cull);
+  };
   if (cull) {
-    const auto t = Clock::now();
-    projector::CullReport cr;
-    hidden = projector::hidden_faces(welded, scene.layout, projector::decimation_cull_options(), &cr);
-    cull_seconds = since(t);
+    const projector::CullReport& cr = (preparer.hidden(), preparer.cull_report());
     std::printf("culling: %zu of %zu faces hidden, %zu viewpoints, %.3f s\n", cr.removed_faces, cr.input_faces,
-                cr.viewpoints, cull_seconds);
+                cr.viewpoints, cr.seconds);
   }
+  projector::PrepareSetup as_is;
+  as_is.clean = false;  // already welded
+  projector::Preparer no_layout(welded, nullptr, as_is);
   for (const double fraction : fractions) {
     const std::size_t target = static_cast<std::size_t>(fraction * nf);
     std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
     percent = 100 * fraction;
     {
-      meshprep::Mesh m = welded;
-      meshprep::DecimateOptions d;
-      d.target_faces = target;
-      d.viewing = projector::to_viewing_region(scene.layout);
+      projector::PrepareOptions o;
+      o.faces = target;
+      meshprep::DecimateOptions& d = o.decimate;
       if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_MIN_VIEW_DISTANCE")) d.min_view_distance = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_REGULARISATION")) d.placement_regularisation = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_EYE_SPACING")) d.contour_eye_spacing = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_THIN_SIZE")) d.thin_piece_size = std::atof(w);
-      const auto t = Clock::now();
-      meshprep::decimate(m, d);
-      score("panoprep decimate (layout)", m, since(t));
+      const auto [m, seconds] = run(preparer, o);
+      score("panoprep decimate (layout)", m, seconds);
       if (cull) {
-        meshprep::Mesh mc = welded;
-        meshprep::DecimateOptions dc = d;
-        dc.hidden_sources = hidden.sources;
-        dc.hidden_margin = hidden.margin;
-        const auto tc = Clock::now();
-        meshprep::decimate(mc, dc);
-        score("panoprep decimate (layout, cull)", mc, since(tc) + cull_seconds);
+        projector::PrepareOptions oc = o;
+        oc.cull = true;
+        const auto [mc, seconds_c] = run(preparer, oc);
+        score("panoprep decimate (layout, cull)", mc, seconds_c);
       }
       for (int k = 1; k <= shuffles; ++k) {
-        meshprep::Mesh sm = shuffled(welded, std::uint64_t(k));
-        meshprep::DecimateOptions ds = d;
-        ds.sort_above_spanning = 1.0;  // left shuffled: sorted, every shuffle would be nearly the same decimation
-        const auto ts = Clock::now();
-        meshprep::decimate(sm, ds);
+        projector::Preparer in_order(shuffled(welded, std::uint64_t(k)), &scene.layout, as_is);
+        projector::PrepareOptions os = o;
+        os.decimate.sort_above_spanning = 1.0;  // left shuffled: sorted, every shuffle would be nearly the same
+        const auto [sm, seconds_s] = run(in_order, os);
         const std::string name = "panoprep (layout, shuffle " + std::to_string(k) + ")";
-        score(name.c_str(), sm, since(ts));
+        score(name.c_str(), sm, seconds_s);
       }
     }
     if (std::getenv("PANOPREP_ONLY_LAYOUT")) continue;
     {
-      meshprep::Mesh m = welded;
-      meshprep::DecimateOptions d;
-      d.target_faces = target;
-      if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
-      const auto t = Clock::now();
-      meshprep::decimate(m, d);
-      score("panoprep decimate (no layout)", m, since(t));
+      projector::PrepareOptions o;
+      o.faces = target;
+      if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) o.decimate.contour_weight = std::atof(w);
+      const auto [m, seconds] = run(no_layout, o);
+      score("panoprep decimate (no layout)", m, seconds);
     }
     {
       std::vector<unsigned> out(idx.size());

@@ -47,6 +47,7 @@
 
 #include "meshprep/decimate/viewing_region.h"
 #include "meshprep/mesh.h"
+#include "meshprep/util/enum_names.h"
 
 namespace meshprep {
 
@@ -140,6 +141,17 @@ struct DecimateOptions {
   std::vector<std::uint32_t> hidden_margin;
 };
 
+/// Why a decimation stopped.
+enum class StopReason {
+  TargetReached,    ///< at or below the target
+  ErrorLimit,       ///< every collapse left was above max_error_deg
+  NoValidCollapse,  ///< every collapse left would flip, fold or tear a face
+};
+inline constexpr EnumTable<StopReason, 3> kStopReasonNames{{{StopReason::TargetReached, "target faces reached"},
+                                                            {StopReason::ErrorLimit, "error limit reached"},
+                                                            {StopReason::NoValidCollapse, "no valid collapse left"}}};
+inline const char* to_string(StopReason s) { return enum_name(kStopReasonNames, s); }
+
 struct DecimateResult {
   std::size_t input_faces = 0, output_faces = 0;
   /// The largest error of the collapses (and piece removals) made. With
@@ -157,11 +169,15 @@ struct DecimateResult {
   /// mesh was put in spatial order for it (DecimateOptions::sort_above_spanning).
   double spanning_faces = 0;
   bool sorted_spatially = false;
-  /// "target faces reached" (with ", passed by K faces: ..." when the last step removed a whole piece that
-  /// cost less than any collapse left), "error limit reached", "no valid collapse left" (with ", and removing
-  /// the last piece would leave nothing" when only that would have met the target: the last piece is never
-  /// removed)
-  std::string stop_reason;
+  StopReason stop = StopReason::NoValidCollapse;
+  /// With TargetReached: the faces below the target, when the last step
+  /// removed a whole piece that cost less than any collapse left (0: none).
+  std::size_t passed_by = 0;
+  /// With NoValidCollapse: only removing the last piece would have met the
+  /// target (the last piece is never removed).
+  bool last_piece_kept = false;
+  /// Every face was hidden (hidden_sources): none was dropped.
+  bool all_hidden = false;
   double seconds = 0;
   /// Provenance: output face i stands for the input faces whose face_source
   /// ids are sources[sources_start[i] .. sources_start[i + 1]) (itself
@@ -170,6 +186,13 @@ struct DecimateResult {
   /// over its area (across its other edge at the removed vertex).
   std::vector<std::uint32_t> sources_start, sources;
 };
+
+/// The stop as reports say it: to_string(stop), then ", passed by K faces:
+/// removing a whole piece cost less than any collapse left", ", and removing
+/// the last piece would leave nothing", "; no face is seen from the viewing
+/// region, so none was dropped" and ", then N faces that stood for hidden
+/// faces only dropped" where they apply.
+std::string stop_reason_text(const DecimateResult& r);
 
 /// Every option, with its units ("DecimateOptions[faces <= 2879, ...]").
 std::ostream& operator<<(std::ostream& os, const DecimateOptions& o);

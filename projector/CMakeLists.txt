@@ -19,10 +19,14 @@ add_library(projector
   evaluate/flip.cpp
   evaluate/silhouette.cpp
   evaluate/score.cpp
+  pipeline/prepare.cpp
   pipeline/bake.cpp
   pipeline/fallback_authoring.cpp
   pipeline/check.cpp
   pipeline/sweep.cpp
+  pipeline/evaluate.cpp
+  report/html_report.cpp
+  report/check_report.cpp
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree ${IMATH_LIBRARY} TBB::tbb ${CMAKE_DL_LIBS})

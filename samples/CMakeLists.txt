@@ -1,2 +1,2 @@
-add_library(panoprep_samples builder.cpp sample_scene.cpp demo.cpp html_report.cpp)
+add_library(panoprep_samples builder.cpp sample_scene.cpp demo.cpp)
 target_link_libraries(panoprep_samples PUBLIC meshprep projector)

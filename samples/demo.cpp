@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "meshprep/clean.h"
 #include "meshprep/decimate.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/stats.h"
@@ -14,11 +13,11 @@
 #include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/bake.h"
 #include "projector/pipeline/fallback_authoring.h"
+#include "projector/pipeline/prepare.h"
 #include "projector/render/reference.h"
 #include "projector/render/renderer.h"
+#include "projector/report/html_report.h"
 #include "projector/scene/layout.h"
-#include "projector/scene/viewing_region.h"
-#include "samples/html_report.h"
 #include "samples/sample_scene.h"
 
 namespace samples {
@@ -56,7 +55,7 @@ std::string swatch_legend(const projector::Layout& layout) {
     std::snprintf(rgb, sizeof rgb, "#%02x%02x%02x", int(255 * projector::linear_to_srgb(c.x)),
                   int(255 * projector::linear_to_srgb(c.y)), int(255 * projector::linear_to_srgb(c.z)));
     s += "<span style=\"background:" + std::string(rgb) + ";padding:2px 10px;margin-right:6px\">" +
-         html_escape(layout.probes[k].name) + "</span>";
+         projector::html_escape(layout.probes[k].name) + "</span>";
   }
   return s;
 }
@@ -92,18 +91,19 @@ DemoResult run_demo(const DemoOptions& opt) {
                       " faces; low-poly stand-in: " + std::to_string(ss.faces) + " faces");
 
   meshprep::log::info("[2/7] decimation of the dense mesh to 1 % and to the stand-in's face count");
+  projector::Preparer preparer(dense, &layout);
   auto decimate_to = [&](std::size_t faces, meshprep::Mesh& m) {
-    meshprep::clean(m);
-    meshprep::DecimateOptions d;
-    d.target_faces = faces;
-    d.viewing = projector::to_viewing_region(layout);
-    return meshprep::decimate(m, d);
+    projector::PrepareOptions o;
+    o.faces = faces;
+    projector::Prepared p = preparer.run(o);
+    m = std::move(p.mesh);
+    return p.decimate;
   };
-  meshprep::Mesh decimated = dense, matched = dense;
+  meshprep::Mesh decimated, matched;
   meshprep::DecimateResult dec, dec_matched;
   timed("clean + decimate: dense to 1 % of its faces", [&] { dec = decimate_to(ds.faces / 100, decimated); });
   // The automatic answer to the hand-made low-poly, at its own budget.
-  timed("clean + decimate: dense to the stand-in's " + std::to_string(ss.faces) + " faces",
+  timed("decimate (cleaned above): dense to the stand-in's " + std::to_string(ss.faces) + " faces",
         [&] { dec_matched = decimate_to(ss.faces, matched); });
   meshprep::write_mesh(decimated, (out / "plaza_decimated.glb").string());
   meshprep::write_mesh(matched, (out / "plaza_matched.glb").string());
@@ -247,7 +247,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   });
 
   meshprep::log::info("[7/7] report");
-  HtmlReport r("panoprep demo: the sample plaza");
+  projector::HtmlReport r("panoprep demo: the sample plaza");
   r.paragraph("Sample " + std::string(files.generated ? "generated now" : "reused from an earlier run") + " in " +
               fs::path(files.dense).parent_path().string() + ". Layout: " + std::to_string(layout.probes.size()) +
               " probes at eye height, " + std::to_string(layout.views.size()) + " walk views.");
@@ -282,8 +282,9 @@ DemoResult run_demo(const DemoOptions& opt) {
       "Silhouette error against the dense mesh, mean over the probes and walk views. The decimator judged its "
       "error as the angle the surface moves seen from the probes, the views and the walk volume; at 1 % it "
       "stopped with '" +
-      dec.stop_reason + "', largest collapse error " + fmt(dec.max_error_deg, 3) + " deg; at the stand-in's " +
-      "count with '" + dec_matched.stop_reason + "', " + fmt(dec_matched.max_error_deg, 3) + " deg.");
+      meshprep::stop_reason_text(dec) + "', largest collapse error " + fmt(dec.max_error_deg, 3) +
+      " deg; at the stand-in's " + "count with '" + meshprep::stop_reason_text(dec_matched) + "', " +
+      fmt(dec_matched.max_error_deg, 3) + " deg.");
   r.figures({{"images/silhouette_decimated/view0_diff.png", "decimated, view 0: difference"},
              {"images/silhouette_decimated/view0_contours.png", "decimated, view 0: contours"}},
             420);

@@ -1,7 +1,6 @@
 // panoprep clean IN -o OUT, panoprep decimate IN -o OUT (--faces N | --ratio R | --max-error-deg E)
-#include <chrono>
 #include <cstdio>
-#include <sstream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,21 +13,10 @@
 #include "meshprep/stats.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
-#include "meshprep/util/memory.h"
-#include "projector/raytrace/cull.h"
+#include "projector/pipeline/prepare.h"
 #include "projector/scene/layout.h"
-#include "projector/scene/viewing_region.h"
 
 namespace panoprep::cli {
-
-namespace {
-nlohmann::json clean_json(const meshprep::CleanReport& c) {
-  return {{"input_vertices", c.input_vertices},   {"input_faces", c.input_faces},
-          {"welded_vertices", c.welded_vertices}, {"degenerate_faces", c.degenerate_faces},
-          {"duplicate_faces", c.duplicate_faces}, {"unreferenced_vertices", c.unreferenced_vertices},
-          {"output_vertices", c.output_vertices}, {"output_faces", c.output_faces}};
-}
-}  // namespace
 
 Command add_clean_command(CLI::App& app) {
   struct Opts {
@@ -54,7 +42,7 @@ Command add_clean_command(CLI::App& app) {
             const meshprep::TopologyCounts t = meshprep::count_topology(m.faces, m.vertex_count());
             const meshprep::ManifoldSplit nm = meshprep::count_non_manifold_vertices(m);
             if (!o->report.empty()) {
-              nlohmann::json j = clean_json(r);
+              nlohmann::json j = projector::clean_report_json(r);
               j["topology"] = {{"components", t.components},
                                {"border_edges", t.border_edges},
                                {"non_manifold_edges", t.non_manifold_edges},
@@ -116,106 +104,28 @@ Command add_decimate_command(CLI::App& app) {
   return {sub, [o]() {
             if (o->faces == 0 && o->ratio <= 0 && o->max_error < 0)
               throw UsageError("give --faces N, --ratio R or --max-error-deg E");
-            meshprep::DecimateOptions d;
-            projector::Layout l;
-            if (!o->layout.empty()) {
-              l = projector::read_layout(o->layout);
-              d.viewing = projector::to_viewing_region(l);
-            }
-            // Each stage's wall time goes into the report: the whole process is what users wait for.
-            using Clock = std::chrono::steady_clock;
-            auto t = Clock::now();
-            auto lap = [&t] {
-              const auto now = Clock::now();
-              const double s = std::chrono::duration<double>(now - t).count();
-              t = now;
-              return s;
-            };
-            meshprep::Mesh m = meshprep::read_mesh(o->in);
-            const double read_s = lap();
-            const meshprep::CleanReport c = meshprep::clean(m);
-            if (m.face_count() == 0) throw meshprep::InputError(o->in, "no faces are left after cleaning");
-            const double clean_s = lap();
-            // -v: what each stage was given and achieved (formatted only then).
-            auto show = [](const auto& x) {
-              if (meshprep::log::level() < meshprep::log::Level::Verbose) return;
-              std::ostringstream s;
-              s << x;
-              meshprep::log::debug(s.str());
-            };
-            show(c);
-            const std::size_t input = c.input_faces;
-            projector::CullReport cr;
             if (o->cull && o->layout.empty()) throw UsageError("--cull needs --layout");
-            const bool cull = o->cull;
-            if (cull) {
-              show(o->cull_opt);
-              // Left in the mesh: cut out, they left borders the
-              // decimation had to hold (docs/decimation.md).
-              projector::HiddenFaces h = projector::hidden_faces(m, l, o->cull_opt, &cr);
-              d.hidden_sources = std::move(h.sources);
-              d.hidden_margin = std::move(h.margin);
-              show(cr);
-            }
-            const double cull_s = lap();
-            if (o->faces > 0) d.target_faces = o->faces;
-            if (o->ratio > 0) d.target_faces = std::max<std::size_t>(1, std::size_t(o->ratio * double(input)));
-            if (o->max_error >= 0) d.max_error_deg = o->max_error;
-            d.provenance = !o->provenance.empty();  // only when asked for
-            show(d);
-            const meshprep::DecimateResult r = meshprep::decimate(m, d);
-            const double decimate_s = lap();
-            show(r);
-            meshprep::write_mesh(m, o->out);
-            const double write_s = lap();
-            if (d.target_faces > 0 && r.output_faces > d.target_faces)
+            std::optional<projector::Layout> layout;
+            if (!o->layout.empty()) layout = projector::read_layout(o->layout);
+            projector::PrepareSetup setup;
+            setup.cull_options = o->cull_opt;
+            projector::PrepareOptions opt;
+            opt.faces = o->faces;
+            opt.ratio = o->ratio;
+            opt.max_error_deg = o->max_error;
+            opt.cull = o->cull;
+            opt.decimate.provenance = !o->provenance.empty();  // only when asked for
+            const projector::Prepared p =
+                projector::prepare_file(o->in, o->out, layout ? &*layout : nullptr, opt, setup);
+            const meshprep::DecimateResult& r = p.decimate;
+            const std::size_t target = p.decimate_options.target_faces;
+            if (target > 0 && r.output_faces > target)
               meshprep::log::warn("stopped at " + std::to_string(r.output_faces) + " faces, above the target " +
-                                  std::to_string(d.target_faces) + ": " + r.stop_reason);
-            if (!o->provenance.empty()) {
-              std::string out = "{\"output_faces\": " + std::to_string(r.output_faces) + ", \"sources\": [";
-              for (std::size_t i = 0; i + 1 < r.sources_start.size(); ++i) {
-                out += i ? ",\n[" : "\n[";
-                for (std::uint32_t k = r.sources_start[i]; k < r.sources_start[i + 1]; ++k) {
-                  if (k > r.sources_start[i]) out += ',';
-                  out += std::to_string(r.sources[k]);
-                }
-                out += ']';
-              }
-              meshprep::write_file_atomic(o->provenance, out + "]}\n");
-            }
-            if (!o->report.empty()) {
-              nlohmann::json j = {{"input_faces", input},
-                                  {"output_faces", r.output_faces},
-                                  {"target_faces", d.target_faces},
-                                  {"max_error_deg", r.max_error_deg},
-                                  {"collapses", r.collapses},
-                                  {"pieces_removed", r.pieces_removed},
-                                  {"passes", r.passes},
-                                  {"non_manifold_vertices_split", r.vertices_split},
-                                  {"thin_pieces", r.thin_pieces},
-                                  {"hidden_dropped", r.hidden_dropped},
-                                  {"spanning_faces", r.spanning_faces},
-                                  {"sorted_spatially", r.sorted_spatially},
-                                  {"stop_reason", r.stop_reason},
-                                  {"seconds", r.seconds},
-                                  {"clean", clean_json(c)}};
-              j["stage_seconds"] = {{"read", read_s},   {"clean", clean_s},
-                                    {"cull", cull_s},   {"decimate", decimate_s},
-                                    {"write", write_s}, {"total", read_s + clean_s + cull_s + decimate_s + write_s}};
-              j["peak_memory_mb"] = meshprep::peak_memory_mb();
-              if (cull)
-                j["cull"] = {{"viewpoints", cr.viewpoints},
-                             {"hidden_faces", cr.removed_faces},
-                             {"found_by_images", cr.found_by_images},
-                             {"found_by_face_rays", cr.found_by_face_rays},
-                             {"face_rays", cr.face_rays},
-                             {"spared_by_solids", cr.spared_by_solids},
-                             {"kept_by_ring", cr.kept_by_ring},
-                             {"seconds", cr.seconds}};
-              meshprep::write_file_atomic(o->report, j.dump(2) + "\n");
-            }
-            std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s\n", o->out.c_str(), input,
-                        r.output_faces, r.max_error_deg, r.stop_reason.c_str(), r.seconds);
+                                  std::to_string(target) + ": " + meshprep::stop_reason_text(r));
+            if (!o->provenance.empty()) meshprep::write_file_atomic(o->provenance, projector::provenance_json(r));
+            if (!o->report.empty()) meshprep::write_file_atomic(o->report, projector::prepare_report(p).dump(2) + "\n");
+            std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s\n", o->out.c_str(), p.input_faces,
+                        r.output_faces, r.max_error_deg, meshprep::stop_reason_text(r).c_str(), r.seconds);
             return kOk;
           }};
 }

@@ -6,14 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "cli/json_number.h"
 #include "cli/parse.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
+#include "projector/report/json_number.h"
 
 namespace panoprep::cli {
+
+using projector::json_number;
 
 namespace {
 nlohmann::json metrics_json(double coverage, double wrong, double chamfer) {

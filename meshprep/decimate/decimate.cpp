@@ -44,10 +44,23 @@ std::ostream& operator<<(std::ostream& os, const DecimateResult& r) {
   os << "DecimateResult[" << r.input_faces << " -> " << r.output_faces << " faces, max error " << r.max_error_deg
      << " deg, " << r.collapses << " collapses in " << r.passes << " passes, " << r.pieces_removed
      << " pieces removed, " << r.vertices_split << " vertices split, " << r.thin_pieces << " thin pieces, spanning "
-     << r.spanning_faces << (r.sorted_spatially ? " (sorted)" : "") << ", '" << r.stop_reason << "', " << r.seconds
-     << " s, ";
+     << r.spanning_faces << (r.sorted_spatially ? " (sorted)" : "") << ", '" << stop_reason_text(r) << "', "
+     << r.seconds << " s, ";
   if (r.sources_start.empty()) return os << "no provenance]";
   return os << "provenance of " << r.sources.size() << " faces]";
+}
+
+std::string stop_reason_text(const DecimateResult& r) {
+  std::string s = to_string(r.stop);
+  if (r.stop == StopReason::TargetReached && r.passed_by > 0)
+    s += ", passed by " + std::to_string(r.passed_by) +
+         " faces: removing a whole piece cost less than any collapse left";
+  if (r.stop == StopReason::NoValidCollapse && r.last_piece_kept)
+    s += ", and removing the last piece would leave nothing";
+  if (r.all_hidden) s += "; no face is seen from the viewing region, so none was dropped";
+  if (r.hidden_dropped > 0)
+    s += ", then " + std::to_string(r.hidden_dropped) + " faces that stood for hidden faces only dropped";
+  return s;
 }
 
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {

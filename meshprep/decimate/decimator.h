@@ -18,6 +18,7 @@
 #include "meshprep/decimate/quadric.h"
 #include "meshprep/decimate/viewing_region.h"
 #include "meshprep/util/check.h"
+#include "meshprep/util/timer.h"
 
 namespace meshprep::decimation {
 
@@ -109,6 +110,30 @@ struct Walk {
   }
 };
 
+/// What one pass did, for the result and the progress.
+struct PassOutcome {
+  std::size_t candidates = 0;  ///< ranked (0: nothing left to try)
+  std::size_t collapses = 0, pieces = 0;
+  std::size_t counted_removed = 0;  ///< faces the target counts that the pass removed
+  double max_error = 0;
+  bool over_limit = false, kept_last_piece = false;
+};
+
+/// Where a pass stops: the faces still to go and the last candidate under
+/// its error bound (Decimator::key_goal_).
+struct PassGoal {
+  std::size_t alive_before = 0, counted_before = 0;
+  std::size_t faces = 0;    ///< to remove: to the target, or all of them
+  std::size_t key_end = 0;  ///< candidates [0, key_end) are at or under the bound
+};
+
+/// Wall seconds of a pass's parts (the trace).
+struct PassTimes {
+  Timer timer;
+  double adjacency = 0, candidates = 0, sort = 0, parallel = 0, rest = 0;
+  double lap() { return timer.lap(); }
+};
+
 /// Collapses in passes (after meshoptimizer's): each pass ranks every edge
 /// by its quadric error, then takes collapses in that order. An edge at a
 /// vertex a collapse of the pass absorbed waits for the next pass; one at a
@@ -177,6 +202,26 @@ class Decimator {
   /// each face's weight_at() (0: degenerate).
   void price_pieces(const std::vector<std::uint32_t>& face_piece, const std::vector<double>& face_area,
                     const std::vector<Weight>& face_weight);
+
+  /// The per-vertex marks and chains, sized for the passes.
+  void start_passes();
+  bool target_met() const;
+  /// The stop's details once the passes end (StopReason).
+  void finish_stop(DecimateResult& r, bool kept_last_piece) const;
+  /// One pass: rank every candidate, take them in the parallel rounds, the
+  /// shifted blocks and the serial walk, then drop the dead faces.
+  PassOutcome run_pass(std::size_t index);
+  /// The pass's goal from the sorted candidates (sets key_goal_).
+  PassGoal pass_goal();
+  void reset_pass_marks();
+  /// The parallel rounds over candidates [0, goal.key_end); returns where
+  /// they stopped. What the blocks left goes to `deferred`.
+  std::size_t parallel_rounds(const PassGoal& goal, Walk& serial, std::vector<std::uint32_t>& deferred);
+  /// In ranking order: what the blocks left, then candidates from `split`.
+  void serial_walk(const PassGoal& goal, std::size_t split, const std::vector<std::uint32_t>& deferred, Walk& serial);
+  void drop_dead_faces();
+  void trace_pass(std::size_t index, const PassGoal& goal, const Walk& serial, std::size_t left_by_blocks,
+                  std::size_t left_by_shifted, const PassTimes& t) const;
 
   /// Candidates [begin, end) by the blocks of vertices they lie in, each
   /// block walking its own in ranking order (in parallel: blocks touch
@@ -347,7 +392,7 @@ class Decimator {
   /// stand for hidden faces only are dropped at the end (drop_hidden), so
   /// the output reaches the target in seen faces alone.
   std::size_t counted_ = 0;
-  bool all_hidden_ = false;  ///< every face is hidden: none is dropped (DecimateResult::stop_reason says so)
+  bool all_hidden_ = false;  ///< every face is hidden: none is dropped (DecimateResult::all_hidden says so)
   /// Some faces are hidden (DecimateOptions::hidden_sources) and some not:
   /// errors are judged on the seen faces' part of the quadrics.
   bool has_hidden_ = false;

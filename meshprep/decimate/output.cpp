@@ -46,10 +46,8 @@ std::size_t Decimator::drop_hidden() {
 }
 
 void Decimator::compact(DecimateResult& r) {
-  if (all_hidden_) r.stop_reason += "; no face is seen from the viewing region, so none was dropped";
+  r.all_hidden = all_hidden_;
   r.hidden_dropped = drop_hidden();
-  if (r.hidden_dropped > 0)
-    r.stop_reason += ", then " + std::to_string(r.hidden_dropped) + " faces that stood for hidden faces only dropped";
   std::vector<std::uint32_t> remap(m_.vertex_count(), kNone);
   Mesh out;
   out.materials = std::move(m_.materials);

@@ -23,8 +23,35 @@ namespace meshprep::decimation {
 DecimateResult Decimator::run() {
   DecimateResult r;
   r.input_faces = live_.size();
-  r.stop_reason = "no valid collapse left";
+  r.stop = StopReason::NoValidCollapse;
+  start_passes();
+  // Faces removed toward the target (without one, the whole jumps at the
+  // end). The target counts seen faces (counted_): all of them without
+  // hidden sources.
+  Progress progress("decimation", opt_.target_faces > 0 && counted_ > opt_.target_faces ? counted_ - opt_.target_faces
+                                                                                        : live_.size());
   bool kept_last_piece = false;
+  while (!target_met()) {
+    const PassOutcome pass = run_pass(r.passes);
+    if (pass.candidates == 0) break;
+    r.max_error_deg = std::max(r.max_error_deg, pass.max_error);
+    r.collapses += pass.collapses;
+    r.pieces_removed += pass.pieces;
+    kept_last_piece |= pass.kept_last_piece;
+    if (opt_.target_faces > 0) progress.advance(pass.counted_removed);
+    if (pass.collapses + pass.pieces == 0) {
+      if (pass.over_limit) r.stop = StopReason::ErrorLimit;
+      break;
+    }
+    ++r.passes;
+  }
+  finish_stop(r, kept_last_piece);
+  compact(r);
+  r.output_faces = m_.face_count();
+  return r;
+}
+
+void Decimator::start_passes() {
   touched_.assign(m_.vertex_count(), 0);
   mark_.assign(m_.vertex_count(), 0);
   PANOPREP_CHECK(2 * (m_.vertex_count() / kOwnBlock + 2) < kSerialWalk);
@@ -33,138 +60,155 @@ DecimateResult Decimator::run() {
   changed_at_.assign(m_.vertex_count(), kNone);
   chain_next_.assign(m_.vertex_count(), kNone);
   chain_tail_.resize(m_.vertex_count());
-  // Faces removed toward the target (without one, the whole jumps at the
-  // end). The target counts seen faces (counted_): all of them without
-  // hidden sources.
-  Progress progress("decimation", opt_.target_faces > 0 && counted_ > opt_.target_faces ? counted_ - opt_.target_faces
-                                                                                        : live_.size());
-  while (true) {
-    if (opt_.target_faces > 0 && counted_ <= opt_.target_faces) break;
-    const auto t0 = std::chrono::steady_clock::now();
-    if (r.passes > 0) build_adjacency();  // the first pass has the constructor's
-    const auto t1 = std::chrono::steady_clock::now();
-    pass_ = static_cast<std::uint32_t>(r.passes);
-    gather_candidates();
-    const auto t2 = std::chrono::steady_clock::now();
-    if (cands_.empty()) break;
-    radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
+}
 
-    const std::size_t alive_before = live_.size(), counted_before = counted_;
-    const std::size_t goal = opt_.target_faces > 0 ? counted_before - opt_.target_faces : alive_before;
-    const std::size_t edge_goal = goal / 2;  // an interior collapse removes two faces
-    // The goal's rank counts past the collapses the last pass found
-    // invalid: near the end they are the cheapest, and ranked first again.
-    const std::size_t rank = edge_goal + rejected_;
-    key_goal_ = opt_.target_faces > 0 && rank < cands_.size() ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
-                                                              : 0xffffffffu;
-    std::fill(touched_.begin(), touched_.end(), 0);
-    std::fill(chain_next_.begin(), chain_next_.end(), kNone);
-    std::iota(chain_tail_.begin(), chain_tail_.end(), 0u);  // every chain is its vertex alone
+bool Decimator::target_met() const { return opt_.target_faces > 0 && counted_ <= opt_.target_faces; }
 
-    // The parallel part, in rounds over the ranking: each candidate of a
-    // round is taken by the block of vertices it lies in, in ranking
-    // order, when it reads and writes only that block's vertices and
-    // faces; the others (and piece removals) wait for the shifted blocks
-    // and the serial part, which then goes on in ranking order. A round
-    // has at most half as many candidates as faces are still to go: it
-    // cannot pass the target.
-    const std::size_t key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal_,
-                                                 [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
-                                cands_.begin();
-    const auto t_sorted = std::chrono::steady_clock::now();
-    Walk serial;
-    std::vector<std::uint32_t> deferred;
-    std::size_t split = 0;
-    while (split < key_end) {
-      const std::size_t room = opt_.target_faces > 0 ? (counted_ - opt_.target_faces) / 2 : key_end;
-      if (room < kMinRound) break;
-      const std::size_t end = std::min(key_end, split + room);
-      for (Walk& w : parallel_part(split, end)) {
-        alive_ -= w.removed_faces;
-        counted_ -= w.removed_counted;
-        deferred.insert(deferred.end(), w.deferred.begin(), w.deferred.end());
-        serial.add(w);
-      }
-      split = end;
-    }
-    // What reached across blocks goes to the shifted blocks, as much as
-    // cannot pass the target; what reaches across theirs too, to the
-    // serial walk.
-    std::sort(deferred.begin(), deferred.end());
-    const std::size_t left_by_blocks = deferred.size();
-    const std::size_t shifted_room =
-        opt_.target_faces > 0 ? std::min(deferred.size(), (counted_ - opt_.target_faces) / 2) : deferred.size();
-    if (shifted_room >= kMinRound) shifted_part(deferred, shifted_room, serial);
-    const auto t_parallel = std::chrono::steady_clock::now();
-    serial.id = kSerialWalk;
-    serial.counter = epochs_.back();
-    auto take_serial = [&](std::size_t ci) {
-      const Candidate& c = cands_[ci];
-      if (opt_.target_faces > 0 && counted_ <= opt_.target_faces) return false;
-      if (c.key > key_goal_ && (opt_.target_faces > 0 ? counted_before - counted_ : alive_before - alive_) > goal / 10)
-        return false;
-      take(c, std::uint32_t(ci), serial, 0, 0xffffffffu);
-      alive_ -= serial.removed_faces;
-      counted_ -= serial.removed_counted;
-      serial.removed_faces = serial.removed_counted = 0;
-      return true;
-    };
-    bool going = true;
-    for (std::size_t i = 0; i < deferred.size() && going; ++i) {
-      if (i + 8 < deferred.size()) prefetch(cands_[deferred[i + 8]]);
-      going = take_serial(deferred[i]);
-    }
-    for (std::size_t ci = split; ci < cands_.size() && going; ++ci) {
-      if (ci + 8 < cands_.size()) prefetch(cands_[ci + 8]);
-      going = take_serial(ci);
-    }
-    epochs_.back() = serial.counter;
-    r.max_error_deg = std::max(r.max_error_deg, serial.max_error);
-    r.collapses += serial.collapses;
-    r.pieces_removed += serial.pieces;
-    kept_last_piece |= serial.kept_last_piece;
-    const bool over_limit = serial.over_limit;
-    const std::size_t done = serial.collapses + serial.pieces;
-    rejected_ = serial.tried - serial.collapses;
-    live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
-                live_.end());
-    PANOPREP_DCHECK(live_.size() == alive_);
-    PANOPREP_DCHECK(counted_ == std::size_t(std::count_if(live_.begin(), live_.end(),
-                                                          [&](std::uint32_t f) { return seen_[f] != 0; })));
-    check_faces();
-    if (trace_) {
-      const auto t3 = std::chrono::steady_clock::now();
-      auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-      std::fprintf(stderr,
-                   "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done, %zu waited for the "
-                   "shifted blocks, %zu of them for the serial part; adjacency %.1f ms, candidates %.1f ms, sort %.1f "
-                   "ms, parallel %.1f ms, rest %.1f ms\n",
-                   r.passes, alive_before, alive_, cands_.size(), serial.scanned, serial.tried, done, left_by_blocks,
-                   deferred.size(), ms(t0, t1), ms(t1, t2), ms(t2, t_sorted), ms(t_sorted, t_parallel),
-                   ms(t_parallel, t3));
-    }
-    if (opt_.target_faces > 0) progress.advance(counted_before - counted_);
-    if (done == 0) {
-      if (over_limit) r.stop_reason = "error limit reached";
-      break;
-    }
-    ++r.passes;
-  }
-  if (opt_.target_faces > 0 && counted_ <= opt_.target_faces) {
-    r.stop_reason = "target faces reached";
+void Decimator::finish_stop(DecimateResult& r, bool kept_last_piece) const {
+  if (target_met()) {
+    r.stop = StopReason::TargetReached;
     // A collapse removes one or two faces; more below the target was a
-    // whole piece, whose removal cost less than any collapse left. Taking
-    // collapses instead to land on the target was tried: at 121 faces of
-    // the sample at detail 0.2 they folded the enclosing walls (coverage
-    // error 0.89 against 0.002).
-    if (counted_ + 1 < opt_.target_faces)
-      r.stop_reason += ", passed by " + std::to_string(opt_.target_faces - counted_) +
-                       " faces: removing a whole piece cost less than any collapse left";
-  } else if (kept_last_piece && r.stop_reason == "no valid collapse left")
-    r.stop_reason = "no valid collapse left, and removing the last piece would leave nothing";
-  compact(r);
-  r.output_faces = m_.face_count();
-  return r;
+    // whole piece, whose removal cost less than any collapse left.
+    if (counted_ + 1 < opt_.target_faces) r.passed_by = opt_.target_faces - counted_;
+  } else if (kept_last_piece && r.stop == StopReason::NoValidCollapse) {
+    r.last_piece_kept = true;
+  }
+}
+
+PassOutcome Decimator::run_pass(std::size_t index) {
+  PassTimes times;
+  if (index > 0) build_adjacency();  // the first pass has the constructor's
+  times.adjacency = times.lap();
+  pass_ = static_cast<std::uint32_t>(index);
+  gather_candidates();
+  times.candidates = times.lap();
+  PassOutcome out;
+  out.candidates = cands_.size();
+  if (cands_.empty()) return out;
+  radix_sort(cands_, scratch_, [](const Candidate& c) { return c.key; });
+  const PassGoal goal = pass_goal();
+  reset_pass_marks();
+  times.sort = times.lap();
+
+  // The parallel part, then what it left to the shifted blocks and to the
+  // serial walk, which then goes on in ranking order.
+  Walk serial;
+  std::vector<std::uint32_t> deferred;
+  const std::size_t split = parallel_rounds(goal, serial, deferred);
+  std::sort(deferred.begin(), deferred.end());
+  const std::size_t left_by_blocks = deferred.size();
+  // As much of what reached across blocks as cannot pass the target.
+  const std::size_t shifted_room =
+      opt_.target_faces > 0 ? std::min(deferred.size(), (counted_ - opt_.target_faces) / 2) : deferred.size();
+  if (shifted_room >= kMinRound) shifted_part(deferred, shifted_room, serial);
+  times.parallel = times.lap();
+  serial_walk(goal, split, deferred, serial);
+
+  out.max_error = serial.max_error;
+  out.collapses = serial.collapses;
+  out.pieces = serial.pieces;
+  out.kept_last_piece = serial.kept_last_piece;
+  out.over_limit = serial.over_limit;
+  out.counted_removed = goal.counted_before - counted_;
+  rejected_ = serial.tried - serial.collapses;
+  drop_dead_faces();
+  if (trace_) {
+    times.rest = times.lap();
+    trace_pass(index, goal, serial, left_by_blocks, deferred.size(), times);
+  }
+  return out;
+}
+
+PassGoal Decimator::pass_goal() {
+  PassGoal g;
+  g.alive_before = live_.size();
+  g.counted_before = counted_;
+  g.faces = opt_.target_faces > 0 ? g.counted_before - opt_.target_faces : g.alive_before;
+  const std::size_t edge_goal = g.faces / 2;  // an interior collapse removes two faces
+  // The goal's rank counts past the collapses the last pass found
+  // invalid: near the end they are the cheapest, and ranked first again.
+  const std::size_t rank = edge_goal + rejected_;
+  key_goal_ = opt_.target_faces > 0 && rank < cands_.size() ? sort_key(kPassErrorBound * key_cost(cands_[rank].key))
+                                                            : 0xffffffffu;
+  g.key_end = std::upper_bound(cands_.begin(), cands_.end(), key_goal_,
+                               [](std::uint32_t k, const Candidate& c) { return k < c.key; }) -
+              cands_.begin();
+  return g;
+}
+
+void Decimator::reset_pass_marks() {
+  std::fill(touched_.begin(), touched_.end(), 0);
+  std::fill(chain_next_.begin(), chain_next_.end(), kNone);
+  std::iota(chain_tail_.begin(), chain_tail_.end(), 0u);  // every chain is its vertex alone
+}
+
+std::size_t Decimator::parallel_rounds(const PassGoal& goal, Walk& serial, std::vector<std::uint32_t>& deferred) {
+  // In rounds over the ranking: each candidate of a round is taken by the
+  // block of vertices it lies in, in ranking order, when it reads and
+  // writes only that block's vertices and faces; the others (and piece
+  // removals) wait. A round has at most half as many candidates as faces
+  // are still to go: it cannot pass the target.
+  std::size_t split = 0;
+  while (split < goal.key_end) {
+    const std::size_t room = opt_.target_faces > 0 ? (counted_ - opt_.target_faces) / 2 : goal.key_end;
+    if (room < kMinRound) break;
+    const std::size_t end = std::min(goal.key_end, split + room);
+    for (Walk& w : parallel_part(split, end)) {
+      alive_ -= w.removed_faces;
+      counted_ -= w.removed_counted;
+      deferred.insert(deferred.end(), w.deferred.begin(), w.deferred.end());
+      serial.add(w);
+    }
+    split = end;
+  }
+  return split;
+}
+
+void Decimator::serial_walk(const PassGoal& goal, std::size_t split, const std::vector<std::uint32_t>& deferred,
+                            Walk& serial) {
+  serial.id = kSerialWalk;
+  serial.counter = epochs_.back();
+  auto take_serial = [&](std::size_t ci) {
+    const Candidate& c = cands_[ci];
+    if (target_met()) return false;
+    const std::size_t removed = opt_.target_faces > 0 ? goal.counted_before - counted_ : goal.alive_before - alive_;
+    if (c.key > key_goal_ && removed > goal.faces / 10) return false;
+    take(c, std::uint32_t(ci), serial, 0, 0xffffffffu);
+    alive_ -= serial.removed_faces;
+    counted_ -= serial.removed_counted;
+    serial.removed_faces = serial.removed_counted = 0;
+    return true;
+  };
+  bool going = true;
+  for (std::size_t i = 0; i < deferred.size() && going; ++i) {
+    if (i + 8 < deferred.size()) prefetch(cands_[deferred[i + 8]]);
+    going = take_serial(deferred[i]);
+  }
+  for (std::size_t ci = split; ci < cands_.size() && going; ++ci) {
+    if (ci + 8 < cands_.size()) prefetch(cands_[ci + 8]);
+    going = take_serial(ci);
+  }
+  epochs_.back() = serial.counter;
+}
+
+void Decimator::drop_dead_faces() {
+  live_.erase(std::remove_if(live_.begin(), live_.end(), [&](std::uint32_t f) { return !face_alive_[f]; }),
+              live_.end());
+  PANOPREP_DCHECK(live_.size() == alive_);
+  PANOPREP_DCHECK(counted_ == std::size_t(std::count_if(live_.begin(), live_.end(),
+                                                        [&](std::uint32_t f) { return seen_[f] != 0; })));
+  check_faces();
+}
+
+void Decimator::trace_pass(std::size_t index, const PassGoal& goal, const Walk& serial, std::size_t left_by_blocks,
+                           std::size_t left_by_shifted, const PassTimes& t) const {
+  std::fprintf(stderr,
+               "pass %zu: %zu -> %zu faces, %zu candidates, %zu scanned, %zu tried, %zu done, %zu waited for the "
+               "shifted blocks, %zu of them for the serial part; adjacency %.1f ms, candidates %.1f ms, sort %.1f "
+               "ms, parallel %.1f ms, rest %.1f ms\n",
+               index, goal.alive_before, alive_, cands_.size(), serial.scanned, serial.tried,
+               serial.collapses + serial.pieces, left_by_blocks, left_by_shifted, 1e3 * t.adjacency, 1e3 * t.candidates,
+               1e3 * t.sort, 1e3 * t.parallel, 1e3 * t.rest);
 }
 
 template <class Index>

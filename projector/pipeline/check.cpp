@@ -1,16 +1,19 @@
 #include "projector/pipeline/check.h"
 
 #include <chrono>
+#include <cstdio>
+#include <optional>
 #include <ostream>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
+#include "meshprep/util/progress.h"
+#include "projector/pipeline/evaluate.h"
 #include "projector/scene/json_input.h"
 #include "projector/scene/layout.h"
-#include "projector/evaluate/score.h"
-#include "projector/evaluate/silhouette.h"
 
 namespace projector {
 
@@ -44,13 +47,13 @@ std::ostream& operator<<(std::ostream& os, const DropScene& s) {
 }
 
 std::ostream& operator<<(std::ostream& os, const DropCheck& c) {
-  os << c.code << " " << c.status << ": " << c.value << " against " << c.limit;
+  os << c.code << " " << to_string(c.status) << ": " << c.value << " against " << c.limit;
   if (!c.message.empty()) os << " (" << c.message << ")";
   return os;
 }
 
 std::ostream& operator<<(std::ostream& os, const SceneVerdict& v) {
-  os << "SceneVerdict[" << v.name << " " << v.status << ", " << v.checks.size() << " checks";
+  os << "SceneVerdict[" << v.name << " " << to_string(v.status) << ", " << v.checks.size() << " checks";
   for (std::size_t i = 0; i < v.checks.size(); ++i) os << (i ? "; " : ": ") << v.checks[i];
   return os << ", " << v.seconds << " s]";
 }
@@ -74,10 +77,10 @@ void read_budgets(const JsonInput& in, const json& j, const std::string& where, 
 /// A budget's verdict: `upper` limits are maxima.
 DropCheck judge(const std::string& code, double value, double limit, bool upper, double margin,
                 const std::string& what) {
-  DropCheck c{code, "pass", value, limit, ""};
+  DropCheck c{code, CheckStatus::Pass, value, limit, ""};
   const bool met = upper ? value <= limit : value >= limit;
   const bool close = upper ? value > limit * (1 - margin) : value < limit * (1 + margin);
-  c.status = !met ? "fail" : close ? "warn" : "pass";
+  c.status = !met ? CheckStatus::Fail : close ? CheckStatus::Warn : CheckStatus::Pass;
   c.message = what +
               (met ? (close ? " is within " + std::to_string(int(margin * 100 + 0.5)) + " % of" : " meets")
                    : (upper ? " is above" : " is below")) +
@@ -132,32 +135,57 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
       if (budget) v.checks.push_back(judge(code, value, *budget, upper, opt.warn_margin, what));
     };
     add("faces", b.max_faces, double(simple.face_count()), true, "faces");
-    if (b.max_wrong_surface || b.max_contour_chamfer_deg) {
-      const meshprep::Mesh dense = meshprep::read_mesh(scene.dense);
-      SilhouetteOptions so;
-      so.width = opt.silhouette_width;
-      const SilhouetteReport r = silhouette(dense, simple, layout, so);
-      add("wrong_surface", b.max_wrong_surface, r.mean.wrong_surface, true, "wrong surface against the dense mesh");
-      add("contour_chamfer_deg", b.max_contour_chamfer_deg, r.mean.contour_chamfer_deg, true,
+    EvaluateOptions eo;
+    eo.silhouette = b.max_wrong_surface || b.max_contour_chamfer_deg;
+    eo.silhouette_options.width = opt.silhouette_width;
+    eo.score = b.min_ws_psnr_db || b.max_fallback_fraction;
+    std::optional<meshprep::Mesh> dense;
+    if (eo.silhouette) dense = meshprep::read_mesh(scene.dense);
+    const Evaluation e = evaluate(simple, dense ? &*dense : nullptr, scene.layout, layout, eo);
+    if (e.silhouette) {
+      const ViewpointSilhouette& m = e.silhouette->mean;
+      add("wrong_surface", b.max_wrong_surface, m.wrong_surface, true, "wrong surface against the dense mesh");
+      add("contour_chamfer_deg", b.max_contour_chamfer_deg, m.contour_chamfer_deg, true,
           "contour chamfer against the dense mesh");
     }
-    if (b.min_ws_psnr_db || b.max_fallback_fraction) {
-      ScoreOptions so;
-      so.leave_one_out = true;
-      const ScoreReport r = score(simple, scene.layout, layout, so);
-      add("ws_psnr_db", b.min_ws_psnr_db, r.mean.ws_psnr_db, false,
-          "WS-PSNR against the probes' images (leave one out)");
-      add("fallback_fraction", b.max_fallback_fraction, r.mean.fallback_fraction, true,
-          "fallback fraction (leave one out)");
+    if (e.score) {
+      const ProbeScore& m = e.score->mean;
+      add("ws_psnr_db", b.min_ws_psnr_db, m.ws_psnr_db, false, "WS-PSNR against the probes' images (leave one out)");
+      add("fallback_fraction", b.max_fallback_fraction, m.fallback_fraction, true, "fallback fraction (leave one out)");
     }
   } catch (const meshprep::InputError& e) {
-    v.checks.push_back({"input", "fail", 0, 0, e.what()});
+    v.checks.push_back({"input", CheckStatus::Fail, 0, 0, e.what()});
   }
-  v.status = "pass";
-  for (const DropCheck& c : v.checks)
-    if (c.status == "fail" || (c.status == "warn" && v.status == "pass")) v.status = c.status;
+  v.status = CheckStatus::Pass;
+  for (const DropCheck& c : v.checks) v.status = worst(v.status, c.status);
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
+}
+
+CheckShard parse_shard(const std::string& text) {
+  CheckShard s;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%zu/%zu%c", &s.index, &s.count, &rest) != 2 || s.count == 0 || s.index == 0 ||
+      s.index > s.count)
+    throw std::invalid_argument("--shard must be I/N with 1 <= I <= N, not '" + text + "'");
+  return s;
+}
+
+CheckRun run_check(const Manifest& manifest, const CheckShard& shard, const DropCheckOptions& opt,
+                   const std::function<void(const SceneVerdict&)>& on_scene) {
+  CheckRun run;
+  run.manifest = manifest.path;
+  run.shard = shard;
+  const std::size_t n = manifest.scenes.size();
+  // Each scene's renders and scores report through this.
+  meshprep::Progress progress("check", n >= shard.index ? (n - shard.index) / shard.count + 1 : 0);
+  for (std::size_t i = shard.index - 1; i < n; i += shard.count) {
+    run.scenes.push_back(check_scene(manifest.scenes[i], opt));
+    progress.advance();
+    run.failed |= run.scenes.back().status == CheckStatus::Fail;
+    if (on_scene) on_scene(run.scenes.back());
+  }
+  return run;
 }
 
 }  // namespace projector

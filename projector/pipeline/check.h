@@ -3,12 +3,23 @@
 // missing or malformed fails with that reason; it never stops the others.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "meshprep/util/enum_names.h"
+
 namespace projector {
+
+/// A verdict, from best to worst.
+enum class CheckStatus { Pass, Warn, Fail };
+inline constexpr meshprep::EnumTable<CheckStatus, 3> kCheckStatusNames{
+    {{CheckStatus::Pass, "pass"}, {CheckStatus::Warn, "warn"}, {CheckStatus::Fail, "fail"}}};
+inline const char* to_string(CheckStatus s) { return meshprep::enum_name(kCheckStatusNames, s); }
+/// The worse of two.
+inline CheckStatus worst(CheckStatus a, CheckStatus b) { return a > b ? a : b; }
 
 /// Absent: not checked. A scene's budgets override the drop's one by one.
 struct Budgets {
@@ -30,19 +41,19 @@ struct Manifest {
 /// no scenes, two scenes of one name.
 Manifest read_manifest(const std::string& path);
 
-/// One budget's verdict. `status`: "pass", "warn" (met, but within
-/// `warn_margin` of the limit) or "fail"; code "input" for a scene that could
-/// not be read (value and limit 0, the reason in the message).
+/// One budget's verdict: pass, warn (met, but within `warn_margin` of the
+/// limit) or fail; code "input" for a scene that could not be read (value
+/// and limit 0, the reason in the message).
 struct DropCheck {
   std::string code;  ///< faces, wrong_surface, contour_chamfer_deg, ws_psnr_db, fallback_fraction, input
-  std::string status;
+  CheckStatus status = CheckStatus::Pass;
   double value = 0, limit = 0;
   std::string message;
 };
 
 struct SceneVerdict {
   std::string name;
-  std::string status;  ///< the worst of its checks
+  CheckStatus status = CheckStatus::Pass;  ///< the worst of its checks
   std::vector<DropCheck> checks;
   double seconds = 0;
 };
@@ -67,5 +78,24 @@ struct DropCheckOptions {
 /// layout's probes and views, WS-PSNR and fallback by score() with leave one
 /// out (which needs the probes' colour images).
 SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt);
+
+/// Scenes index, index + count, ... of a manifest (1-based): a CI shard.
+struct CheckShard {
+  std::size_t index = 1, count = 1;
+};
+/// "I/N" with 1 <= I <= N; throws std::invalid_argument otherwise.
+CheckShard parse_shard(const std::string& text);
+
+struct CheckRun {
+  std::string manifest;  ///< the manifest's path as given
+  CheckShard shard;
+  std::vector<SceneVerdict> scenes;
+  bool failed = false;  ///< a scene failed
+};
+
+/// Checks the shard's scenes in manifest order; `on_scene` (may be empty)
+/// is called with each verdict as it is made. Progress counts the scenes.
+CheckRun run_check(const Manifest& manifest, const CheckShard& shard, const DropCheckOptions& opt = {},
+                   const std::function<void(const SceneVerdict&)>& on_scene = {});
 
 }  // namespace projector

@@ -12,15 +12,12 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "meshprep/clean.h"
-#include "meshprep/decimate.h"
 #include "meshprep/util/memory.h"
 #include "meshprep/util/progress.h"
-#include "projector/raytrace/cull.h"
-#include "projector/scene/viewing_region.h"
-#include "projector/render/depth_map.h"
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
+#include "projector/pipeline/prepare.h"
+#include "projector/render/depth_map.h"
 
 namespace projector {
 
@@ -122,32 +119,13 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
   meshprep::Progress progress("sweep", settings);
   struct Decimated {
     meshprep::Mesh mesh;
-    double seconds;
+    double seconds = 0;
   };
   std::map<std::pair<std::size_t, bool>, Decimated> decimated;
   std::map<std::tuple<std::size_t, bool, std::size_t>, ViewpointSilhouette> silhouettes;
-  // The faces no viewer sees, found once (its time counted in each
-  // decimation that uses it).
-  struct Hidden {
-    HiddenFaces faces;
-    double seconds;
-  };
-  std::optional<Hidden> hidden;
-  // What decimation and culling work on, as `decimate` does: welded by
-  // position (real exports are unwelded at UV and normal seams, which the
-  // decimator would hold as borders), made once; its time counted in each
-  // decimation, as the decimation's.
-  std::optional<meshprep::Mesh> welded;
-  double weld_seconds = 0;
-  auto cleaned = [&]() -> const meshprep::Mesh& {
-    if (!welded) {
-      const auto t0 = std::chrono::steady_clock::now();
-      welded = mesh;
-      meshprep::clean(*welded);
-      weld_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    return *welded;
-  };
+  // Decimation and culling work on the welded mesh, as `decimate` does;
+  // welded and culled once, their time counted in each decimation.
+  Preparer preparer(mesh, &layout);
   while (true) {
     SweepRow row;
     Setting s;
@@ -160,23 +138,16 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     auto dec = decimated.find({s.faces, s.cull});
     if (dec == decimated.end()) {
       const bool reduce = s.faces > 0 && s.faces < mesh.face_count();
-      if (reduce || s.cull) cleaned();  // timed on its own
-      if (s.cull && !hidden) {
-        const auto t0 = std::chrono::steady_clock::now();
-        HiddenFaces faces = hidden_faces(cleaned(), layout, decimation_cull_options());
-        hidden = Hidden{std::move(faces), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
-      }
-      const auto t0 = std::chrono::steady_clock::now();
-      Decimated d{reduce || s.cull ? cleaned() : mesh, 0.0};
+      Decimated d;
       if (reduce || s.cull) {
-        meshprep::DecimateOptions o;
-        o.target_faces = reduce ? s.faces : d.mesh.face_count();  // culling alone: no collapse, the drop
-        o.viewing = to_viewing_region(layout);
-        if (s.cull) o.hidden_sources = hidden->faces.sources, o.hidden_margin = hidden->faces.margin;
-        meshprep::decimate(d.mesh, o);
+        PrepareOptions o;
+        o.faces = reduce ? s.faces : preparer.cleaned().face_count();  // culling alone: no collapse, the drop
+        o.cull = s.cull;
+        Prepared p = preparer.run(o);
+        d = Decimated{std::move(p.mesh), p.seconds.total()};
+      } else {
+        d = Decimated{mesh, 0.0};
       }
-      d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
-                  (reduce || s.cull ? weld_seconds : 0.0) + (s.cull ? hidden->seconds : 0.0);
       dec = decimated.emplace(std::make_pair(s.faces, s.cull), std::move(d)).first;
     }
     const meshprep::Mesh& m = dec->second.mesh;

@@ -72,7 +72,6 @@ std::ostream& operator<<(std::ostream& os, const RenderResult& r) {
   return os << ", " << r.seconds_render << " s]";
 }
 
-
 glm::vec3 MultiProbeRenderer::probe_color(int i) {
   static const glm::vec3 palette[] = {{0.90f, 0.10f, 0.29f}, {0.24f, 0.71f, 0.29f}, {0.26f, 0.39f, 0.85f},
                                       {1.00f, 0.88f, 0.10f}, {0.96f, 0.51f, 0.19f}, {0.57f, 0.12f, 0.71f},
@@ -330,86 +329,99 @@ glm::vec3 MultiProbeRenderer::lookup_color(const Batch& b, int i, const Cand& c,
   return im.sample_footprint(c.has_uv ? c.uv : fast_latlong_uv(c.dir), lod);
 }
 
-MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, const RenderOptions& opt,
-                                                      const std::vector<char>& active,
-                                                      const std::vector<char>& usable_in) const {
-  Sample s;
-  const Hit& h = b.hit[i];
-  const glm::dvec3& origin = b.origin[i];
-  const glm::dvec3& dir = b.dir[i];
-  if (!h.hit()) {
-    // The environment (sky) along the ray, from the global probe, or black.
-    if (opt.mode == ViewMode::Shaded && global_probe_ >= 0 && !colors_[global_probe_].empty())
-      s.color = colors_[global_probe_].sample(glm::vec3(dir));
-    return s;
-  }
-  s.alpha = 1.0f;
-  const glm::dvec3 p = origin + dir * double(h.t);
-  const float cos_view = b.cos_view[i];
+namespace {
 
-  // Every probe is scored (cheap, in shade_batch); visibility (the expensive
-  // part) is tested in order of cost, stopping once enough are found.
-  // Per-probe scratch lives on the stack; layouts beyond kStack probes spill.
-  constexpr int kStack = 64;
-  const ScoreWeights& w = opt.score;
-  const bool count_all = opt.mode == ViewMode::VisibleCount;
+/// Candidate keys order by (cost, probe index) as plain integers: the
+/// cost's bits made monotonic, above the index; selections on them are
+/// then branch-free.
+using Key = std::uint64_t;
+constexpr Key kOut = ~Key(0);  ///< a probe that cannot take part: after every candidate
+
+Key make_key(float cost, int k) {
+  std::uint32_t b;
+  std::memcpy(&b, &cost, 4);
+  b = (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+  return (std::uint64_t(b) << 32) | std::uint32_t(k);
+}
+
+float key_cost(Key key) {
+  std::uint32_t b = std::uint32_t(key >> 32);
+  b = (b & 0x80000000u) ? (b & 0x7FFFFFFFu) : ~b;
+  float c;
+  std::memcpy(&c, &b, 4);
+  return c;
+}
+
+/// Per-probe keys of one ray; layouts beyond kStack probes spill to the heap.
+class KeyScratch {
+ public:
+  explicit KeyScratch(int np) {
+    if (np > kStack) {
+      spill().resize(np);
+      keys_ = spill().data();
+    }
+  }
+  Key* data() { return keys_; }
+
+ private:
+  static constexpr int kStack = 64;
+  static std::vector<Key>& spill() {
+    thread_local std::vector<Key> v;
+    return v;
+  }
+  Key stack_[kStack];
+  Key* keys_ = stack_;
+};
+
+}  // namespace
+
+/// The probes of one ray in order of cost, and which of them see the point.
+struct MultiProbeRenderer::Choice {
+  static constexpr int kMaxBest = 8;
+  Cand best[kMaxBest];  ///< the visible probes of lowest cost (finite), best first
+  int nbest = 0;
+  int visible = 0;  ///< probes that see the point (all of them in visible-count mode)
+};
+
+void MultiProbeRenderer::probe_keys(const Batch& b, int i, const glm::dvec3& p, const RenderOptions& opt,
+                                    const char* usable, Key* keys) const {
   const int np = static_cast<int>(layout_.probes.size());
   const std::size_t plane = std::size_t(np) * Batch::kMax;
-  const float* dist_a = b.scores.get() + i;  // probe k at [k * kMax]
-  const float *cos_a = dist_a + plane, *cost_a = cos_a + plane, *dx_a = cost_a + plane, *dy_a = dx_a + plane,
-              *dz_a = dy_a + plane;
   constexpr int S = Batch::kMax;
-  // Pass 2: the probes that can take part, with influence volumes if any.
-  // Keys order by (cost, probe index) as plain integers: the cost's bits made
-  // monotonic, above the index; the selection below is then branch-free.
-  auto make_key = [](float cost, int k) {
-    std::uint32_t b;
-    std::memcpy(&b, &cost, 4);
-    b = (b & 0x80000000u) ? ~b : (b | 0x80000000u);
-    return (std::uint64_t(b) << 32) | std::uint32_t(k);
-  };
-  auto key_cost = [](std::uint64_t key) {
-    std::uint32_t b = std::uint32_t(key >> 32);
-    b = (b & 0x80000000u) ? (b & 0x7FFFFFFFu) : ~b;
-    float c;
-    std::memcpy(&c, &b, 4);
-    return c;
-  };
-  using Key = std::uint64_t;
-  Key skeys[kStack];
-  thread_local std::vector<Key> spill_k;
-  Key* keys = skeys;
-  if (np > kStack) {
-    spill_k.resize(np);
-    keys = spill_k.data();
-  }
-  const char* usable = count_all ? active.data() : usable_in.data();
-  // Branch-free: a probe that cannot take part (unusable, at the point, or
-  // seeing its back) gets the largest key, after every candidate.
-  constexpr Key kOut = ~Key(0);
+  const float* dist_a = b.scores.get() + i;  // probe k at [k * kMax]
+  const float *cos_a = dist_a + plane, *cost_a = cos_a + plane;
   for (int k = 0; k < np; ++k) {
+    // A probe takes part when usable, not at the point, and not seeing its back.
     const bool part = usable[k] && dist_a[k * S] > 1e-6f && cos_a[k * S] > 0.0f;
     float cost = opt.nearest_probe ? dist_a[k * S] : cost_a[k * S];
     if (has_volumes_[k] && part && !opt.nearest_probe && cost > -1e29f) {
       double influence = 0.0;
       for (const Volume& vol : layout_.probes[k].volumes)
         if (vol.contains(p)) influence = std::max(influence, vol.weight);
-      if (influence <= 0.0) influence = w.outside_volume;
+      if (influence <= 0.0) influence = opt.score.outside_volume;
       cost -= static_cast<float>(std::log(std::max(influence, 1e-6)));
     }
     if (colors_[k].empty()) cost = std::numeric_limits<float>::infinity();  // counted, never chosen
     keys[k] = part ? make_key(cost, k) : kOut;
   }
-  const int ncand = np;  // non-candidates hold kOut and sort last
-  // Visibility in order of cost, by selection (usually the first or second
-  // is visible, so a full sort would be wasted); ties keep the lower index.
-  const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, 8) : 1;  // + 1: the ULR threshold
-  Cand best[8];
-  int nbest = 0, visible = 0;
-  for (int ci = 0; ci < ncand; ++ci) {
-    if (nbest >= want && !count_all) break;
+}
+
+MultiProbeRenderer::Choice MultiProbeRenderer::choose_visible(const Batch& b, int i, const RenderOptions& opt,
+                                                              Key* keys) const {
+  const int np = static_cast<int>(layout_.probes.size());
+  const std::size_t plane = std::size_t(np) * Batch::kMax;
+  constexpr int S = Batch::kMax;
+  const float* dist_a = b.scores.get() + i;
+  const float *cos_a = dist_a + plane, *dx_a = cos_a + 2 * plane, *dy_a = dx_a + plane, *dz_a = dy_a + plane;
+  const bool count_all = opt.mode == ViewMode::VisibleCount;
+  const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, Choice::kMaxBest) : 1;  // + 1: the ULR threshold
+  Choice ch;
+  // By selection (usually the first or second is visible, so a full sort
+  // would be wasted); ties keep the lower index.
+  for (int ci = 0; ci < np; ++ci) {
+    if (ch.nbest >= want && !count_all) break;
     int m = ci;
-    for (int j = ci + 1; j < ncand; ++j) m = keys[j] < keys[m] ? j : m;
+    for (int j = ci + 1; j < np; ++j) m = keys[j] < keys[m] ? j : m;
     if (keys[m] == kOut) break;  // no candidate left
     std::swap(keys[ci], keys[m]);
     const int k = static_cast<int>(keys[ci] & 0xFFFFFFFFu);
@@ -420,51 +432,50 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
     c.dist = dist_a[k * S];
     c.cos_inc = cos_a[k * S];
     c.has_uv = false;
-    bool vis;
-    if (setup_.visibility == Visibility::Depth) {
-      const DepthMap& dm = depths_[k];
-      if (dm.kind == DepthKind::LatLong) {
-        c.uv = fast_latlong_uv(c.dir);
-        c.has_uv = true;
-        vis = depth_visible_uv(dm, c.uv, c.dist, c.cos_inc, setup_.bias);
-      } else {
-        vis = depth_visible(dm, c.dir, c.dist, c.cos_inc, setup_.bias);
-      }
-    } else {
-      const float eps = 1e-4f * (1.0f + c.dist);
-      vis = !scene_->occluded(layout_.probes[k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
-    }
-    if (!vis) continue;
-    ++visible;
-    if (nbest < want && std::isfinite(c.cost)) best[nbest++] = c;
+    if (!sees(c)) continue;
+    ++ch.visible;
+    if (ch.nbest < want && std::isfinite(c.cost)) ch.best[ch.nbest++] = c;
   }
+  return ch;
+}
 
-  auto lookup = [&](const Cand& c) { return lookup_color(b, i, c, opt); };
-  if (nbest > 0) {
-    s.probe = best[0].k;
-    s.fallback = Fallback::None;
-    const int k = std::min(opt.blend_k, nbest);
-    if (k <= 1) {
-      s.color = lookup(best[0]);
-    } else {
-      // Soft weights falling with the log-cost above the best, cut to zero
-      // at the next-best candidate (the unstructured-lumigraph threshold).
-      const float thresh = nbest > k ? best[k].cost : best[k - 1].cost + 1.0f;
-      float wsum = 0.0f;
-      glm::vec3 acc(0.0f);
-      for (int i = 0; i < k; ++i) {
-        const float span = std::max(thresh - best[0].cost, 1e-4f);
-        const float wi = std::max(1.0f - (best[i].cost - best[0].cost) / span, 0.0f) + (i == 0 ? 1e-3f : 0.0f);
-        acc += wi * lookup(best[i]);
-        wsum += wi;
-      }
-      s.color = wsum > 0 ? acc / wsum : lookup(best[0]);
-    }
-  } else if (global_probe_ >= 0 && !colors_[global_probe_].empty()) {
+bool MultiProbeRenderer::sees(Cand& c) const {
+  if (setup_.visibility == Visibility::Depth) {
+    const DepthMap& dm = depths_[c.k];
+    if (dm.kind != DepthKind::LatLong) return depth_visible(dm, c.dir, c.dist, c.cos_inc, setup_.bias);
+    c.uv = fast_latlong_uv(c.dir);
+    c.has_uv = true;
+    return depth_visible_uv(dm, c.uv, c.dist, c.cos_inc, setup_.bias);
+  }
+  const float eps = 1e-4f * (1.0f + c.dist);
+  return !scene_->occluded(layout_.probes[c.k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
+}
+
+glm::vec3 MultiProbeRenderer::blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const {
+  const int k = std::min(opt.blend_k, ch.nbest);
+  if (k <= 1) return lookup_color(b, i, ch.best[0], opt);
+  // Soft weights falling with the log-cost above the best, cut to zero at
+  // the next-best candidate (the unstructured-lumigraph threshold).
+  const Cand* best = ch.best;
+  const float thresh = ch.nbest > k ? best[k].cost : best[k - 1].cost + 1.0f;
+  float wsum = 0.0f;
+  glm::vec3 acc(0.0f);
+  for (int j = 0; j < k; ++j) {
+    const float span = std::max(thresh - best[0].cost, 1e-4f);
+    const float wj = std::max(1.0f - (best[j].cost - best[0].cost) / span, 0.0f) + (j == 0 ? 1e-3f : 0.0f);
+    acc += wj * lookup_color(b, i, best[j], opt);
+    wsum += wj;
+  }
+  return wsum > 0 ? acc / wsum : lookup_color(b, i, best[0], opt);
+}
+
+void MultiProbeRenderer::fall_back(const Hit& h, const glm::dvec3& p, Sample& s) const {
+  if (global_probe_ >= 0 && !colors_[global_probe_].empty()) {
     s.fallback = Fallback::GlobalProbe;
     s.probe = global_probe_;
     s.color = colors_[global_probe_].sample(glm::normalize(glm::vec3(p - layout_.probes[global_probe_].position)));
   } else if (mesh_.has_colors()) {
+    // Vertex alpha = probe index + 1 over 255 names a probe; otherwise RGB is a flat colour.
     const glm::uvec3 f = mesh_.faces[h.face];
     const glm::vec4 vc = (1.0f - h.u - h.v) * mesh_.colors[f.x] + h.u * mesh_.colors[f.y] + h.v * mesh_.colors[f.z];
     const int idx = static_cast<int>(std::lround(vc.a * 255.0f)) - 1;
@@ -480,27 +491,31 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
     s.fallback = Fallback::FlatColor;
     s.color = layout_.fallback_color ? glm::vec3(*layout_.fallback_color) : glm::vec3(0.0f);
   }
+}
 
-  // Debug views replace the colour; shading by the view angle keeps shapes readable.
+void MultiProbeRenderer::debug_view(ViewMode mode, float cos_view, const Choice& ch, Sample& s) const {
+  // Shading by the view angle keeps shapes readable.
   const float shade = 0.45f + 0.55f * cos_view;
-  switch (opt.mode) {
+  switch (mode) {
     case ViewMode::Shaded:
       break;
     case ViewMode::ProbeIndex:
       s.color = (s.fallback == Fallback::None ? probe_color(s.probe) : glm::vec3(0.15f)) * shade;
       break;
     case ViewMode::VisibleCount:
-      s.color = (visible == 0 ? glm::vec3(0.9f, 0.1f, 0.1f)
-                              : ramp(float(visible - 1) / float(std::max<std::size_t>(layout_.probes.size() - 1, 1)))) *
-                shade;
+      s.color =
+          (ch.visible == 0 ? glm::vec3(0.9f, 0.1f, 0.1f)
+                           : ramp(float(ch.visible - 1) / float(std::max<std::size_t>(layout_.probes.size() - 1, 1)))) *
+          shade;
       break;
     case ViewMode::Incidence:
-      s.color = nbest ? ramp(std::acos(std::clamp(best[0].cos_inc, 0.0f, 1.0f)) / (0.5f * kPiF)) * shade
-                      : glm::vec3(0.15f) * shade;
+      s.color = ch.nbest ? ramp(std::acos(std::clamp(ch.best[0].cos_inc, 0.0f, 1.0f)) / (0.5f * kPiF)) * shade
+                         : glm::vec3(0.15f) * shade;
       break;
     case ViewMode::Uv:
-      if (nbest) {
-        const glm::vec2 uv = best[0].has_uv ? best[0].uv : colors_[best[0].k].uv(best[0].dir);
+      if (ch.nbest) {
+        const Cand& c = ch.best[0];
+        const glm::vec2 uv = c.has_uv ? c.uv : colors_[c.k].uv(c.dir);
         s.color = glm::vec3(uv.x, uv.y, 0.0f);
       } else {
         s.color = glm::vec3(0.0f, 0.0f, 0.3f);
@@ -510,6 +525,35 @@ MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, con
       s.color = fallback_color(s.fallback) * shade;
       break;
   }
+}
+
+MultiProbeRenderer::Sample MultiProbeRenderer::finish(const Batch& b, int i, const RenderOptions& opt,
+                                                      const std::vector<char>& active,
+                                                      const std::vector<char>& usable) const {
+  Sample s;
+  const Hit& h = b.hit[i];
+  if (!h.hit()) {
+    // The environment (sky) along the ray, from the global probe, or black.
+    if (opt.mode == ViewMode::Shaded && global_probe_ >= 0 && !colors_[global_probe_].empty())
+      s.color = colors_[global_probe_].sample(glm::vec3(b.dir[i]));
+    return s;
+  }
+  s.alpha = 1.0f;
+  const glm::dvec3 p = b.origin[i] + b.dir[i] * double(h.t);
+  // Every probe was scored (cheap, in shade_batch); visibility (the
+  // expensive part) is tested in order of cost, stopping once enough are
+  // found (all of them when counting).
+  KeyScratch keys(static_cast<int>(layout_.probes.size()));
+  probe_keys(b, i, p, opt, opt.mode == ViewMode::VisibleCount ? active.data() : usable.data(), keys.data());
+  const Choice ch = choose_visible(b, i, opt, keys.data());
+  if (ch.nbest > 0) {
+    s.probe = ch.best[0].k;
+    s.fallback = Fallback::None;
+    s.color = blend(b, i, ch, opt);
+  } else {
+    fall_back(h, p, s);
+  }
+  debug_view(opt.mode, b.cos_view[i], ch, s);
   return s;
 }
 

@@ -26,13 +26,13 @@
 
 #include "meshprep/mesh.h"
 #include "meshprep/util/enum_names.h"
-#include "projector/raytrace/camera.h"
-#include "projector/render/depth_map.h"
 #include "projector/image/image.h"
-#include "projector/scene/layout.h"
+#include "projector/raytrace/camera.h"
+#include "projector/raytrace/ray_scene.h"
+#include "projector/render/depth_map.h"
 #include "projector/render/probe_image.h"
 #include "projector/render/probe_score.h"
-#include "projector/raytrace/ray_scene.h"
+#include "projector/scene/layout.h"
 
 namespace projector {
 
@@ -43,11 +43,11 @@ enum class Visibility { Depth, Ray };
 enum class Fallback : std::uint8_t { None = 0, GlobalProbe, VertexProbe, VertexColor, FlatColor, Miss };
 
 inline constexpr meshprep::EnumTable<ViewMode, 6> kViewModeNames{{{ViewMode::Shaded, "shaded"},
-                                                                   {ViewMode::ProbeIndex, "probe-index"},
-                                                                   {ViewMode::VisibleCount, "visible-count"},
-                                                                   {ViewMode::Incidence, "incidence"},
-                                                                   {ViewMode::Uv, "uv"},
-                                                                   {ViewMode::Fallback, "fallback"}}};
+                                                                  {ViewMode::ProbeIndex, "probe-index"},
+                                                                  {ViewMode::VisibleCount, "visible-count"},
+                                                                  {ViewMode::Incidence, "incidence"},
+                                                                  {ViewMode::Uv, "uv"},
+                                                                  {ViewMode::Fallback, "fallback"}}};
 inline constexpr meshprep::EnumTable<Visibility, 2> kVisibilityNames{
     {{Visibility::Depth, "depth"}, {Visibility::Ray, "ray"}}};
 inline constexpr meshprep::EnumTable<Fallback, 6> kFallbackNames{{{Fallback::None, "none"},
@@ -59,7 +59,9 @@ inline constexpr meshprep::EnumTable<Fallback, 6> kFallbackNames{{{Fallback::Non
 inline const char* to_string(ViewMode m) { return meshprep::enum_name(kViewModeNames, m); }
 inline const char* to_string(Visibility v) { return meshprep::enum_name(kVisibilityNames, v); }
 inline const char* to_string(Fallback f) { return meshprep::enum_name(kFallbackNames, f); }
-inline bool parse_view_mode(const std::string& s, ViewMode& out) { return meshprep::enum_parse(kViewModeNames, s, out); }
+inline bool parse_view_mode(const std::string& s, ViewMode& out) {
+  return meshprep::enum_parse(kViewModeNames, s, out);
+}
 inline bool parse_visibility(const std::string& s, Visibility& out) {
   return meshprep::enum_parse(kVisibilityNames, s, out);
 }
@@ -134,6 +136,7 @@ class MultiProbeRenderer {
   struct Sample;
   struct Cand;
   struct Batch;
+  struct Choice;
   /// Colour of candidate c for ray i of the batch, with the options' filter.
   glm::vec3 lookup_color(const Batch& b, int i, const Cand& c, const RenderOptions& opt) const;
   /// Traces, scores and shades the batch's rays into its samples.
@@ -142,6 +145,21 @@ class MultiProbeRenderer {
   /// Visibility, choice of probe, colour and fallbacks for ray i of a scored batch.
   Sample finish(const Batch& b, int i, const RenderOptions& opt, const std::vector<char>& active,
                 const std::vector<char>& usable) const;
+  /// Each probe's key (cost, then index) for ray i hitting `p`, with its
+  /// influence volumes; probes that cannot take part sort last.
+  void probe_keys(const Batch& b, int i, const glm::dvec3& p, const RenderOptions& opt, const char* usable,
+                  std::uint64_t* keys) const;
+  /// The visible probes of lowest cost, in order (as many as the blend needs).
+  Choice choose_visible(const Batch& b, int i, const RenderOptions& opt, std::uint64_t* keys) const;
+  /// Whether probe c.k sees its point (sets c.uv for lat-long maps).
+  bool sees(Cand& c) const;
+  /// The best probe's colour, or the soft blend of the best k.
+  glm::vec3 blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const;
+  /// No probe sees the point: the global probe, the vertex-alpha probe, the
+  /// vertex colour, then the layout's flat colour.
+  void fall_back(const Hit& h, const glm::dvec3& p, Sample& s) const;
+  /// The debug views' colour in place of the shaded one.
+  void debug_view(ViewMode mode, float cos_view, const Choice& ch, Sample& s) const;
   void init();
   /// Per probe: 1 when it takes part in a render with `opt`.
   std::vector<char> active_probes(const RenderOptions& opt) const;

@@ -10,6 +10,8 @@ golden="$src/tests/cli/golden"
 DIR=$(mktemp -d /tmp/panoprep-cli.XXXXXX)
 trap 'rm -rf "$DIR"' EXIT
 fail() { echo "FAIL [$case_name]: $*" >&2; exit 1; }
+# Progress shows from the start here: the cases assert its lines on small inputs.
+export PANOPREP_PROGRESS_AFTER=0
 
 # run EXPECTED_CODE ARGS...: runs panoprep, keeps stdout/stderr in $DIR.
 run() {
@@ -237,6 +239,9 @@ PY
     # Long work shows progress: plain lines in a log, the last at 100 %.
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02
     grep -q '^progress: 100% (decimation)$' "$DIR/stderr" || fail "decimate showed no progress: $(cat "$DIR/stderr")"
+    # Work shorter than the delay (a minute here) shows none.
+    PANOPREP_PROGRESS_AFTER=60 run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/r.glb" --ratio 0.02
+    ! grep -q 'progress' "$DIR/stderr" || fail "short work showed progress: $(cat "$DIR/stderr")"
     # -v shows what each stage was given and achieved.
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/v.glb" --faces 500 --layout "$DIR/s/plaza.json" --cull -v
     for k in 'CleanReport\[' 'CullOptions\[' 'CullReport\[[0-9]+ of ' 'DecimateOptions\[faces <= 500, ' \

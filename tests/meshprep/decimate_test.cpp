@@ -11,9 +11,9 @@
 #include "meshprep/decimate.h"
 #include "meshprep/decimate/spatial_order.h"
 #include "meshprep/stats.h"
+#include "projector/evaluate/silhouette.h"
 #include "projector/scene/layout.h"
 #include "projector/scene/viewing_region.h"
-#include "projector/evaluate/silhouette.h"
 #include "samples/sample_scene.h"
 #include "tests/test_util.h"
 
@@ -80,7 +80,7 @@ TEST(Decimate, ATessellatedCubeGoesToTwelveFacesWithZeroError) {
   DecimateOptions o;
   o.target_faces = 12;
   const DecimateResult r = decimate(m, o);
-  EXPECT_EQ(r.output_faces, 12u) << r.stop_reason;
+  EXPECT_EQ(r.output_faces, 12u) << stop_reason_text(r);
   EXPECT_LT(r.max_error_deg, 1e-4);  // zero, up to rounding
   EXPECT_NEAR(signed_volume(m), 1.0, 1e-9);
   const MeshStats s = compute_stats(m);
@@ -113,7 +113,7 @@ TEST(Decimate, OptionsAndResultPrintWhatTheySay) {
       << so.str();
   for (const std::string& part :
        {"DecimateResult[" + std::to_string(r.input_faces) + " -> " + std::to_string(r.output_faces) + " faces, ",
-        "'" + r.stop_reason + "'", "provenance of " + std::to_string(r.sources.size()) + " faces]"})
+        "\'" + stop_reason_text(r) + "\'", "provenance of " + std::to_string(r.sources.size()) + " faces]"})
     EXPECT_NE(sr.str().find(part), std::string::npos) << sr.str() << " lacks " << part;
   EXPECT_LE(r.output_faces, 60u);
 }
@@ -132,7 +132,7 @@ TEST(Decimate, ABoxWeldedToTheGroundItStandsOnGoesToTwelvePlusTwoFaces) {
   o.target_faces = 14;
   const DecimateResult r = decimate(m, o);
   EXPECT_EQ(r.vertices_split, 9u);
-  EXPECT_EQ(r.output_faces, 14u) << r.stop_reason;
+  EXPECT_EQ(r.output_faces, 14u) << stop_reason_text(r);
   EXPECT_LT(r.max_error_deg, 1e-4);
   for (const auto& p : m.positions)
     for (int k = 0; k < 3; ++k)
@@ -150,7 +150,7 @@ TEST(Decimate, FarFromTheOriginCornersStayExactAndErrorsStayTheSame) {
   DecimateOptions o;
   o.target_faces = 12;
   const DecimateResult rc = decimate(cube, o);
-  EXPECT_EQ(rc.output_faces, 12u) << rc.stop_reason;
+  EXPECT_EQ(rc.output_faces, 12u) << stop_reason_text(rc);
   EXPECT_LT(rc.max_error_deg, 1e-4);
   for (const auto& p : cube.positions)
     for (int k = 0; k < 3; ++k)
@@ -213,7 +213,7 @@ TEST(Decimate, ProvenanceListsEveryInputFaceOnceUnderTheOutputFaceThatCoversIt) 
   DecimateOptions o;
   o.target_faces = 12;
   const DecimateResult r = decimate(m, o);
-  ASSERT_EQ(r.output_faces, 12u) << r.stop_reason;
+  ASSERT_EQ(r.output_faces, 12u) << stop_reason_text(r);
   ASSERT_EQ(r.sources_start.size(), 13u);
   std::vector<int> seen(input.face_count(), 0);
   auto unit_normal = [](const Mesh& mesh, std::size_t f) {
@@ -285,7 +285,7 @@ TEST(Decimate, NeverExceedsTheBudgetAndClosedStaysClosed) {
     DecimateOptions o;
     o.target_faces = target;
     const DecimateResult r = decimate(m, o);
-    EXPECT_LE(m.face_count(), target) << r.stop_reason;
+    EXPECT_LE(m.face_count(), target) << stop_reason_text(r);
     EXPECT_EQ(r.output_faces, m.face_count());
     const MeshStats s = compute_stats(m);
     EXPECT_EQ(s.as_indexed.border_edges, 0u) << target;
@@ -369,7 +369,9 @@ TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
   const DecimateResult r = decimate(m, o);
   EXPECT_GE(m.face_count(), 4u);
   EXPECT_EQ(r.output_faces, m.face_count());
-  EXPECT_NE(r.stop_reason.find("last piece"), std::string::npos) << r.stop_reason;
+  EXPECT_EQ(r.stop, StopReason::NoValidCollapse);
+  EXPECT_TRUE(r.last_piece_kept);
+  EXPECT_NE(stop_reason_text(r).find("last piece"), std::string::npos) << stop_reason_text(r);
   EXPECT_EQ(compute_stats(m).as_indexed.border_edges, 0u);
   // With a second, far piece, that one goes and the near one stays.
   Mesh two = testutil::make_sphere(16, 8, 1.0);
@@ -379,7 +381,7 @@ TEST(Decimate, TheLastPieceIsNeverRemovedToMeetABudget) {
   o.viewing.points = {{0.0, 0.0, 3.0}};
   const DecimateResult r2 = decimate(two, o);
   EXPECT_GE(two.face_count(), 4u);
-  EXPECT_GE(r2.pieces_removed, 1u) << r2.stop_reason;
+  EXPECT_GE(r2.pieces_removed, 1u) << stop_reason_text(r2);
   for (const auto& p : two.positions) EXPECT_LT(p.x, 40.0) << "the far sphere should be the one removed";
 }
 
@@ -404,15 +406,19 @@ TEST(Decimate, PassingTheBudgetByAWholePieceIsReported) {
   EXPECT_LE(r.output_faces, o.target_faces);
   EXPECT_EQ(r.pieces_removed, 1u);
   ASSERT_LT(r.output_faces + 1, o.target_faces) << "the tetrahedron's removal should pass the budget";
-  EXPECT_EQ(r.stop_reason, "target faces reached, passed by " + std::to_string(o.target_faces - r.output_faces) +
-                               " faces: removing a whole piece cost less than any collapse left");
+  EXPECT_EQ(r.stop, StopReason::TargetReached);
+  EXPECT_EQ(r.passed_by, o.target_faces - r.output_faces);
+  EXPECT_EQ(stop_reason_text(r), "target faces reached, passed by " + std::to_string(o.target_faces - r.output_faces) +
+                                     " faces: removing a whole piece cost less than any collapse left");
   EXPECT_EQ(r.output_faces, near_faces) << "the tetrahedron should be the piece removed";
   // Collapses alone land on the budget, or one face below it.
   Mesh one = testutil::make_sphere(8, 4, 1.0);
   o.target_faces = near_faces - 4;
   const DecimateResult r1 = decimate(one, o);
   EXPECT_GE(r1.output_faces + 1, o.target_faces);
-  EXPECT_EQ(r1.stop_reason, "target faces reached");
+  EXPECT_EQ(r1.stop, StopReason::TargetReached);
+  EXPECT_EQ(r1.passed_by, 0u);
+  EXPECT_EQ(stop_reason_text(r1), "target faces reached");
 }
 
 TEST(Decimate, TheSmallPlazaAtOnePercentKeepsItsWallsAndGround) {
@@ -431,14 +437,14 @@ TEST(Decimate, TheSmallPlazaAtOnePercentKeepsItsWallsAndGround) {
   o.viewing = projector::to_viewing_region(s.layout);
   o.target_faces = m.face_count() / 100;
   const DecimateResult r = decimate(m, o);
-  EXPECT_LE(r.output_faces, o.target_faces) << r.stop_reason;
+  EXPECT_LE(r.output_faces, o.target_faces) << stop_reason_text(r);
   EXPECT_LE(r.max_error_deg, 90.0);
   projector::SilhouetteOptions sopt;
   sopt.width = 256;
   const projector::SilhouetteReport sil = projector::silhouette(s.mesh, m, s.layout, sopt);
   EXPECT_LT(sil.mean.coverage_error, 0.05) << "the views should still be covered";
   std::printf("%zu -> %zu faces (%s), coverage error %.5f, wrong surface %.5f, chamfer %.3f deg\n", r.input_faces,
-              r.output_faces, r.stop_reason.c_str(), sil.mean.coverage_error, sil.mean.wrong_surface,
+              r.output_faces, stop_reason_text(r).c_str(), sil.mean.coverage_error, sil.mean.wrong_surface,
               sil.mean.contour_chamfer_deg);
 }
 
@@ -454,7 +460,7 @@ TEST(Decimate, CollapseErrorsAreAnglesThatNeverPassNinetyDegrees) {
   o.min_view_distance = 0.01;
   o.target_faces = 4;
   const DecimateResult r = decimate(m, o);
-  EXPECT_EQ(r.output_faces, 4u) << r.stop_reason;
+  EXPECT_EQ(r.output_faces, 4u) << stop_reason_text(r);
   EXPECT_GT(r.max_error_deg, 60.0) << "the test should reach the regime where tangents pass 1";
   EXPECT_LE(r.max_error_deg, 90.0);
 }
@@ -501,7 +507,8 @@ TEST(Decimate, ErrorLimitStopsEarlyAndReportsTheAchievedError) {
   DecimateOptions o;
   o.max_error_deg = 0.5;
   const DecimateResult r = decimate(m, o);
-  EXPECT_EQ(r.stop_reason, "error limit reached");
+  EXPECT_EQ(r.stop, StopReason::ErrorLimit);
+  EXPECT_EQ(stop_reason_text(r), "error limit reached");
   EXPECT_LE(r.max_error_deg, 0.5);
   EXPECT_LT(m.face_count(), 64u * 31u * 2u);
   EXPECT_GT(m.face_count(), 12u);
@@ -534,9 +541,9 @@ TEST(Decimate, AnErrorLimitOfZeroTakesWhatMovesNothingAndNothingElse) {
     so << o;
     EXPECT_NE(so.str().find("max error 0 deg"), std::string::npos) << so.str();
     const DecimateResult r = decimate(m, o);
-    EXPECT_EQ(r.output_faces, 12 + sphere_faces) << r.stop_reason;
+    EXPECT_EQ(r.output_faces, 12 + sphere_faces) << stop_reason_text(r);
     EXPECT_EQ(r.max_error_deg, 0.0);
-    EXPECT_EQ(r.stop_reason, "error limit reached");
+    EXPECT_EQ(r.stop, StopReason::ErrorLimit);
     // The cube is still closed and whole.
     const MeshStats s = compute_stats(m);
     EXPECT_EQ(s.as_indexed.border_edges, 0u);
@@ -810,12 +817,12 @@ TEST(Decimate, HiddenFacesWeighAlmostNothingAndWhatStandsForThemOnlyIsDropped) {
   so << o;
   EXPECT_NE(so.str().find(std::to_string(a_faces) + " hidden faces"), std::string::npos) << so.str();
   const DecimateResult r = decimate(m, o);
-  EXPECT_GE(r.hidden_dropped, 2u) << r.stop_reason;
+  EXPECT_GE(r.hidden_dropped, 2u) << stop_reason_text(r);
   EXPECT_EQ(r.output_faces, 2u);
-  EXPECT_NE(r.stop_reason.find("then " + std::to_string(r.hidden_dropped) +
-                               " faces that stood for hidden faces only dropped"),
+  EXPECT_NE(stop_reason_text(r).find("then " + std::to_string(r.hidden_dropped) +
+                                     " faces that stood for hidden faces only dropped"),
             std::string::npos)
-      << r.stop_reason;
+      << stop_reason_text(r);
   for (const auto& p : m.positions) EXPECT_EQ(p.z, -2.0);
   std::vector<int> listed(2 * a_faces, 0);
   for (const std::uint32_t s : r.sources) ++listed[s];
@@ -945,9 +952,9 @@ TEST(Decimate, TheTargetCountsSeenFacesSoTheOutputReachesItAfterTheHiddenOnesGo)
   o.viewing.points = {{0, 2, 3}};
   for (std::uint32_t s = static_cast<std::uint32_t>(seen_faces); s < total; ++s) o.hidden_sources.push_back(s);
   const DecimateResult r = decimate(m, o);
-  EXPECT_GT(r.hidden_dropped, 0u) << r.stop_reason;
+  EXPECT_GT(r.hidden_dropped, 0u) << stop_reason_text(r);
   EXPECT_LE(r.output_faces, o.target_faces);
-  EXPECT_GE(r.output_faces + 1, o.target_faces) << r.stop_reason;  // a collapse removes one or two
+  EXPECT_GE(r.output_faces + 1, o.target_faces) << stop_reason_text(r);  // a collapse removes one or two
   EXPECT_EQ(r.output_faces, m.face_count());
   // Every output face stands for some face of the sphere.
   ASSERT_EQ(r.sources_start.size(), r.output_faces + 1);
@@ -1022,8 +1029,8 @@ TEST(Decimate, HiddenFacesInTheMarginCountAndStay) {
   for (std::uint32_t s = static_cast<std::uint32_t>(a_faces); s < 2 * a_faces; ++s) o.hidden_sources.push_back(s);
   o.hidden_margin = o.hidden_sources;
   const DecimateResult r = decimate(m, o);
-  EXPECT_EQ(r.hidden_dropped, 0u) << r.stop_reason;
-  EXPECT_EQ(r.output_faces, 4u) << r.stop_reason;
+  EXPECT_EQ(r.hidden_dropped, 0u) << stop_reason_text(r);
+  EXPECT_EQ(r.output_faces, 4u) << stop_reason_text(r);
   std::size_t b_faces = 0;
   for (const auto& p : m.positions) b_faces += p.z == -4.0;
   EXPECT_GT(b_faces, 0u);  // B's vertices are still there
@@ -1050,9 +1057,10 @@ TEST(Decimate, NoHiddenFaceDropLeavesTheMeshEmpty) {
   for (std::uint32_t s = static_cast<std::uint32_t>(seen_faces); s < input.face_count(); ++s)
     o.hidden_sources.push_back(s);
   const DecimateResult r = decimate(m, o);
-  ASSERT_GT(r.output_faces, 0u) << r.stop_reason;
-  for (const std::uint32_t s : m.face_source) EXPECT_LT(s, seen_faces) << r.stop_reason;
-  EXPECT_NE(r.stop_reason.find("removing the last piece would leave nothing"), std::string::npos) << r.stop_reason;
+  ASSERT_GT(r.output_faces, 0u) << stop_reason_text(r);
+  for (const std::uint32_t s : m.face_source) EXPECT_LT(s, seen_faces) << stop_reason_text(r);
+  EXPECT_NE(stop_reason_text(r).find("removing the last piece would leave nothing"), std::string::npos)
+      << stop_reason_text(r);
 
   Mesh all = input;
   DecimateOptions every = o;
@@ -1062,8 +1070,10 @@ TEST(Decimate, NoHiddenFaceDropLeavesTheMeshEmpty) {
   const DecimateResult ra = decimate(all, every);
   EXPECT_EQ(ra.hidden_dropped, 0u);
   EXPECT_LE(ra.output_faces, 20u);
-  EXPECT_GE(ra.output_faces, 19u) << ra.stop_reason;
-  EXPECT_NE(ra.stop_reason.find("no face is seen from the viewing region"), std::string::npos) << ra.stop_reason;
+  EXPECT_GE(ra.output_faces, 19u) << stop_reason_text(ra);
+  EXPECT_TRUE(ra.all_hidden);
+  EXPECT_NE(stop_reason_text(ra).find("no face is seen from the viewing region"), std::string::npos)
+      << stop_reason_text(ra);
 }
 
 TEST(Cull, AWellsFloorThatOnlyAViewerAboveItSeesIsKept) {

@@ -96,9 +96,9 @@ TEST(ArtDrop, BudgetsPassWarnWithinTenPercentAndFail) {
     EXPECT_EQ(v.checks[0].value, 12.0);
     return v.status;
   };
-  EXPECT_EQ(status_for(100), "pass");
-  EXPECT_EQ(status_for(12.5), "warn");  // 12 > 90 % of 12.5
-  EXPECT_EQ(status_for(11), "fail");
+  EXPECT_EQ(status_for(100), CheckStatus::Pass);
+  EXPECT_EQ(status_for(12.5), CheckStatus::Warn);  // 12 > 90 % of 12.5
+  EXPECT_EQ(status_for(11), CheckStatus::Fail);
   // The same cube, exactly, against its dense tessellation: no silhouette
   // error, both budgets pass.
   s.budgets = {};
@@ -106,7 +106,7 @@ TEST(ArtDrop, BudgetsPassWarnWithinTenPercentAndFail) {
   s.budgets.max_contour_chamfer_deg = 0.05;
   const SceneVerdict v = check_scene(s, {});
   ASSERT_EQ(v.checks.size(), 2u);
-  EXPECT_EQ(v.status, "pass");
+  EXPECT_EQ(v.status, CheckStatus::Pass);
   EXPECT_EQ(v.checks[0].code, "wrong_surface");
   EXPECT_LT(v.checks[0].value, 1e-3);
 }
@@ -117,7 +117,7 @@ TEST(ArtDrop, AMissingFileFailsTheSceneWithItsReason) {
   DropScene s{"cube", dir.path("dense.glb"), dir.path("nope.glb"), dir.path("layout.json"), {}};
   s.budgets.max_faces = 100;
   const SceneVerdict v = check_scene(s, {});
-  EXPECT_EQ(v.status, "fail");
+  EXPECT_EQ(v.status, CheckStatus::Fail);
   ASSERT_EQ(v.checks.size(), 1u);
   EXPECT_EQ(v.checks[0].code, "input");
   EXPECT_NE(v.checks[0].message.find("nope.glb"), std::string::npos) << v.checks[0].message;
@@ -130,6 +130,6 @@ TEST(ArtDrop, AMissingFileFailsTheSceneWithItsReason) {
   s.budgets = {};
   s.budgets.min_ws_psnr_db = 20;
   const SceneVerdict w = check_scene(s, {});
-  EXPECT_EQ(w.status, "fail");
+  EXPECT_EQ(w.status, CheckStatus::Fail);
   EXPECT_NE(w.checks.back().message.find("colour image"), std::string::npos) << w.checks.back().message;
 }

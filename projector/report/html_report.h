@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace samples {
+namespace projector {
 
 /// Text for HTML or XML, in elements and quoted attributes: & < > " ' escaped.
 std::string html_escape(const std::string& s);
@@ -26,4 +26,4 @@ class HtmlReport {
   std::string title_, body_;
 };
 
-}  // namespace samples
+}  // namespace projector

@@ -1,6 +1,6 @@
-#include "samples/html_report.h"
+#include "projector/report/html_report.h"
 
-namespace samples {
+namespace projector {
 
 std::string html_escape(const std::string& s) {
   std::string o;
@@ -67,4 +67,4 @@ std::string HtmlReport::str() const {
          html_escape(title_) + "</h1>\n" + body_ + "</body></html>\n";
 }
 
-}  // namespace samples
+}  // namespace projector

@@ -1,11 +1,11 @@
-// Numbers in the commands' JSON reports.
+// Numbers in JSON reports: NaN as null, infinities as "inf" / "-inf".
 #pragma once
 
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-namespace panoprep::cli {
+namespace projector {
 
 /// JSON has no infinity: +inf is written as the string "inf" (a render equal
 /// to its image has infinite PSNR), NaN as null.
@@ -15,4 +15,4 @@ inline nlohmann::json json_number(double v) {
   return v;
 }
 
-}  // namespace panoprep::cli
+}  // namespace projector
