@@ -1,4 +1,5 @@
 #include "bench/cgal_peer.h"
+#include "meshprep/util/timer.h"
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -52,12 +53,12 @@ PeerResult cgal_lindstrom_turk(const meshprep::Mesh& welded, std::size_t target_
     r.note = "not a triangle mesh after conversion";
     return r;
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   const FaceCountStop stop{target_faces};
   SMS::edge_collapse(sm, stop,
                      CGAL::parameters::get_cost(SMS::LindstromTurk_cost<SurfaceMesh>())
                          .get_placement(SMS::LindstromTurk_placement<SurfaceMesh>()));
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = t0.seconds();
   sm.collect_garbage();
   for (auto v : sm.vertices()) {
     const Point& p = sm.point(v);

@@ -23,6 +23,7 @@
 
 #include "meshprep/clean.h"
 #include "meshprep/util/log.h"
+#include "meshprep/util/timer.h"
 #include "projector/raytrace/cull.h"
 #include "projector/raytrace/latlong.h"
 #include "projector/raytrace/ray_scene.h"
@@ -138,9 +139,9 @@ int main(int argc, char** argv) {
     opt.solids_hide_their_backs = c.solids;
     meshprep::Mesh m = dense;
     if (c.welded) meshprep::clean(m);
-    const auto t0 = std::chrono::steady_clock::now();
+    const meshprep::Timer t0;
     const projector::CullReport r = projector::cull_invisible(m, scene.layout, opt);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = t0.seconds();
     std::vector<char> kept(dense.face_count(), 0);
     for (const std::uint32_t f : m.face_source) kept[f] = 1;
     // A hole: where a removed face was first, the culled mesh shows

@@ -30,16 +30,13 @@
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
 #include "meshprep/util/random.h"
+#include "meshprep/util/timer.h"
 #include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/prepare.h"
 #include "projector/scene/layout.h"
 #include "samples/sample_scene.h"
 
-using Clock = std::chrono::steady_clock;
-
 namespace {
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 meshprep::Mesh with_indices(const meshprep::Mesh& welded, const std::vector<unsigned>& idx) {
   meshprep::Mesh m;
@@ -186,20 +183,20 @@ int main(int argc, char** argv) {
     {
       std::vector<unsigned> out(idx.size());
       float err = 0;
-      const auto t = Clock::now();
+      const meshprep::Timer t;
       // target_error 1: as far as the face count asks (relative to the extent).
       const std::size_t n = meshopt_simplify(out.data(), idx.data(), idx.size(), pos.data(), welded.vertex_count(), 12,
                                              target * 3, 1.0f, 0, &err);
-      const double s = since(t);
+      const double s = t.seconds();
       out.resize(n);
       score("meshopt_simplify", with_indices(welded, out), s);
     }
     {
       std::vector<unsigned> out(idx.size());
-      const auto t = Clock::now();
+      const meshprep::Timer t;
       const std::size_t n = meshopt_simplifySloppy(out.data(), idx.data(), idx.size(), pos.data(),
                                                    welded.vertex_count(), 12, target * 3, 1.0f, nullptr);
-      const double s = since(t);
+      const double s = t.seconds();
       out.resize(n);
       score("meshopt_simplifySloppy", with_indices(welded, out), s);
     }

@@ -27,15 +27,13 @@
 
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/memory.h"
+#include "meshprep/util/timer.h"
 #include "projector/scene/layout.h"
 #include "samples/sample_scene.h"
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -44,7 +42,7 @@ double median(std::vector<double> v) {
 
 /// Load, meshopt_simplify to `target` faces, write: the peer's whole process.
 double peer_pipeline(const std::string& in, const std::string& out, std::size_t target, std::size_t* faces) {
-  const auto t = Clock::now();
+  const meshprep::Timer t;
   const meshprep::Mesh m = meshprep::read_mesh(in);
   std::vector<float> pos(m.vertex_count() * 3);
   for (std::size_t i = 0; i < m.vertex_count(); ++i)
@@ -64,7 +62,7 @@ double peer_pipeline(const std::string& in, const std::string& out, std::size_t 
   }
   meshprep::write_mesh(o, out);
   *faces = o.face_count();
-  return since(t);
+  return t.seconds();
 }
 
 /// What a child process did: wall seconds and exit status. (Its peak
@@ -81,7 +79,7 @@ ChildRun run_child(const std::vector<std::string>& argv, const std::string& out_
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const auto t = Clock::now();
+  const meshprep::Timer t;
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int fd = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -92,7 +90,7 @@ ChildRun run_child(const std::vector<std::string>& argv, const std::string& out_
   ChildRun r;
   int status = 0;
   if (pid < 0 || ::waitpid(pid, &status, 0) != pid) return r;
-  r.seconds = since(t);
+  r.seconds = t.seconds();
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "meshprep/util/log.h"
+#include "meshprep/util/timer.h"
 #include "projector/evaluate/image_metrics.h"
 #include "projector/raytrace/latlong.h"
 #include "projector/render/reference.h"
@@ -24,11 +25,8 @@
 #include "samples/sample_scene.h"
 
 using namespace projector;
-using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a, b, coverage_mask(a)); }
 
@@ -37,7 +35,7 @@ double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a
 double bare_rays_seconds(const RayScene& scene, const Camera& cam, bool packets, std::size_t* hits) {
   const int W = cam.width, H = cam.image_height();
   std::vector<char> hit(std::size_t(W) * H);
-  const auto t0 = Clock::now();
+  const meshprep::Timer t0;
   tbb::parallel_for(0, H, [&](int y) {
     std::vector<glm::dvec3> o(static_cast<std::size_t>(W)), d(o.size());
     std::vector<Hit> h(packets ? o.size() : 0);
@@ -49,7 +47,7 @@ double bare_rays_seconds(const RayScene& scene, const Camera& cam, bool packets,
     scene.intersect(o.data(), d.data(), o.size(), h.data());
     for (int x = 0; x < W; ++x) hit[std::size_t(y) * W + x] = h[std::size_t(x)].hit();
   });
-  const double s = since(t0);
+  const double s = t0.seconds();
   *hits = 0;
   for (char c : hit) *hits += c;
   return s;
@@ -74,7 +72,7 @@ int main(int argc, char** argv) {
   }
 
   // Reference renders of the dense mesh at the probes and the views.
-  const auto t_ref = Clock::now();
+  const meshprep::Timer t_ref;
   const RayScene dense_scene(dense.mesh);
   const MaterialSampler mats(dense.mesh);
   ShadeOptions shade;
@@ -95,16 +93,16 @@ int main(int argc, char** argv) {
     view_refs.push_back(render_shaded(dense_scene, mats, cam, shade));
   }
   std::printf("setup: %zu reference images of %d x %d in %.1f s\n", colors.size() + view_refs.size(), width, width / 2,
-              since(t_ref));
+              t_ref.seconds());
 
   for (const auto* scene_mesh : {&dense, &low}) {
     const char* name = scene_mesh == &dense ? "dense" : "low";
     RendererOptions setup;
     setup.bake_res = width;
     const RenderOptions opt;
-    const auto t_setup = Clock::now();
+    const meshprep::Timer t_setup;
     const MultiProbeRenderer r(scene_mesh->mesh, layout, colors, {}, setup);
-    const double setup_seconds = since(t_setup);
+    const double setup_seconds = t_setup.seconds();
     std::printf("%s mesh: %zu faces, %zu probes, depth maps baked in %.2f s, probe memory %.0f MB\n", name,
                 scene_mesh->mesh.face_count(), layout.probes.size(), setup_seconds, r.probe_memory_bytes() / 1e6);
     // Speed at a walk view, best of three.

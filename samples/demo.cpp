@@ -9,6 +9,7 @@
 #include "meshprep/stats.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
+#include "meshprep/util/timer.h"
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/bake.h"
@@ -25,9 +26,6 @@ namespace samples {
 namespace fs = std::filesystem;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string fmt(double v, int digits = 2) {
   char b[64];
@@ -63,14 +61,14 @@ std::string swatch_legend(const projector::Layout& layout) {
 }  // namespace
 
 DemoResult run_demo(const DemoOptions& opt) {
-  const auto t0 = Clock::now();
+  const meshprep::Timer t0;
   const fs::path out(opt.out_dir);
   fs::create_directories(out / "images");
   std::vector<std::vector<std::string>> timings;
   auto timed = [&](const std::string& what, auto&& fn) {
-    const auto t = Clock::now();
+    const meshprep::Timer t;
     fn();
-    timings.push_back({what, fmt(since(t))});
+    timings.push_back({what, fmt(t.seconds())});
   };
 
   meshprep::log::info("[1/7] sample scene");
@@ -362,7 +360,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   DemoResult res;
   res.report_html = (out / "report.html").string();
   meshprep::write_file_atomic(res.report_html, r.str());
-  res.seconds = since(t0);
+  res.seconds = t0.seconds();
   return res;
 }
 

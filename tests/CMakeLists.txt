@@ -26,6 +26,8 @@ add_executable(panoprep_tests
   meshprep/viewing_region_test.cpp
   pipeline/check_test.cpp
   pipeline/sweep_test.cpp
+  pipeline/prepare_test.cpp
+  pipeline/check_run_test.cpp
   meshprep/progress_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest

@@ -8,6 +8,7 @@
 #include "cli/parse.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
+#include "meshprep/util/timer.h"
 #include "projector/render/renderer.h"
 
 namespace panoprep::cli {
@@ -60,8 +61,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--report", o->report, "JSON report (pixels, seconds, fallbacks, legend)");
   add_verbosity_flags(sub);
   return {sub, [o]() {
-            using Clock = std::chrono::steady_clock;
-            const auto t0 = Clock::now();
+            const meshprep::Timer t0;
             if (o->at.empty() && o->probe.empty()) throw UsageError("give --at X,Y,Z or --probe NAME");
             const projector::RenderOptions& r = o->r;
             projector::RendererOptions& setup = o->setup;
@@ -90,7 +90,7 @@ Command add_render_command(CLI::App& app) {
             const projector::MultiProbeRenderer renderer(mesh, layout, setup);
             const projector::RenderResult res = renderer.render(cam, r);
             projector::write_image(o->out, res.image);
-            const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+            const double total = t0.seconds();
             if (!o->report.empty()) {
               nlohmann::json legend = nlohmann::json::array();
               for (std::size_t k = 0; k < layout.probes.size(); ++k) {

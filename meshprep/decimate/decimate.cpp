@@ -7,6 +7,7 @@
 
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/decimate/spatial_order.h"
+#include "meshprep/util/timer.h"
 
 namespace meshprep {
 
@@ -64,20 +65,18 @@ std::string stop_reason_text(const DecimateResult& r) {
 }
 
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   const double spanning = spanning_faces(mesh, decimation::kOwnBlock);
   const bool sort = spanning > opt.sort_above_spanning;
   if (sort) sort_spatially(mesh);
   decimation::Decimator d(mesh, opt);
-  if (d.tracing())
-    std::fprintf(stderr, "setup %.1f ms\n",
-                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  if (d.tracing()) std::fprintf(stderr, "setup %.1f ms\n", 1e3 * t0.seconds());
   DecimateResult r = d.run();
   r.vertices_split = d.split().vertices_split;
   r.thin_pieces = d.thin_pieces();
   r.spanning_faces = spanning;
   r.sorted_spatially = sort;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = t0.seconds();
   return r;
 }
 

@@ -16,6 +16,7 @@
 #include "meshprep/decimate/manifold.h"
 #include "meshprep/stats.h"
 #include "meshprep/util/group_by.h"
+#include "meshprep/util/timer.h"
 
 namespace meshprep::decimation {
 
@@ -27,13 +28,11 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
   // Pieces welded where they only touch would hold the link condition
   // against every collapse at the shared vertices: split them first, with
   // the adjacency the error model needs anyway.
-  const auto t_split = std::chrono::steady_clock::now();
+  const meshprep::Timer t_split;
   build_adjacency();
   split_ = split_non_manifold_vertices(m_, {adj_start_, adj_.data()});
   if (split_.vertices_added > 0) build_adjacency();
-  if (trace_)
-    std::fprintf(stderr, "split %zu vertices, %.1f ms\n", split_.vertices_split,
-                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_split).count());
+  if (trace_) std::fprintf(stderr, "split %zu vertices, %.1f ms\n", split_.vertices_split, 1e3 * t_split.seconds());
   vert_alive_.assign(m.vertex_count(), 1);
   const Box3 bounds = m.bounds();
   viewing_ = opt.viewing.empty() ? ViewingRegion::around(bounds) : opt.viewing;
@@ -67,14 +66,12 @@ Decimator::Decimator(Mesh& m, const DecimateOptions& opt) : m_(m), opt_(opt) {
     for (std::uint32_t f = 0; f < nf; ++f) n_hidden += hidden(f);
     has_hidden_ = n_hidden > 0 && n_hidden < nf;
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   build_quadrics();
-  const auto t1 = std::chrono::steady_clock::now();
+  const double quadric_ms = 1e3 * t0.seconds();
   if (!opt_.remove_pieces)
     piece_faces_.clear();  // no piece is a candidate (the passes count faces only when there are pieces)
-  if (trace_)
-    std::fprintf(stderr, "quadrics (with the pieces and their prices) %.1f ms\n",
-                 std::chrono::duration<double, std::milli>(t1 - t0).count());
+  if (trace_) std::fprintf(stderr, "quadrics (with the pieces and their prices) %.1f ms\n", quadric_ms);
   // A face is judged against the surface it stands for (stands_for_: the
   // area-weighted normal of the input faces merged into it), so turns
   // cannot add up to a fold over many collapses.

@@ -9,6 +9,7 @@
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/progress.h"
+#include "meshprep/util/timer.h"
 #include "projector/evaluate/flip.h"
 #include "projector/evaluate/image_metrics.h"
 #include "projector/raytrace/latlong.h"
@@ -32,7 +33,7 @@ std::ostream& operator<<(std::ostream& os, const ScoreReport& r) {
 
 ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, const Layout& layout,
                   const ScoreOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   std::vector<int> scored;
   for (std::size_t k = 0; k < layout.probes.size(); ++k) {
     if (layout.probes[k].color.empty())
@@ -98,7 +99,7 @@ ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, co
     rep.mean.fallback_fraction += s.fallback_fraction / rep.probes.size();
     rep.mean.flip += s.flip / rep.probes.size();
   }
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.seconds = t0.seconds();
   return rep;
 }
 

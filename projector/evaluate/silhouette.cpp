@@ -15,6 +15,7 @@
 #include "meshprep/util/constants.h"
 #include "meshprep/util/progress.h"
 #include "meshprep/util/random.h"
+#include "meshprep/util/timer.h"
 #include "projector/raytrace/latlong.h"
 #include "projector/scene/viewing_region.h"
 
@@ -343,7 +344,7 @@ std::ostream& operator<<(std::ostream& os, const SilhouetteReport& r) {
 
 SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
                             const SilhouetteOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   const RayScene sd(dense), ss(simple);
   std::vector<ViewpointSilhouette> vps;
   for (const Probe& p : layout.probes) vps.push_back({p.name, p.position});
@@ -394,7 +395,7 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
     rep.unattributed.coverage_error = unattributed.x, rep.unattributed.wrong_surface = unattributed.y,
     rep.unattributed.contour_chamfer_deg = unattributed.z;
   }
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.seconds = t0.seconds();
   return rep;
 }
 

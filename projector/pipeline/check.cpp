@@ -11,6 +11,7 @@
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/progress.h"
+#include "meshprep/util/timer.h"
 #include "projector/pipeline/evaluate.h"
 #include "projector/scene/json_input.h"
 #include "projector/scene/layout.h"
@@ -124,7 +125,7 @@ Manifest read_manifest(const std::string& path) {
 }
 
 SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   SceneVerdict v;
   v.name = scene.name;
   const Budgets& b = scene.budgets;
@@ -158,7 +159,7 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
   }
   v.status = CheckStatus::Pass;
   for (const DropCheck& c : v.checks) v.status = worst(v.status, c.status);
-  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  v.seconds = t0.seconds();
   return v;
 }
 

@@ -14,6 +14,7 @@
 
 #include "meshprep/util/memory.h"
 #include "meshprep/util/progress.h"
+#include "meshprep/util/timer.h"
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/prepare.h"
@@ -151,7 +152,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
       dec = decimated.emplace(std::make_pair(s.faces, s.cull), std::move(d)).first;
     }
     const meshprep::Mesh& m = dec->second.mesh;
-    const auto t0 = std::chrono::steady_clock::now();
+    const meshprep::Timer t0;
     Layout l = layout;
     if (s.probes > 0 && s.probes < l.probes.size()) l.probes.resize(s.probes);
     if (l.find(l.global_probe) < 0) l.global_probe.clear();
@@ -164,7 +165,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     so.renderer.bake_encoding = s.encoding;
     so.renderer.bake_res = s.depth_res > 0 ? s.depth_res : default_depth_res(s.kind);
     const ScoreReport r = score(m, layout_path, l, so);
-    row.seconds = dec->second.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row.seconds = dec->second.seconds + t0.seconds();
     row.peak_mb = meshprep::peak_memory_mb();
     row.faces = m.face_count();
     row.ws_psnr_db = r.mean.ws_psnr_db;

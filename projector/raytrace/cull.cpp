@@ -12,9 +12,10 @@
 #include "meshprep/solids.h"
 #include "meshprep/util/progress.h"
 #include "meshprep/util/random.h"
+#include "meshprep/util/timer.h"
 #include "projector/raytrace/latlong.h"
-#include "projector/scene/viewing_region.h"
 #include "projector/raytrace/ray_scene.h"
+#include "projector/scene/viewing_region.h"
 
 namespace projector {
 
@@ -38,7 +39,7 @@ namespace {
 /// keep[f]: 1 seen, 2 in the ring around what is seen, 0 hidden.
 CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt,
                           std::vector<char>& keep) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   CullReport rep;
   rep.input_faces = m.face_count();
   const RayScene scene(m);
@@ -158,14 +159,14 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
       }
   }
   for (std::size_t f = 0; f < nf; ++f) rep.removed_faces += !keep[f];
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.seconds = t0.seconds();
   return rep;
 }
 
 }  // namespace
 
 CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const meshprep::Timer t0;
   std::vector<char> keep;
   CullReport rep = find_invisible(m, layout, opt, keep);
   meshprep::Mesh out;
@@ -181,7 +182,7 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
     if (m.has_face_materials()) out.face_material.push_back(m.face_material[f]);
   }
   m = std::move(out);  // unreferenced vertices go in the next clean or decimate
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.seconds = t0.seconds();
   return rep;
 }
 

@@ -11,13 +11,12 @@
 #include "meshprep/error.h"
 #include "meshprep/util/constants.h"
 #include "meshprep/util/log.h"
+#include "meshprep/util/timer.h"
 #include "projector/render/fast_math.h"
 
 namespace projector {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// log2 of the side of a sample's footprint seen from a probe, in texels of
 /// the probe's image: the pixel's angle x the viewer's distance t /
@@ -103,7 +102,7 @@ glm::vec3 MultiProbeRenderer::fallback_color(Fallback f) {
 
 MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RendererOptions& opt)
     : mesh_(mesh), layout_(layout), setup_(opt) {
-  const auto t0 = Clock::now();
+  const meshprep::Timer t0;
   scene_ = std::make_unique<RayScene>(mesh_);
   colors_.resize(layout_.probes.size());
   depths_.resize(layout_.probes.size());
@@ -124,13 +123,13 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
     }
   }
   init();
-  seconds_setup_ = since(t0);
+  seconds_setup_ = t0.seconds();
 }
 
 MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, std::vector<ProbeImage> colors,
                                        std::vector<DepthMap> depths, const RendererOptions& opt)
     : mesh_(mesh), layout_(layout), setup_(opt), colors_(std::move(colors)), depths_(std::move(depths)) {
-  const auto t0 = Clock::now();
+  const meshprep::Timer t0;
   scene_ = std::make_unique<RayScene>(mesh_);
   colors_.resize(layout_.probes.size());
   depths_.resize(layout_.probes.size());
@@ -140,7 +139,7 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
         depths_[i] = encode_decode(bake_depth(*scene_, layout_.probes[i].position, opt.bake_kind, opt.bake_res),
                                    opt.bake_encoding);
   init();
-  seconds_setup_ = since(t0);
+  seconds_setup_ = t0.seconds();
 }
 
 MultiProbeRenderer::~MultiProbeRenderer() = default;
@@ -573,7 +572,7 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
       if (active[k] && depths_[k].distance.empty())
         throw std::logic_error("probe " + layout_.probes[k].name + " has no depth map");
   const int spp = std::max(1, opt.spp);
-  const auto t0 = Clock::now();
+  const meshprep::Timer t0;
   const int per_pixel = spp * spp;
   const bool footprint = opt.filter == LookupFilter::Footprint;  // the only user of the pixels' angles
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
@@ -628,7 +627,7 @@ RenderResult MultiProbeRenderer::render(const Camera& cam, const RenderOptions& 
       }
     }
   });
-  r.seconds_render = since(t0);
+  r.seconds_render = t0.seconds();
   double hit_area = 0, fallback_area = 0;
   r.probe_pixels.assign(layout_.probes.size(), 0);
   for (int y = 0; y < H; ++y)

@@ -1,0 +1,116 @@
+// A check run over shards, its reports, and the merge of shards' reports.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "meshprep/error.h"
+#include "meshprep/io/mesh_io.h"
+#include "projector/pipeline/check.h"
+#include "projector/pipeline/evaluate.h"
+#include "projector/report/check_report.h"
+#include "tests/test_util.h"
+
+using namespace projector;
+
+namespace {
+
+/// A drop of `n` scenes, each a 12-face cube, budget max_faces 12 (pass)
+/// except every third, whose budget is 10 (fail).
+std::string write_drop(const testutil::ScratchDir& dir, int n) {
+  meshprep::write_mesh(testutil::make_cube(), dir.path("cube.glb"));
+  testutil::write_text(dir.path("layout.json"),
+                       R"({"version": 1, "probes": [{"name": "p0", "position": [0.5, 0.5, 4]}]})");
+  nlohmann::json scenes = nlohmann::json::array();
+  for (int i = 0; i < n; ++i)
+    scenes.push_back({{"name", "s" + std::to_string(i)},
+                      {"dense", "cube.glb"},
+                      {"simple", "cube.glb"},
+                      {"layout", "layout.json"},
+                      {"budgets", {{"max_faces", i % 3 == 2 ? 10 : 100}}}});
+  testutil::write_text(dir.path("drop.json"), nlohmann::json{{"version", 1}, {"scenes", scenes}}.dump());
+  return dir.path("drop.json");
+}
+
+}  // namespace
+
+TEST(CheckRun, ShardsPartitionTheScenesAndMergeToTheWhole) {
+  testutil::ScratchDir dir;
+  const Manifest m = read_manifest(write_drop(dir, 5));
+  const CheckRun whole = run_check(m, {});
+  ASSERT_EQ(whole.scenes.size(), 5u);
+  EXPECT_TRUE(whole.failed);
+  EXPECT_EQ(whole.scenes[2].status, CheckStatus::Fail);
+  EXPECT_EQ(whole.scenes[0].status, CheckStatus::Pass);
+  std::vector<std::string> names;
+  const CheckRun one = run_check(m, parse_shard("1/2"), {}, [&](const SceneVerdict& v) { names.push_back(v.name); });
+  const CheckRun two = run_check(m, parse_shard("2/2"));
+  EXPECT_EQ(names, (std::vector<std::string>{"s0", "s2", "s4"}));
+  ASSERT_EQ(two.scenes.size(), 2u);
+  EXPECT_EQ(two.scenes[0].name, "s1");
+  EXPECT_FALSE(two.failed);
+  write_check_reports(one, dir.path("r1"));
+  write_check_reports(two, dir.path("r2"));
+  const MergedReports merged = merge_check_reports({dir.path("r1/report.json"), dir.path("r2/report.json")});
+  EXPECT_EQ(merged.scenes, 5u);
+  EXPECT_TRUE(merged.failed);
+  EXPECT_EQ(merged.report["shard"], "merged from 2");
+  const nlohmann::json j = check_report_json(whole);
+  std::set<std::string> a, b;
+  for (const auto& s : j["scenes"]) a.insert(s["name"].get<std::string>() + s["status"].get<std::string>());
+  for (const auto& s : merged.report["scenes"]) b.insert(s["name"].get<std::string>() + s["status"].get<std::string>());
+  EXPECT_EQ(a, b);
+  // A scene in two reports, or a status that is none: the file and field named.
+  testutil::expect_input_error(
+      [&] {
+        merge_check_reports({dir.path("r1/report.json"), dir.path("r1/report.json")});
+      },
+      dir.path("r1/report.json"), "is in two reports");
+  nlohmann::json bad = check_report_json(two);
+  bad["scenes"][0]["status"] = "great";
+  testutil::write_text(dir.path("bad.json"), bad.dump());
+  testutil::expect_input_error([&] { merge_check_reports({dir.path("bad.json")}); }, dir.path("bad.json"),
+                               "must be pass, warn or fail");
+}
+
+TEST(CheckRun, ShardTextIsIOverNWithinRange) {
+  EXPECT_EQ(parse_shard("3/4").index, 3u);
+  EXPECT_EQ(parse_shard("3/4").count, 4u);
+  for (const char* bad : {"0/2", "3/2", "1/0", "1/2x", "a/b", "", "1"})
+    EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;
+}
+
+TEST(CheckRun, JUnitCountsEveryCheckAndEachFailure) {
+  testutil::ScratchDir dir;
+  const CheckRun run = run_check(read_manifest(write_drop(dir, 3)), {});
+  const std::string x = check_report_junit(run);
+  EXPECT_NE(x.find("<testsuites name=\"panoprep check\" tests=\"3\" failures=\"1\">"), std::string::npos) << x;
+  EXPECT_NE(x.find("<failure message=\"faces is above the budget\">value 12, limit 10</failure>"), std::string::npos)
+      << x;
+  const std::string h = check_report_html(run);
+  EXPECT_NE(h.find("<tr class=\"fail\"><td>s2</td><td>faces</td>"), std::string::npos) << h;
+}
+
+TEST(Evaluate, TheSilhouetteNeedsADenseMeshAndScoresNeedImages) {
+  testutil::ScratchDir dir;
+  const meshprep::Mesh cube = testutil::make_cube();
+  Layout l;
+  Probe p;
+  p.name = "p0";
+  p.position = {0.5, 0.5, 4};
+  l.probes.push_back(p);
+  EvaluateOptions o;
+  o.score = false;
+  o.silhouette_options.width = 64;
+  const Evaluation none = evaluate(cube, nullptr, "layout.json", l, o);
+  EXPECT_FALSE(none.silhouette.has_value());
+  const Evaluation same = evaluate(cube, &cube, "layout.json", l, o);
+  ASSERT_TRUE(same.silhouette.has_value());
+  EXPECT_EQ(same.silhouette->mean.wrong_surface, 0.0);
+  EXPECT_EQ(same.silhouette->mean.coverage_error, 0.0);
+  o.score = true;  // no probe has a colour image
+  testutil::expect_input_error([&] { evaluate(cube, &cube, "layout.json", l, o); }, "layout.json",
+                               "no probe has a colour image");
+  std::ostringstream s;
+  s << same;
+  EXPECT_EQ(s.str().rfind("Evaluation[silhouette ", 0), 0u) << s.str();
+}
