@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "bench/cgal_peer.h"
+#include "meshprep/algo/random.h"
 #include "meshprep/decimate/spatial_order.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
-#include "meshprep/util/random.h"
 #include "meshprep/util/timer.h"
 #include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/prepare.h"

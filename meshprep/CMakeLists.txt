@@ -10,7 +10,7 @@ add_library(meshprep
   solids.cpp
   decimate/spatial_order.cpp
   decimate/viewing_region.cpp
-  util/radix_sort.cpp
+  algo/radix_sort.cpp
   io/mesh_io.cpp
   io/gltf_read.cpp
   io/gltf_write.cpp

@@ -6,9 +6,9 @@
 #include <numeric>
 #include <ostream>
 
+#include "meshprep/algo/group_by.h"
 #include "meshprep/stats.h"
 #include "meshprep/util/check.h"
-#include "meshprep/util/group_by.h"
 
 namespace meshprep {
 

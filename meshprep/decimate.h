@@ -62,8 +62,7 @@ struct DecimateOptions {
   double max_error_deg = std::numeric_limits<double>::infinity();
   ViewingRegion viewing;  ///< empty: ViewingRegion::around(the mesh's bounds)
   /// Metres: D is never taken below this (an eye is not closer than that to
-  /// what it looks at). 1 m was the best of 0.25/1/2/4/8 on the sample
-  /// (docs/decimation.md): larger gives far contours more faces and near
+  /// what it looks at). Larger gives far contours more faces and near
   /// surfaces fewer.
   double min_view_distance = 1.0;
   /// m^2 (negative: from the walk volumes, below; 0: off). A face's planes
@@ -78,27 +77,23 @@ struct DecimateOptions {
   /// angles from the nearest place, and the points raise their rank. From
   /// the walk volumes: A / (9 pi) (the mean footprint), which weighs a point
   /// as one of the 9 viewers a box stands for in the contour planes; no walk
-  /// volume: 0, as the points are then the places themselves. On the sample
-  /// at 0.2 % it took 13-22 % off the wrong surface (docs/decimation.md).
+  /// volume: 0, as the points are then the places themselves.
   double point_viewer_area = -1.0;
   double border_weight = 4.0;  ///< of the perpendicular planes along open borders
   /// Of the planes through contour edges and the viewpoints they are
   /// contours from (one face turned to the viewpoint, the other away;
   /// viewpoints: the points, and each box sampled on a grid, its eyes
-  /// sharing the weight of 9). 32 was the best of 8/16/32 on the sample
-  /// with the grid (docs/decimation.md).
+  /// sharing the weight of 9).
   double contour_weight = 32.0;
   /// Metres between the eyes a box is sampled with for contours (a single
-  /// layer across a side shorter than this). 5 m: the sample's 30 x 30 m
-  /// walk volume gets 7 x 1 x 7 eyes; its corners and centre alone gave
-  /// 1.7x the contour chamfer at 2 % (docs/decimation.md).
+  /// layer across a side shorter than this): a 30 x 30 m walk volume gets
+  /// 7 x 1 x 7 eyes at 5 m.
   double contour_eye_spacing = 5.0;
   double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
   /// The survivor goes to the minimiser of its quadric plus this x the
   /// quadric's mean eigenvalue x the squared distance to the edge's
   /// midpoint (when clearly better than either end): the optimum where it
   /// is well defined, the one nearest the midpoint along a tube's axis.
-  /// 1e-3 was the best of 1e-6/1e-3/1e-2/1e-1 on the sample.
   double placement_regularisation = 1e-3;
   /// Whole connected pieces may vanish, at the cost of their faces moving
   /// by the piece's radius, as an angle (each face weighted as in its
@@ -108,31 +103,24 @@ struct DecimateOptions {
   /// (pi x its bounds' diagonal): 2r for a tube) has its faces' planes and
   /// its removal weighted by thin_piece_size / thickness (its contour
   /// planes by the square root of that): the contour the views see per
-  /// unit of area grows as 1 / thickness, and the quadric charges area.
-  /// 0.6 was the best of 0.35/0.6/1 on the sample and the 5M scene
-  /// (docs/decimation.md): railings, balusters and cables keep their
-  /// cross-sections.
+  /// unit of area grows as 1 / thickness, and the quadric charges area:
+  /// railings, balusters and cables keep their cross-sections.
   double thin_piece_size = 0.6;
   /// When more than this fraction of the faces spans more than one of the
   /// parallel part's blocks of consecutive vertices, the mesh is first put
   /// in spatial order (meshprep/spatial_order.h; 1: never, 0: whenever a
-  /// face spans blocks).
-  /// Files keep near vertices near in their order (the sample: 1.3 % of the
-  /// faces span blocks; in Morton order 2.7 %), but not all of them:
-  /// shuffled, nearly every collapse waits for the serial walk, and misses
-  /// cache (3-4x the time).
+  /// face spans blocks). A mesh in file order usually keeps near vertices
+  /// near; one that does not would have nearly every collapse wait for the
+  /// serial walk.
   double sort_above_spanning = 0.1;
   /// Fill DecimateResult's provenance (off: it stays empty, and the
-  /// serial walk over every input face's merges is saved: 5 ms of a 270 ms
-  /// decimation of 400k faces).
+  /// serial walk over every input face's merges is saved).
   bool provenance = true;
-  /// The face_source ids of faces no viewer sees (projector/cull.h), sorted.
-  /// They stay in the mesh while it is decimated, their planes weighted by
-  /// kHiddenWeight (so that no border is cut where they were), and the
-  /// output faces that stand for nothing else are dropped at the end; the
-  /// target counts the others. At 0.2 % (without culling's ring) this took
-  /// 34 % off the wrong surface on the sample and 10 % on the 5M scene,
-  /// where removing them first added 21 % (docs/decimation.md).
+  /// The face_source ids of faces no viewer sees (projector/raytrace/cull.h),
+  /// sorted. They stay in the mesh while it is decimated, their planes
+  /// weighted almost nothing (so that no border is cut where they were),
+  /// and the output faces that stand for nothing else are dropped at the
+  /// end; the target counts the others.
   std::vector<std::uint32_t> hidden_sources;
   /// Of hidden_sources, those next to seen faces (sorted; culling's ring,
   /// projector::CullOptions::ring): weighted as hidden, but an output face

@@ -4,8 +4,8 @@
 
 #include <ostream>
 
-#include "meshprep/util/disjoint_sets.h"
-#include "meshprep/util/group_by.h"
+#include "meshprep/algo/disjoint_sets.h"
+#include "meshprep/algo/group_by.h"
 
 namespace meshprep {
 

@@ -4,8 +4,8 @@
 #include <ostream>
 #include <unordered_map>
 
+#include "meshprep/algo/disjoint_sets.h"
 #include "meshprep/solids.h"
-#include "meshprep/util/disjoint_sets.h"
 
 namespace meshprep {
 

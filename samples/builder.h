@@ -8,8 +8,8 @@
 #include <functional>
 #include <string>
 
+#include "meshprep/algo/random.h"
 #include "meshprep/mesh.h"
-#include "meshprep/util/random.h"
 
 namespace samples {
 

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "meshprep/algo/constants.h"
 #include "meshprep/io/mesh_io.h"
-#include "meshprep/util/constants.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "projector/pipeline/bake.h"

@@ -115,4 +115,15 @@ int count_temporaries(const std::filesystem::path& dir) {
   return n;
 }
 
+projector::Layout layout_of(std::initializer_list<glm::dvec3> positions) {
+  projector::Layout l;
+  for (const glm::dvec3& p : positions) {
+    projector::Probe pr;
+    pr.name = "p" + std::to_string(l.probes.size());
+    pr.position = p;
+    l.probes.push_back(pr);
+  }
+  return l;
+}
+
 }  // namespace testutil

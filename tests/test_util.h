@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <string>
 
+#include "meshprep/algo/random.h"
 #include "meshprep/error.h"
 #include "meshprep/mesh.h"
-#include "meshprep/util/random.h"
+#include "projector/scene/layout.h"
 
 namespace testutil {
 
@@ -33,6 +35,9 @@ std::string read_text(const std::string& path);
 
 /// The tests' seeded random numbers: the library's xorshift64.
 using Xorshift = meshprep::Xorshift64;
+
+/// A layout of probes p0, p1, ... at `positions` (no images, views or volumes).
+projector::Layout layout_of(std::initializer_list<glm::dvec3> positions);
 
 /// A closed unit cube [0,1]^3, 8 shared vertices, 12 outward faces.
 meshprep::Mesh make_cube(const glm::dvec3& lo = glm::dvec3(0.0), double size = 1.0);

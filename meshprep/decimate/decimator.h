@@ -33,28 +33,20 @@ constexpr std::uint32_t kRemoved = 0xfffffffeu;  ///< merged_into_ of a face rem
 constexpr double kPassErrorBound = 1.5;
 /// A survivor's edge, priced again after its collapse, is taken in the same
 /// pass only at up to this many times the cost it was ranked at (and under
-/// the pass's bound); dearer, it waits for the next pass's ranking. 1.5
-/// (as kPassErrorBound) made 400k faces to 1 % in 13 passes instead of 14,
-/// 7 % faster, with the errors of one collapse a vertex a pass on the sample
-/// and the 5M scene; 1 gave no gain, 2 and no bound but the pass's 12
-/// passes, the latter with 5 % more wrong surface at 5M and 0.2 %
-/// (docs/decimation.md).
+/// the pass's bound); dearer, it waits for the next pass's ranking
+/// (docs/decimation.md, "How the defaults were chosen").
 constexpr double kRepriceBound = 1.5;
 /// A thin piece's contour planes weigh its weight (thin_piece_size /
 /// thickness) to this power; its face planes weigh the whole weight. Its
 /// outline is held where it is seen, which the face planes weigh only
-/// through the area. Measured against 0 and 1 (docs/decimation.md):
-/// with 0.5, the sample's wrong surface / chamfer fell 12 % / 6 % at 2 %,
-/// the 0.2 % chamfer 7 %, the 5M scene's 0.2 % wrong surface 9 %, and the
-/// coverage error 15-55 % everywhere. 1 gave 25 % more wrong surface at
-/// 0.2 % on the sample.
+/// through the area (docs/decimation.md, "How the defaults were chosen").
 constexpr double kThinContourPower = 0.5;
 /// Quadric errors up to this x their area (1e-6 rad RMS) are rounding:
 /// they neither move a vertex off an exact position nor count as error.
 constexpr double kRoundingCost = 1e-12;
 /// The weight of a hidden face's planes (DecimateOptions::hidden_sources),
-/// against 1 for a seen one. 1e-3 was the best of 0.1 / 0.01 / 1e-3 / 1e-4
-/// on the sample and the 5M scene at 0.2 % (docs/decimation.md).
+/// against 1 for a seen one: small enough to leave them out of what is
+/// judged, large enough to keep their borders in place.
 constexpr double kHiddenWeight = 1e-3;
 constexpr std::size_t kMaxValence = 40;  ///< faces around a vertex after a collapse
 constexpr std::uint32_t kBlock = 4096;   ///< vertices per parallel block (fixed: results do not depend on threads)
@@ -164,9 +156,7 @@ class Decimator {
   /// points of 1 / D_i^4: the points' viewers on top of the places'). A
   /// face's planes weigh area x both, its area in the error's mean the
   /// importance: errors stay angles, the points only raise their rank.
-  /// Distances are never below min_view_distance. (The mean of 1 / D^2
-  /// over sampled viewpoints was tried: lower chamfer at 0.2 %, more wrong
-  /// surface.)
+  /// Distances are never below min_view_distance.
   struct Weight {
     double inv_d2, importance;
   };

@@ -12,10 +12,10 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "meshprep/algo/group_by.h"
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/decimate/manifold.h"
 #include "meshprep/stats.h"
-#include "meshprep/util/group_by.h"
 #include "meshprep/util/timer.h"
 
 namespace meshprep::decimation {

@@ -8,9 +8,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "meshprep/algo/disjoint_sets.h"
+#include "meshprep/algo/group_by.h"
 #include "meshprep/util/check.h"
-#include "meshprep/util/disjoint_sets.h"
-#include "meshprep/util/group_by.h"
 
 namespace meshprep {
 

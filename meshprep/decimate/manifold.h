@@ -5,8 +5,7 @@
 //
 // Welding by position joins pieces that only touch; the decimator's link
 // condition then refuses every collapse at the shared vertices, and the
-// surfaces around them stay at input density (on the sample, 166 faces of
-// hidden ground under one pedestal at the 0.2 % budget). After the split
+// surfaces around them stay at input density. After the split
 // every edge has one or two faces and every vertex one fan, and what only
 // touched is separate again.
 #pragma once

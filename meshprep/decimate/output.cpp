@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <string>
 
+#include "meshprep/algo/group_by.h"
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/util/check.h"
-#include "meshprep/util/group_by.h"
 
 namespace meshprep::decimation {
 

@@ -12,11 +12,11 @@
 #include <cstdio>
 #include <numeric>
 
+#include "meshprep/algo/group_by.h"
+#include "meshprep/algo/radix_sort.h"
 #include "meshprep/decimate/decimator.h"
 #include "meshprep/util/check.h"
-#include "meshprep/util/group_by.h"
 #include "meshprep/util/progress.h"
-#include "meshprep/util/radix_sort.h"
 
 namespace meshprep::decimation {
 
@@ -349,9 +349,8 @@ std::size_t Decimator::remove_piece(std::uint32_t p, std::size_t& counted) {
   // The adjacency is this pass's: it lists every live face of the piece at
   // some vertex of it, dead or alive, even after collapses in the piece
   // this pass (they move faces from a vertex to another of the same piece,
-  // keeping their index, and make none). Waiting for the next pass instead
-  // let dearer removals go first: a piece that collapses in every pass was
-  // never removed, and whole walls went before it (docs/decimation.md).
+  // keeping their index, and make none), so a piece that collapses in
+  // every pass can still be removed in one.
   for (std::uint32_t i = piece_start_[p]; i < piece_start_[p + 1]; ++i) {
     const std::uint32_t v = piece_vertices_[i];
     for (std::uint32_t j = adj_start_[v]; j < adj_start_[v + 1]; ++j)

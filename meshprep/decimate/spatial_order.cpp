@@ -6,8 +6,8 @@
 #include <cmath>
 #include <ostream>
 
+#include "meshprep/algo/radix_sort.h"
 #include "meshprep/util/check.h"
-#include "meshprep/util/radix_sort.h"
 
 namespace meshprep {
 

@@ -2,8 +2,7 @@
 // curve of their positions, and its faces ordered by their first vertex in
 // that order. What is near in space is then near in memory, whatever order
 // the file had: the decimator's walks, which work on blocks of consecutive
-// vertices, stay inside their block and in cache (a 1.4M-face mesh with its
-// vertices and faces shuffled decimated 3-4x slower before it sorted them).
+// vertices, stay inside their block and in cache.
 #pragma once
 
 #include <cstdint>

@@ -7,9 +7,8 @@ namespace meshprep {
 /// the kernel allows them (THP in "madvise" mode: glibc's
 /// glibc.malloc.hugetlb=1 tunable, which must be set before the process
 /// starts, so this re-executes the program once with it set) and stay
-/// mapped when freed. In this VM a 4 KB page fault costs ~4 us: reading a
-/// 400k-face OBJ took 0.7 s with ordinary pages and 0.11 s with huge pages.
-/// Does nothing (and returns) when PANOPREP_PLAIN_PAGES is set, or when the
+/// mapped when freed: far fewer page faults for large meshes
+/// (docs/architecture.md). Does nothing (and returns) when PANOPREP_PLAIN_PAGES is set, or when the
 /// re-execution fails.
 void use_large_pages(char** argv);
 

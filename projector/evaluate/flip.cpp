@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "meshprep/algo/constants.h"
 #include "projector/raytrace/latlong.h"
-#include "meshprep/util/constants.h"
 
 namespace projector {
 

@@ -11,10 +11,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "meshprep/algo/constants.h"
+#include "meshprep/algo/random.h"
 #include "meshprep/stats.h"
-#include "meshprep/util/constants.h"
 #include "meshprep/util/progress.h"
-#include "meshprep/util/random.h"
 #include "meshprep/util/timer.h"
 #include "projector/raytrace/latlong.h"
 #include "projector/scene/viewing_region.h"
@@ -82,9 +82,8 @@ class SphereIndex {
   }
   /// Chord distance to the nearest point (inf when empty). Exact: shells
   /// of cells around `q` while that is cheaper than looking at every
-  /// point, then every point. (Shells alone cost the cube of the distance
-  /// in cells: a decimated mesh missing whole objects, its contours tens
-  /// of degrees from the dense one's, took 16 s a viewpoint at 1024 px.)
+  /// point, then every point (shells alone cost the cube of the distance in
+  /// cells, which far misses make large).
   float nearest(const glm::vec3& q) const {
     if (pts_.empty()) return std::numeric_limits<float>::infinity();
     const glm::ivec3 c = cell_of(q);

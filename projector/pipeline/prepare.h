@@ -67,7 +67,7 @@ struct Prepared {
 std::ostream& operator<<(std::ostream& os, const PrepareSetup& s);
 std::ostream& operator<<(std::ostream& os, const PrepareOptions& o);
 std::ostream& operator<<(std::ostream& os, const StageSeconds& s);
-/// "Prepared[1440000 -> 2880 faces, culled 48421, 1.2 s: ...]".
+/// "Prepared[1440000 -> 2880 faces, 48421 hidden, 1.2 s: read ... s, ...]".
 std::ostream& operator<<(std::ostream& os, const Prepared& p);
 
 /// Prepares many runs of one input: cleaning and culling are done once.

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <ostream>
 
+#include "meshprep/algo/constants.h"
 #include "projector/raytrace/latlong.h"
-#include "meshprep/util/constants.h"
 
 namespace projector {
 

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <ostream>
 
+#include "meshprep/algo/random.h"
 #include "meshprep/solids.h"
 #include "meshprep/util/progress.h"
-#include "meshprep/util/random.h"
 #include "meshprep/util/timer.h"
 #include "projector/raytrace/latlong.h"
 #include "projector/raytrace/ray_scene.h"
@@ -118,9 +118,8 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
                    eyes.end());
         spared += before - eyes.size();
       }
-      // The centroid from every eye before the corners: 27 % fewer rays
-      // than each eye's four points in turn, and 24 % less time, on the
-      // sample (the answer does not depend on the order).
+      // The centroid from every eye before the corners: most faces are
+      // reached by it (the answer does not depend on the order).
       auto reached = [&] {
         for (const glm::dvec3& p : pts)
           for (const glm::dvec3& vp : eyes) {

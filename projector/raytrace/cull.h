@@ -12,10 +12,9 @@
 // except the eyes it is known hidden from without rays: a back face of a
 // solid, seen from outside the solid's bounds (meshprep/solids.h). A
 // face stays when any ray reaches it, or when it is within `ring` faces (by
-// shared vertices) of a face that stays. Measured from held-out viewpoints
-// (bench/cull_bench.cpp): 1e-6 of what a viewer sees on the sample shows a
-// removed face (6.5e-6 without the ring), against 7e-4 from sampled
-// viewpoints alone.
+// shared vertices) of a face that stays. Conservative where viewpoints are
+// sampled: what held-out viewers see of removed faces is measured by
+// bench/cull_bench.cpp (docs/decimation.md).
 #pragma once
 
 #include <cstdint>
@@ -28,18 +27,14 @@
 namespace projector {
 
 struct CullOptions {
-  /// Extra viewpoints in the viewing region. 8: with the near places
-  /// (below) the holes a held-out viewer sees were the same from 0 to 128
-  /// samples (about 1-2e-6 of the solid angle on the sample) and 32 took
-  /// 1.6 s more (docs/decimation.md).
+  /// Extra viewpoints drawn in the viewing region (seeded by `seed`).
   int walk_samples = 8;
-  /// Width of the 360 ray images of the first pass. They only spare face
-  /// rays (every face they miss is tested): from 128 to 2048 the faces
-  /// found hidden were the same on the sample and the 5M scene, and 256
-  /// was the fastest (docs/decimation.md).
+  /// Width of the 360 ray images of the first pass (height half). They only
+  /// spare face rays: every face they miss is tested directly, so the width
+  /// changes the time, not which faces are found.
   int image_width = 256;
-  int face_test_viewpoints = 16;
-  int ring = 1;  ///< faces kept around the visible ones
+  int face_test_viewpoints = 16;  ///< the nearest viewpoints a face is tested from
+  int ring = 1;                   ///< rings of faces (by shared vertices) kept around the visible ones
   /// Face rays also from each walk volume's places nearest the face (at
   /// its height and at the volume's top, and near_eye_spacing metres to
   /// either side along X and Z) and along its normal (1, 3 and 10 m, either
@@ -80,10 +75,8 @@ struct HiddenFaces {
 
 /// Culling's options for decimation (`decimate --cull`, `sweep cull=on`):
 /// no ring. There the hidden faces are not cut but weighted almost nothing
-/// and what stands for them only is dropped; a ring's faces, kept, took
-/// output faces from what is seen: without it the wrong surface at 0.2 %
-/// fell 26 % on the sample and 6 % on the 5M scene, the coverage error
-/// with it (docs/decimation.md).
+/// and what stands for them only is dropped; a ring's faces, kept, would
+/// take output faces from what is seen.
 inline CullOptions decimation_cull_options() {
   CullOptions o;
   o.ring = 0;

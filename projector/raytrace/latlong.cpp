@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "meshprep/util/constants.h"
+#include "meshprep/algo/constants.h"
 
 namespace projector {
 

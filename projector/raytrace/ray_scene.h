@@ -38,8 +38,7 @@ class RayScene {
                 float tfar = std::numeric_limits<float>::infinity()) const;
   /// First hits of `n` rays from one origin along `dirs` (unit), into `out`,
   /// in packets of 16 (Embree's rtcIntersect16): coherent rays, as an
-  /// image's neighbouring pixels, trace 3-4x faster together (one thread,
-  /// the sample's 360 images). The hits are intersect()'s, but for which of
+  /// image's neighbouring pixels, trace faster together. The hits are intersect()'s, but for which of
   /// two faces at the same distance (a shared edge) a ray takes.
   void intersect(const glm::dvec3& origin, const glm::dvec3* dirs, std::size_t n, Hit* out, float tnear = 0.0f,
                  float tfar = std::numeric_limits<float>::infinity()) const {

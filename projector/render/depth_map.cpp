@@ -1,6 +1,6 @@
 #include "projector/render/depth_map.h"
+#include "meshprep/algo/constants.h"
 #include "projector/image/codec/codec.h"
-#include "meshprep/util/constants.h"
 
 #include <Imath/half.h>
 #include <tbb/parallel_for.h>
@@ -15,15 +15,14 @@
 
 #include "meshprep/error.h"
 #include "projector/raytrace/cubemap.h"
-#include "projector/render/fast_math.h"
 #include "projector/raytrace/latlong.h"
+#include "projector/render/fast_math.h"
 
 namespace projector {
 
 namespace {
 using meshprep::kPiF;
 }
-
 
 void DepthMap::texel(const glm::vec3& d, int& x, int& y, float& angle) const {
   if (kind == DepthKind::LatLong) {

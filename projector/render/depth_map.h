@@ -23,9 +23,9 @@
 
 #include <glm/glm.hpp>
 
-#include "projector/raytrace/ray_scene.h"
-#include "meshprep/util/constants.h"
+#include "meshprep/algo/constants.h"
 #include "meshprep/util/enum_names.h"
+#include "projector/raytrace/ray_scene.h"
 
 namespace projector {
 
@@ -35,13 +35,15 @@ enum class DepthEncoding { F32, F16, U16, Rgba8 };
 inline constexpr meshprep::EnumTable<DepthKind, 2> kDepthKindNames{
     {{DepthKind::LatLong, "latlong"}, {DepthKind::Cubemap, "cubemap"}}};
 inline constexpr meshprep::EnumTable<DepthEncoding, 4> kDepthEncodingNames{{{DepthEncoding::F32, "f32"},
-                                                                             {DepthEncoding::F16, "f16"},
-                                                                             {DepthEncoding::U16, "u16"},
-                                                                             {DepthEncoding::Rgba8, "rgba8"}}};
+                                                                            {DepthEncoding::F16, "f16"},
+                                                                            {DepthEncoding::U16, "u16"},
+                                                                            {DepthEncoding::Rgba8, "rgba8"}}};
 inline const char* to_string(DepthKind k) { return meshprep::enum_name(kDepthKindNames, k); }
 inline const char* to_string(DepthEncoding e) { return meshprep::enum_name(kDepthEncodingNames, e); }
 /// Parses "latlong"/"cubemap" and "f32"/"f16"/"u16"/"rgba8"; false if unknown.
-inline bool parse_depth_kind(const std::string& s, DepthKind& out) { return meshprep::enum_parse(kDepthKindNames, s, out); }
+inline bool parse_depth_kind(const std::string& s, DepthKind& out) {
+  return meshprep::enum_parse(kDepthKindNames, s, out);
+}
 inline bool parse_depth_encoding(const std::string& s, DepthEncoding& out) {
   return meshprep::enum_parse(kDepthEncodingNames, s, out);
 }

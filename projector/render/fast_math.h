@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "meshprep/util/constants.h"
+#include "meshprep/algo/constants.h"
 
 namespace projector {
 

@@ -10,8 +10,8 @@
 //   image, `lod` = log2 of its side in texels. Catmull-Rom bicubic up to a
 //   footprint of two texels (lod < 1: the probe is about as sharp as the
 //   viewer or magnified, where bilinear blurs), trilinear on the pyramid above
-//   (minified, where a point lookup aliases). Chosen by bench/render_bench:
-//   it beats bilinear by 0.4-0.6 dB between probes.
+//   (minified, where a point lookup aliases). The default (docs/projector.md
+//   has what it measured against bilinear between probes).
 #pragma once
 
 #include <Imath/half.h>

@@ -20,7 +20,7 @@
 namespace projector {
 
 struct ScoreWeights {
-  // Defaults chosen by bench/render_bench (PANOPREP_SWEEP_WEIGHTS=1) on the sample.
+  // Defaults: the best of bench/render_bench's PANOPREP_SWEEP_WEIGHTS=1 sweep (docs/projector.md).
   double angle = 0.1;       ///< per radian between the viewer's and the probe's ray
   double resolution = 1.0;  ///< per e-fold of footprint ratio, for a coarser probe than the viewer
   double closer = 0.25;     ///< per e-fold of footprint ratio, for a sharper one (a gain)

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <ostream>
 
+#include "meshprep/algo/constants.h"
 #include "meshprep/error.h"
-#include "meshprep/util/constants.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/timer.h"
 #include "projector/render/fast_math.h"

@@ -1,6 +1,6 @@
 #include "projector/scene/viewing_region.h"
 
-#include "meshprep/util/random.h"
+#include "meshprep/algo/random.h"
 
 namespace projector {
 

@@ -9,9 +9,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "projector/evaluate/image_metrics.h"
-#include "projector/raytrace/latlong.h"
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
+#include "projector/raytrace/latlong.h"
 #include "tests/test_util.h"
 
 using namespace projector;
@@ -213,8 +213,9 @@ TEST(Score, AtProbeAgainstAConstantImageIsExactAndReportsRenders) {
   printed << r;
   EXPECT_EQ(printed.str().rfind("ScoreReport[2 probes, mean: WS-PSNR ", 0), 0u) << printed.str();
   opts << o;
-  EXPECT_EQ(opts.str().rfind("ScoreOptions[every probe, images in " + o.images_dir + ", RendererOptions[ray visibility, ", 0),
-            0u)
+  EXPECT_EQ(
+      opts.str().rfind("ScoreOptions[every probe, images in " + o.images_dir + ", RendererOptions[ray visibility, ", 0),
+      0u)
       << opts.str();
   std::ostringstream p0;
   p0 << r.probes[0];
@@ -327,11 +328,7 @@ TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
   simple.append(uv_sphere({3, 1.5, -6}, 1.1, 128, 64), glm::dmat4(1.0), 0);
   simple.append(wall, glm::dmat4(1.0), 0);
   simple.append(testutil::make_cube({-0.25, 6.0, -8}, 0.5), glm::dmat4(1.0), 0);
-  Layout l;
-  Probe p0;
-  p0.name = "p0";
-  p0.position = eye;
-  l.probes.push_back(p0);
+  const Layout l = testutil::layout_of({eye});
   SilhouetteOptions o;
   o.width = 1024;
   o.by_piece = true;

@@ -93,11 +93,7 @@ TEST(CheckRun, JUnitCountsEveryCheckAndEachFailure) {
 TEST(Evaluate, TheSilhouetteNeedsADenseMeshAndScoresNeedImages) {
   testutil::ScratchDir dir;
   const meshprep::Mesh cube = testutil::make_cube();
-  Layout l;
-  Probe p;
-  p.name = "p0";
-  p.position = {0.5, 0.5, 4};
-  l.probes.push_back(p);
+  const Layout l = testutil::layout_of({{0.5, 0.5, 4}});
   EvaluateOptions o;
   o.score = false;
   o.silhouette_options.width = 64;

@@ -34,11 +34,7 @@ meshprep::Mesh sphere_and_hidden_wall() {
 }
 
 Layout probe_at(const glm::dvec3& p) {
-  Layout l;
-  Probe pr;
-  pr.name = "p0";
-  pr.position = p;
-  l.probes.push_back(pr);
+  Layout l = testutil::layout_of({p});
   Volume v;
   v.min = p - glm::dvec3(0.5);
   v.max = p + glm::dvec3(0.5);

@@ -49,18 +49,6 @@ Image flat_image(int w, glm::vec3 c) {
   return im;
 }
 
-Layout layout_of(std::initializer_list<glm::dvec3> positions) {
-  Layout l;
-  int i = 0;
-  for (const auto& p : positions) {
-    Probe pr;
-    pr.name = "p" + std::to_string(i++);
-    pr.position = p;
-    l.probes.push_back(pr);
-  }
-  return l;
-}
-
 /// WS-PSNR of the hit pixels of `a` against `b`.
 double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a, b, coverage_mask(a)); }
 
@@ -69,7 +57,7 @@ double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a
 TEST(Renderer, ProbeInsideATexturedBoxRendersItsImageBack) {
   const glm::dvec3 c(1.0, 1.7, -2.0);
   const meshprep::Mesh m = room(c, 3.0);
-  const Layout l = layout_of({c});
+  const Layout l = testutil::layout_of({c});
   const Image img = pattern_image(256);
   for (Visibility vis : {Visibility::Depth, Visibility::Ray}) {
     RendererOptions o;
@@ -120,7 +108,7 @@ meshprep::Mesh divided_plaza() {
 
 TEST(Renderer, APointSeenByOneProbeOnlyTakesItsColour) {
   const meshprep::Mesh m = divided_plaza();
-  const Layout l = layout_of({{-3, 1.7, 0}, {3, 1.7, 0}});
+  const Layout l = testutil::layout_of({{-3, 1.7, 0}, {3, 1.7, 0}});
   const std::vector<ProbeImage> colors = {ProbeImage(flat_image(64, {1, 0, 0})), ProbeImage(flat_image(64, {0, 0, 1}))};
   for (Visibility vis : {Visibility::Depth, Visibility::Ray})
     for (DepthEncoding enc : {DepthEncoding::F32, DepthEncoding::F16, DepthEncoding::U16, DepthEncoding::Rgba8}) {
@@ -157,7 +145,7 @@ TEST(Renderer, FastPathChoosesWhatTheGeneralPathChooses) {
   // general one. Both must pick the same probe and fallback at every pixel,
   // with probes that are occluded, behind the wall and at grazing angles.
   const meshprep::Mesh m = divided_plaza();
-  Layout l = layout_of({{-3, 1.7, 0}, {3, 1.7, 0}, {-6, 0.5, 6}, {0.5, 4.0, -8}});
+  Layout l = testutil::layout_of({{-3, 1.7, 0}, {3, 1.7, 0}, {-6, 0.5, 6}, {0.5, 4.0, -8}});
   l.probes[2].weight = 2.0;
   l.probes[1].weight = 50.0;  // the best cost almost everywhere, occluded behind the wall from the left
   std::vector<ProbeImage> colors;
@@ -190,7 +178,7 @@ TEST(Renderer, EachFallbackFiresWhereExpected) {
   // The viewer stands in a closed room no probe is in: nothing is visible.
   const glm::dvec3 c(0, 1.5, 0);
   meshprep::Mesh m = room(c, 2.0);
-  const Layout base = layout_of({{10, 1.7, 0}, {-10, 1.7, 0}});
+  const Layout base = testutil::layout_of({{10, 1.7, 0}, {-10, 1.7, 0}});
   const std::vector<ProbeImage> colors = {ProbeImage(flat_image(32, {1, 0, 0})), ProbeImage(flat_image(32, {0, 1, 0}))};
   Camera cam;
   cam.position = c;
@@ -235,7 +223,7 @@ TEST(Renderer, EachFallbackFiresWhereExpected) {
 TEST(Renderer, ExcludedProbesAreNotUsed) {
   const glm::dvec3 c(0, 1.5, 0);
   const meshprep::Mesh m = room(c, 3.0);
-  const Layout l = layout_of({c + glm::dvec3(0.5, 0, 0), c - glm::dvec3(0.5, 0, 0)});
+  const Layout l = testutil::layout_of({c + glm::dvec3(0.5, 0, 0), c - glm::dvec3(0.5, 0, 0)});
   const std::vector<ProbeImage> colors = {ProbeImage(flat_image(32, {1, 0, 0})), ProbeImage(flat_image(32, {0, 1, 0}))};
   RendererOptions o;
   o.visibility = Visibility::Ray;
@@ -264,15 +252,14 @@ TEST(Renderer, ExcludedProbesAreNotUsed) {
   sw << without_p1;
   EXPECT_EQ(so.str().rfind("RendererOptions[ray visibility, DepthBias[", 0), 0u) << so.str();
   EXPECT_NE(so.str().find(", without p0, baked "), std::string::npos) << so.str();
-  EXPECT_EQ(sw.str(), "RenderOptions[shaded, 1 x 1 spp, the best probe, footprint lookups, score weights (angle " +
-                          [] {
-                            std::ostringstream w;
-                            const ScoreWeights d;
-                            w << d.angle << ", resolution " << d.resolution << ", closer " << d.closer
-                              << ", incidence " << d.incidence << ", outside volume " << d.outside_volume;
-                            return w.str();
-                          }() +
-                          "), leaving out p1]");
+  EXPECT_EQ(
+      sw.str(), "RenderOptions[shaded, 1 x 1 spp, the best probe, footprint lookups, score weights (angle " + [] {
+        std::ostringstream w;
+        const ScoreWeights d;
+        w << d.angle << ", resolution " << d.resolution << ", closer " << d.closer << ", incidence " << d.incidence
+          << ", outside volume " << d.outside_volume;
+        return w.str();
+      }() + "), leaving out p1]");
   const std::string hit = std::to_string(res.hit_pixels) + " of " + std::to_string(res.pixels) + " pixels hit";
   EXPECT_NE(sr.str().find(hit), std::string::npos) << sr.str();
   EXPECT_NE(sr.str().find("probes' pixels 0 " + std::to_string(res.hit_pixels) + ", "), std::string::npos) << sr.str();
@@ -281,7 +268,7 @@ TEST(Renderer, ExcludedProbesAreNotUsed) {
 TEST(Renderer, PinholeAndEquirectAgreeWhereTheyOverlap) {
   const glm::dvec3 c(0.3, 1.7, -0.2);
   const meshprep::Mesh m = room(glm::dvec3(0, 1.5, 0), 4.0);
-  const Layout l = layout_of({c});
+  const Layout l = testutil::layout_of({c});
   const Image img = pattern_image(512);
   RendererOptions setup;
   setup.visibility = Visibility::Ray;
@@ -315,7 +302,7 @@ TEST(Renderer, PinholeAndEquirectAgreeWhereTheyOverlap) {
 
 TEST(Renderer, OutputDoesNotDependOnTheThreadCount) {
   const meshprep::Mesh m = divided_plaza();
-  const Layout l = layout_of({{-3, 1.7, 0}, {3, 1.7, 2}});
+  const Layout l = testutil::layout_of({{-3, 1.7, 0}, {3, 1.7, 2}});
   const std::vector<ProbeImage> colors = {ProbeImage(pattern_image(128)), ProbeImage(pattern_image(128))};
   RendererOptions setup;
   setup.bake_res = 256;
@@ -358,7 +345,8 @@ TEST(FallbackAuthoring, UnseenFacesGetTheDenseColourSeenOnesTheirProbe) {
   // The dense mesh: the same shapes, coloured red.
   meshprep::Mesh dense = simple;
   dense.colors.assign(dense.vertex_count(), glm::vec4(0.8f, 0.1f, 0.1f, 1.0f));
-  const Layout l = layout_of({{3, 1.5, 0}, {-30, -5, 0}});  // the second probe is under the floor: sees nothing on top
+  const Layout l =
+      testutil::layout_of({{3, 1.5, 0}, {-30, -5, 0}});  // the second probe is under the floor: sees nothing on top
   const FallbackAuthoringResult r = author_fallbacks(simple, dense, l);
   ASSERT_EQ(r.mesh.face_count(), simple.face_count());
   ASSERT_EQ(r.mesh.colors.size(), 3 * simple.face_count());

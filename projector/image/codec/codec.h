@@ -1,9 +1,9 @@
 // Image files through OpenImageIO, in a module loaded on first use.
 //
 // OpenImageIO's Debian build links some 260 libraries (GDAL, OpenCV,
-// OpenVDB, DCMTK, ...): loading them took 0.4 s at every start of
-// `panoprep`, for commands that never touch an image (`decimate` of a
-// 400k-face OBJ took 1.0 s besides). Only this module links OpenImageIO;
+// OpenVDB, DCMTK, ...), whose loading would delay every start of
+// `panoprep`, also for commands that never touch an image
+// (docs/architecture.md). Only this module links OpenImageIO;
 // projector reaches it through the table below, dlopen'ed the first time an
 // image is read or written.
 #pragma once

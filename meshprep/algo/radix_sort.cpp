@@ -1,4 +1,4 @@
-#include "meshprep/util/radix_sort.h"
+#include "meshprep/algo/radix_sort.h"
 
 #include <cmath>
 #include <cstring>
