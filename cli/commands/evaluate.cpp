@@ -11,38 +11,19 @@
 #include "meshprep/util/file.h"
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
-#include "projector/report/json_number.h"
+#include "projector/report/evaluate_report.h"
 
 namespace panoprep::cli {
 
-using projector::json_number;
-
 namespace {
-nlohmann::json metrics_json(double coverage, double wrong, double chamfer) {
-  return {{"coverage_error", json_number(coverage)},
-          {"wrong_surface", json_number(wrong)},
-          {"contour_chamfer_deg", json_number(chamfer)}};
-}
-
-/// `--pieces N`: the N largest shares into the report, and printed.
-void report_pieces(const projector::SilhouetteReport& r, std::size_t n, nlohmann::json& report) {
-  nlohmann::json pieces = nlohmann::json::array();
+/// `--pieces N`: the N largest shares, printed.
+void print_pieces(const projector::SilhouetteReport& r, std::size_t n) {
   for (std::size_t i = 0; i < std::min(n, r.pieces.size()); ++i) {
     const projector::PieceSilhouette& p = r.pieces[i];
-    nlohmann::json j = metrics_json(p.coverage_error, p.wrong_surface, p.contour_chamfer_deg);
-    j["piece"] = p.piece;
-    j["faces"] = p.faces;
-    j["bounds"] = {{"min", {p.bounds.min.x, p.bounds.min.y, p.bounds.min.z}},
-                   {"max", {p.bounds.max.x, p.bounds.max.y, p.bounds.max.z}}};
-    pieces.push_back(j);
     const glm::dvec3 c = p.bounds.center();
     std::printf("  piece %u (%zu faces, centre %.2f %.2f %.2f): chamfer %.5f deg, coverage %.6f, wrong surface %.6f\n",
                 p.piece, p.faces, c.x, c.y, c.z, p.contour_chamfer_deg, p.coverage_error, p.wrong_surface);
   }
-  report["pieces"] = pieces;
-  report["pieces_with_a_share"] = r.pieces.size();
-  const projector::ViewpointSilhouette& u = r.unattributed;
-  report["unattributed"] = metrics_json(u.coverage_error, u.wrong_surface, u.contour_chamfer_deg);
 }
 }  // namespace
 
@@ -81,21 +62,11 @@ Command add_silhouette_command(CLI::App& app) {
             const meshprep::Mesh dense = meshprep::read_mesh(o->dense), simple = meshprep::read_mesh(o->simple);
             o->s.by_piece = o->pieces > 0;
             const projector::SilhouetteReport r = projector::silhouette(dense, simple, layout, o->s);
-            auto row = [](const projector::ViewpointSilhouette& v) {
-              return metrics_json(v.coverage_error, v.wrong_surface, v.contour_chamfer_deg);
-            };
-            nlohmann::json vps = nlohmann::json::array();
-            for (const auto& v : r.viewpoints) {
-              nlohmann::json j = row(v);
-              j["name"] = v.name;
-              j["position"] = {v.position.x, v.position.y, v.position.z};
-              vps.push_back(j);
-            }
-            nlohmann::json report = {{"dense", o->dense}, {"simple", o->simple}, {"width", o->s.width},
-                                     {"viewpoints", vps}, {"mean", row(r.mean)}, {"seconds", r.seconds}};
+            const nlohmann::json report =
+                projector::silhouette_report_json(r, o->dense, o->simple, o->s.width, o->pieces);
             std::printf("%zu viewpoints: coverage error %.4f, wrong surface %.4f, contour chamfer %.3f deg\n",
                         r.viewpoints.size(), r.mean.coverage_error, r.mean.wrong_surface, r.mean.contour_chamfer_deg);
-            if (o->s.by_piece) report_pieces(r, o->pieces, report);
+            if (o->s.by_piece) print_pieces(r, o->pieces);
             meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
             const bool fail = (o->max_coverage >= 0 && r.mean.coverage_error > o->max_coverage) ||
                               (o->max_wrong >= 0 && r.mean.wrong_surface > o->max_wrong) ||
@@ -130,20 +101,7 @@ Command add_score_command(CLI::App& app) {
             const projector::Layout layout = projector::read_layout(o->layout);
             const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
             const projector::ScoreReport r = projector::score(mesh, o->layout, layout, o->s);
-            auto row = [](const projector::ProbeScore& p) {
-              return nlohmann::json{{"name", p.name},
-                                    {"ws_psnr_db", json_number(p.ws_psnr_db)},
-                                    {"ssim", json_number(p.ssim)},
-                                    {"fallback_fraction", json_number(p.fallback_fraction)},
-                                    {"flip", json_number(p.flip)}};
-            };
-            nlohmann::json probes = nlohmann::json::array();
-            for (const auto& p : r.probes) probes.push_back(row(p));
-            const nlohmann::json report = {{"mesh", o->mesh},
-                                           {"leave_one_out", o->s.leave_one_out},
-                                           {"probes", probes},
-                                           {"mean", row(r.mean)},
-                                           {"seconds", r.seconds}};
+            const nlohmann::json report = projector::score_report_json(r, o->mesh, o->s.leave_one_out);
             meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
             std::printf("%zu probes%s: WS-PSNR %.2f dB, SSIM %.4f, FLIP %.4f, fallback %.2f %%\n", r.probes.size(),
                         o->s.leave_one_out ? " (leave-one-out)" : "", r.mean.ws_psnr_db, r.mean.ssim, r.mean.flip,
