@@ -41,4 +41,11 @@ if(PANOPREP_TESTS)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/smoke-tmp)
   set_tests_properties(bench.io PROPERTIES ENVIRONMENT
                                            "PANOPREP_IO_DETAIL=0.05;TMPDIR=${CMAKE_CURRENT_BINARY_DIR}/smoke-tmp")
+  if(PANOPREP_PYTHON)
+    add_test(NAME bench.python_threads
+             COMMAND ${smoke} "^decimate [0-9]+ -> [0-9]+ faces: one .* two in two threads [0-9.]+ s = [0-9.]+x one"
+                     /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_threads.py 0.02 0.05)
+    set_tests_properties(bench.python_threads PROPERTIES ENVIRONMENT
+                                                         "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RUNS=1;PANOPREP_PLAIN_PAGES=1")
+  endif()
 endif()

@@ -28,6 +28,7 @@ add_library(projector
   report/html_report.cpp
   report/check_report.cpp
   report/evaluate_report.cpp
+  report/mesh_report.cpp
 )
 target_include_directories(projector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(projector PUBLIC meshprep embree ${IMATH_LIBRARY} TBB::tbb ${CMAKE_DL_LIBS})

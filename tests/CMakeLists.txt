@@ -41,3 +41,11 @@ foreach(case info_json info_text info_missing_file info_malformed info_unknown_e
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:panoprep>
                                     ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
+
+if(PANOPREP_PYTHON)
+  # The Python API under Debian's interpreter, against this build's module and program.
+  add_test(NAME python.pytest
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PANOPREP_BIN=$<TARGET_FILE:panoprep>;PANOPREP_PLAIN_PAGES=1")
+endif()

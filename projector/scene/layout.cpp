@@ -59,8 +59,9 @@ class Parser : public JsonInput {
 
 }  // namespace
 
-Layout read_layout(const std::string& path) {
-  const json j = read_json_file(path);
+Layout read_layout(const std::string& path) { return parse_layout(read_json_file(path), path); }
+
+Layout parse_layout(const nlohmann::json& j, const std::string& path) {
   Parser p(path);
   p.only_keys(j, "layout", {"version", "probes", "global_probe", "fallback_color", "views", "walk_volumes"});
   if (!j.contains("version")) p.fail("layout", "missing 'version'");
@@ -108,7 +109,11 @@ Layout read_layout(const std::string& path) {
 }
 
 void write_layout(const std::string& path, const Layout& l) {
-  const fs::path dir = fs::absolute(path).parent_path();
+  meshprep::write_file_atomic(path, layout_json(l, fs::absolute(path).parent_path().string()).dump(2) + "\n");
+}
+
+nlohmann::json layout_json(const Layout& l, const std::string& base_dir) {
+  const fs::path dir = base_dir.empty() ? fs::current_path() : fs::absolute(base_dir);
   auto rel = [&](const std::string& p) {
     if (p.empty()) return p;
     std::error_code ec;
@@ -138,7 +143,7 @@ void write_layout(const std::string& path, const Layout& l) {
     j["walk_volumes"] = json::array();
     for (const Volume& v : l.walk_volumes) j["walk_volumes"].push_back({{"min", v3(v.min)}, {"max", v3(v.max)}});
   }
-  meshprep::write_file_atomic(path, j.dump(2) + "\n");
+  return j;
 }
 
 std::ostream& operator<<(std::ostream& os, const Volume& v) {

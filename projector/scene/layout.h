@@ -7,9 +7,9 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 #include "meshprep/mesh.h"
-
 
 namespace projector {
 
@@ -49,9 +49,16 @@ struct Layout {
 /// Image paths come back resolved against the layout's folder.
 Layout read_layout(const std::string& path);
 
+/// As read_layout, from JSON already parsed; `path` names it in errors and
+/// relative image paths resolve against its folder.
+Layout parse_layout(const nlohmann::json& j, const std::string& path);
+
 /// Writes `layout` as JSON; image paths are written relative to the file's
 /// folder where they are inside it.
 void write_layout(const std::string& path, const Layout& layout);
+/// The JSON write_layout writes, image paths relative to `base_dir` (empty:
+/// the working directory) where they are inside it.
+nlohmann::json layout_json(const Layout& layout, const std::string& base_dir);
 
 std::ostream& operator<<(std::ostream& os, const Volume& v);
 std::ostream& operator<<(std::ostream& os, const Probe& p);
