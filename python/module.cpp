@@ -150,10 +150,7 @@ py::array view_of(T* data, std::size_t rows, const py::object& owner) {
 
 template <class E, std::size_t N>
 E choice(const meshprep::EnumTable<E, N>& table, const std::string& value, const char* what) {
-  E e{};
-  if (!meshprep::enum_parse(table, value, e))
-    throw UsageError(std::string(what) + ": '" + value + "' (" + meshprep::enum_list(table) + ")");
-  return e;
+  return meshprep::enum_parse_or_throw(table, value, what);  // std::invalid_argument: UsageError
 }
 
 /// A Layout and where it came from (a file, or "<dict>"), for errors.

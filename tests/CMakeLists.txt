@@ -29,6 +29,7 @@ add_executable(panoprep_tests
   pipeline/prepare_test.cpp
   pipeline/check_run_test.cpp
   meshprep/progress_test.cpp
+  meshprep/util_test.cpp
 )
 target_link_libraries(panoprep_tests PRIVATE meshprep projector panoprep_samples panoprep_oiio CGAL::CGAL GTest::gtest
                                              GTest::gtest_main)

@@ -23,23 +23,7 @@ std::optional<MeshFormat> mesh_format_from_path(const std::string& path) {
   return std::nullopt;
 }
 
-const char* to_string(MeshFormat f) {
-  switch (f) {
-    case MeshFormat::Glb:
-      return "glb";
-    case MeshFormat::Gltf:
-      return "gltf";
-    case MeshFormat::Obj:
-      return "obj";
-    case MeshFormat::Ply:
-      return "ply";
-    case MeshFormat::Off:
-      return "off";
-    case MeshFormat::Stl:
-      return "stl";
-  }
-  return "?";
-}
+const char* to_string(MeshFormat f) { return enum_name(kMeshFormatNames, f); }
 
 namespace {
 MeshFormat require_format(const std::string& path) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "meshprep/mesh.h"
+#include "meshprep/util/enum_names.h"
 
 namespace meshprep {
 
@@ -24,6 +25,12 @@ struct Diagnostics {
 };
 
 enum class MeshFormat { Glb, Gltf, Obj, Ply, Off, Stl };
+inline constexpr EnumTable<MeshFormat, 6> kMeshFormatNames{{{MeshFormat::Glb, "glb"},
+                                                            {MeshFormat::Gltf, "gltf"},
+                                                            {MeshFormat::Obj, "obj"},
+                                                            {MeshFormat::Ply, "ply"},
+                                                            {MeshFormat::Off, "off"},
+                                                            {MeshFormat::Stl, "stl"}}};
 
 /// The format chosen by a path's extension (case-insensitive), if known.
 std::optional<MeshFormat> mesh_format_from_path(const std::string& path);

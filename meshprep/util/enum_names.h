@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -40,6 +41,11 @@ bool enum_parse(const EnumTable<E, N>& table, std::string_view s, E& out) {
   return false;
 }
 
+/// The value named `s`; throws std::invalid_argument("WHAT: 'S' (a | b | ...)")
+/// when it is none of them.
+template <class E, std::size_t N>
+E enum_parse_or_throw(const EnumTable<E, N>& table, std::string_view s, const std::string& what);
+
 /// Every name, in table order (for CLI::IsMember).
 template <class E, std::size_t N>
 std::vector<std::string> enum_names(const EnumTable<E, N>& table) {
@@ -54,6 +60,14 @@ std::string enum_list(const EnumTable<E, N>& table, const char* sep = " | ") {
   std::string out;
   for (const auto& entry : table) out += (out.empty() ? "" : sep) + std::string(entry.second);
   return out;
+}
+
+template <class E, std::size_t N>
+E enum_parse_or_throw(const EnumTable<E, N>& table, std::string_view s, const std::string& what) {
+  E e{};
+  if (!enum_parse(table, s, e))
+    throw std::invalid_argument(what + ": '" + std::string(s) + "' (" + enum_list(table) + ")");
+  return e;
 }
 
 }  // namespace meshprep

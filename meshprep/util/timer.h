@@ -23,15 +23,4 @@ class Timer {
   Clock::time_point start_;
 };
 
-/// Runs `f()` and adds its wall seconds to `*seconds`; returns what f returns.
-template <class F>
-auto timed(double* seconds, F&& f) {
-  struct Add {
-    double* to;
-    Timer t;
-    ~Add() { *to += t.seconds(); }
-  } add{seconds, {}};
-  return f();
-}
-
 }  // namespace meshprep

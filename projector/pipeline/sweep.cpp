@@ -66,16 +66,13 @@ void apply(const std::string& name, const std::string& v, Setting& s) {
     s.faces = std::size_t(positive(name, v, 1));
   else if (name == "depth-res")
     s.depth_res = int(positive(name, v, 16));
-  else if (name == "depth-kind") {
-    if (!parse_depth_kind(v, s.kind))
-      throw std::invalid_argument("--param depth-kind: '" + v + "' (latlong | cubemap)");
-  } else if (name == "depth-encoding") {
-    if (!parse_depth_encoding(v, s.encoding))
-      throw std::invalid_argument("--param depth-encoding: '" + v + "' (f32 | f16 | u16 | rgba8)");
-  } else if (name == "visibility") {
-    if (v != "depth" && v != "ray") throw std::invalid_argument("--param visibility: '" + v + "' (depth | ray)");
-    s.visibility = v == "ray" ? Visibility::Ray : Visibility::Depth;
-  } else if (name == "probes")
+  else if (name == "depth-kind")
+    s.kind = meshprep::enum_parse_or_throw(kDepthKindNames, v, "--param " + name);
+  else if (name == "depth-encoding")
+    s.encoding = meshprep::enum_parse_or_throw(kDepthEncodingNames, v, "--param " + name);
+  else if (name == "visibility")
+    s.visibility = meshprep::enum_parse_or_throw(kVisibilityNames, v, "--param " + name);
+  else if (name == "probes")
     s.probes = std::size_t(positive(name, v, 2));
   else if (name == "spp")
     s.spp = int(positive(name, v, 1));

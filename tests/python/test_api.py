@@ -2,7 +2,6 @@
 import _thread
 import json
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -219,17 +218,17 @@ def test_ctrl_c_interrupts_a_long_call(sample):
     simple = panoprep.load(sample["simple"])
     layout = panoprep.Layout.load(sample["layout"])
     ticks = []
-    timer = threading.Timer(0.05, _thread.interrupt_main)
-    start = time.monotonic()
-    timer.start()
+
+    def press_ctrl_c_once_started(label, pct):
+        ticks.append(pct)
+        if len(ticks) == 1:
+            _thread.interrupt_main()  # as SIGINT: seen at the call's next percentage
+
     with pytest.raises(KeyboardInterrupt):
-        panoprep.silhouette(dense, simple, layout, width=512, walk_samples=400,
-                            progress=lambda label, pct: ticks.append(pct))
-    timer.cancel()
-    assert ticks and ticks[-1] < 100
+        panoprep.silhouette(dense, simple, layout, width=256, walk_samples=400, progress=press_ctrl_c_once_started)
+    assert len(ticks) == 1 and ticks[0] < 100
     # The library is usable after it.
     assert panoprep.silhouette(dense, simple, layout, width=64)["mean"]["coverage_error"] >= 0
-    assert time.monotonic() - start < 60
 
 
 def test_help_reads_like_the_programs():
