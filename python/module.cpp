@@ -396,7 +396,8 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
   m.def(
       "silhouette",
       [](const meshprep::Mesh& dense, const meshprep::Mesh& simple, const PyLayout& layout, int width, int walk_samples,
-         std::size_t pieces, const std::string& images, const py::object& progress) {
+         std::size_t pieces, const std::string& images, double contour_tolerance_deg, double chamfer_cap_deg,
+         const py::object& progress) {
         if (width < 16 || width > 16384 || width % 2) throw UsageError("width must be even, in [16, 16384]");
         if (walk_samples < 0 || walk_samples > 10000) throw UsageError("walk_samples must be in [0, 10000]");
         projector::SilhouetteOptions o;
@@ -404,12 +405,18 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
         o.walk_samples = walk_samples;
         o.by_piece = pieces > 0;
         o.images_dir = images;
+        if (!(contour_tolerance_deg >= 0 && contour_tolerance_deg <= 180) ||
+            !(chamfer_cap_deg >= 0 && chamfer_cap_deg <= 180))
+          throw UsageError("contour_tolerance_deg and chamfer_cap_deg must be in [0, 180]");
+        o.contour_tolerance_deg = contour_tolerance_deg;
+        o.chamfer_cap_deg = chamfer_cap_deg;
         const projector::SilhouetteReport r =
             run_released(progress, [&] { return projector::silhouette(dense, simple, layout.layout, o); });
-        return to_python(projector::silhouette_report_json(r, "", "", width, pieces));
+        return to_python(projector::silhouette_report_json(r, "", "", o, pieces));
       },
       py::arg("dense"), py::arg("simple"), py::arg("layout"), py::kw_only(), py::arg("width") = 1024,
-      py::arg("walk_samples") = 0, py::arg("pieces") = 0, py::arg("images") = "", py::arg("progress") = py::none(),
+      py::arg("walk_samples") = 0, py::arg("pieces") = 0, py::arg("images") = "",
+      py::arg("contour_tolerance_deg") = 0.5, py::arg("chamfer_cap_deg") = 2.0, py::arg("progress") = py::none(),
       "Silhouette error of simple against dense from the layout's probes, views and walk samples, as "
       "`panoprep silhouette`: the report as a dict.");
 

@@ -18,6 +18,7 @@ add_executable(panoprep_tests
   render/renderer_test.cpp
   render/probe_image_test.cpp
   evaluate/metrics_test.cpp
+  evaluate/contour_scores_test.cpp
   meshprep/decimate_test.cpp
   meshprep/radix_sort_test.cpp
   meshprep/spatial_order_test.cpp

@@ -47,6 +47,13 @@ Command add_silhouette_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 10000));
   sub->add_option("--images", o->s.images_dir, "Folder for <viewpoint>_diff.png and <viewpoint>_contours.png");
+  sub->add_option("--contour-tolerance-deg", o->s.contour_tolerance_deg,
+                  "The boundary F-score's tolerance: contour pixels matched within this angle")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--chamfer-cap-deg", o->s.chamfer_cap_deg, "The truncated chamfer's cap on each distance")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
   sub->add_option("--pieces", o->pieces,
                   "Charge the errors to the dense mesh's connected pieces; report the N with the largest shares")
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
@@ -62,10 +69,11 @@ Command add_silhouette_command(CLI::App& app) {
             const meshprep::Mesh dense = meshprep::read_mesh(o->dense), simple = meshprep::read_mesh(o->simple);
             o->s.by_piece = o->pieces > 0;
             const projector::SilhouetteReport r = projector::silhouette(dense, simple, layout, o->s);
-            const nlohmann::json report =
-                projector::silhouette_report_json(r, o->dense, o->simple, o->s.width, o->pieces);
-            std::printf("%zu viewpoints: coverage error %.4f, wrong surface %.4f, contour chamfer %.3f deg\n",
-                        r.viewpoints.size(), r.mean.coverage_error, r.mean.wrong_surface, r.mean.contour_chamfer_deg);
+            const nlohmann::json report = projector::silhouette_report_json(r, o->dense, o->simple, o->s, o->pieces);
+            std::printf(
+                "%zu viewpoints: coverage error %.4f, wrong surface %.4f, contour chamfer %.3f deg, contour F %.3f\n",
+                r.viewpoints.size(), r.mean.coverage_error, r.mean.wrong_surface, r.mean.contour_chamfer_deg,
+                r.mean.contour_f);
             if (o->s.by_piece) print_pieces(r, o->pieces);
             meshprep::write_file_atomic(o->report, report.dump(2) + "\n");
             const bool fail = (o->max_coverage >= 0 && r.mean.coverage_error > o->max_coverage) ||

@@ -152,10 +152,26 @@ double mean_of(const std::vector<double>& d) {
   return d.empty() ? 0.0 : s / d.size();
 }
 
+/// Each contour pixel's angle to the nearest pixel of the other set.
+struct ContourDistances {
+  MaskPixels dense, simple;
+  std::vector<double> from_dense, from_simple;  ///< degrees; empty when either set is
+};
+
+ContourDistances contour_distances(const std::vector<char>& a, const std::vector<char>& b, int W, int H) {
+  ContourDistances d{pixels_of(a, W, H), pixels_of(b, W, H), {}, {}};
+  if (d.dense.dir.empty() || d.simple.dir.empty()) return d;
+  const float cell = static_cast<float>(4.0 * meshprep::kPi / H);  // about four pixels
+  const SphereIndex ia(d.dense.dir, cell), ib(d.simple.dir, cell);
+  d.from_dense = nearest_deg(d.dense.dir, ib);
+  d.from_simple = nearest_deg(d.simple.dir, ia);
+  return d;
+}
+
 /// The chamfer, and with `shares` set each contour pixel's share of it
 /// (added to its z).
-double chamfer_with_shares(const std::vector<char>& a, const std::vector<char>& b, int W, int H, PixelShares* shares) {
-  const MaskPixels pa = pixels_of(a, W, H), pb = pixels_of(b, W, H);
+double chamfer_of(const ContourDistances& d, PixelShares* shares) {
+  const MaskPixels &pa = d.dense, &pb = d.simple;
   if (pa.dir.empty() && pb.dir.empty()) return 0.0;
   if (pa.dir.empty() || pb.dir.empty()) {
     const MaskPixels& p = pa.dir.empty() ? pb : pa;
@@ -163,9 +179,7 @@ double chamfer_with_shares(const std::vector<char>& a, const std::vector<char>& 
       for (const std::size_t i : p.index) (*shares)[i].z += 180.0 / p.index.size();
     return 180.0;
   }
-  const float cell = static_cast<float>(4.0 * meshprep::kPi / H);  // about four pixels
-  const SphereIndex ia(pa.dir, cell), ib(pb.dir, cell);
-  const std::vector<double> da = nearest_deg(pa.dir, ib), db = nearest_deg(pb.dir, ia);
+  const std::vector<double>&da = d.from_dense, &db = d.from_simple;
   if (shares) {
     for (std::size_t k = 0; k < da.size(); ++k) (*shares)[pa.index[k]].z += 0.5 * da[k] / da.size();
     for (std::size_t k = 0; k < db.size(); ++k) (*shares)[pb.index[k]].z += 0.5 * db[k] / db.size();
@@ -173,10 +187,43 @@ double chamfer_with_shares(const std::vector<char>& a, const std::vector<char>& 
   return 0.5 * (mean_of(da) + mean_of(db));
 }
 
+ContourScores scores_of(const ContourDistances& d, double tau_deg, double cap_deg) {
+  ContourScores s;
+  const bool none_a = d.dense.dir.empty(), none_b = d.simple.dir.empty();
+  if (none_a && none_b) return s;
+  if (none_a || none_b) {
+    s.recall = none_a ? 1.0 : 0.0;
+    s.precision = none_b ? 1.0 : 0.0;
+    s.f = 0.0;
+    s.chamfer_trunc_deg = cap_deg;
+    return s;
+  }
+  auto within = [tau_deg](const std::vector<double>& v) {
+    std::size_t n = 0;
+    for (const double x : v) n += x <= tau_deg;
+    return double(n) / double(v.size());
+  };
+  auto capped_mean = [cap_deg](const std::vector<double>& v) {
+    double sum = 0;
+    for (const double x : v) sum += std::min(x, cap_deg);  // in order: deterministic
+    return sum / double(v.size());
+  };
+  s.recall = within(d.from_dense);
+  s.precision = within(d.from_simple);
+  s.f = s.precision + s.recall > 0 ? 2 * s.precision * s.recall / (s.precision + s.recall) : 0.0;
+  s.chamfer_trunc_deg = 0.5 * (capped_mean(d.from_dense) + capped_mean(d.from_simple));
+  return s;
+}
+
 }  // namespace
 
 double contour_chamfer_deg(const std::vector<char>& a, const std::vector<char>& b, int W, int H) {
-  return chamfer_with_shares(a, b, W, H, nullptr);
+  return chamfer_of(contour_distances(a, b, W, H), nullptr);
+}
+
+ContourScores contour_scores(const std::vector<char>& dense, const std::vector<char>& simple, int W, int H,
+                             double tau_deg, double cap_deg) {
+  return scores_of(contour_distances(dense, simple, W, H), tau_deg, cap_deg);
 }
 
 ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView& simple, const SilhouetteOptions& opt,
@@ -207,7 +254,11 @@ ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView&
     for (glm::dvec3& v : *shares) v.x /= uni, v.y /= uni;
   const std::vector<char> ca = contour_pixels(dense, opt.contour_threshold),
                           cb = contour_pixels(simple, opt.contour_threshold);
-  r.contour_chamfer_deg = chamfer_with_shares(ca, cb, W, H, shares);
+  const ContourDistances cd = contour_distances(ca, cb, W, H);
+  r.contour_chamfer_deg = chamfer_of(cd, shares);
+  const ContourScores cs = scores_of(cd, opt.contour_tolerance_deg, opt.chamfer_cap_deg);
+  r.contour_f = cs.f, r.contour_precision = cs.precision, r.contour_recall = cs.recall;
+  r.contour_chamfer_trunc_deg = cs.chamfer_trunc_deg;
   if (diff) {
     *diff = Image(W, H, 3);
     for (std::size_t i = 0; i < dense.dist.size(); ++i) {
@@ -320,12 +371,15 @@ std::vector<PieceSilhouette> pieces_with_a_share(const meshprep::Mesh& dense,
 
 std::ostream& operator<<(std::ostream& os, const ViewpointSilhouette& v) {
   return os << v.name << " " << meshprep::Xyz{v.position} << ": coverage " << v.coverage_error << ", wrong surface "
-            << v.wrong_surface << ", chamfer " << v.contour_chamfer_deg << " deg";
+            << v.wrong_surface << ", chamfer " << v.contour_chamfer_deg << " deg, contour F " << v.contour_f << " (P "
+            << v.contour_precision << ", R " << v.contour_recall << "), truncated chamfer "
+            << v.contour_chamfer_trunc_deg << " deg";
 }
 
 std::ostream& operator<<(std::ostream& os, const SilhouetteOptions& o) {
   os << "SilhouetteOptions[" << o.width << " wide, depth tolerance " << o.depth_tolerance << ", contour threshold "
-     << o.contour_threshold << ", " << o.walk_samples << " walk samples, seed " << o.seed;
+     << o.contour_threshold << ", contour F within " << o.contour_tolerance_deg << " deg, chamfer capped at "
+     << o.chamfer_cap_deg << " deg, " << o.walk_samples << " walk samples, seed " << o.seed;
   if (!o.images_dir.empty()) os << ", images in " << o.images_dir;
   return os << (o.by_piece ? ", by piece" : "") << "]";
 }
@@ -387,6 +441,10 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
     rep.mean.coverage_error += r.coverage_error / rep.viewpoints.size();
     rep.mean.wrong_surface += r.wrong_surface / rep.viewpoints.size();
     rep.mean.contour_chamfer_deg += r.contour_chamfer_deg / rep.viewpoints.size();
+    rep.mean.contour_f += r.contour_f / rep.viewpoints.size();
+    rep.mean.contour_precision += r.contour_precision / rep.viewpoints.size();
+    rep.mean.contour_recall += r.contour_recall / rep.viewpoints.size();
+    rep.mean.contour_chamfer_trunc_deg += r.contour_chamfer_trunc_deg / rep.viewpoints.size();
   }
   if (opt.by_piece) {
     rep.pieces = pieces_with_a_share(dense, piece_of, piece_share);

@@ -19,8 +19,8 @@
 
 #include "meshprep/mesh.h"
 #include "projector/image/image.h"
-#include "projector/scene/layout.h"
 #include "projector/raytrace/ray_scene.h"
+#include "projector/scene/layout.h"
 
 namespace projector {
 
@@ -43,11 +43,31 @@ std::vector<char> contour_pixels(const DepthView& v, double threshold = 0.05);
 /// the same lat-long size (exact angles between pixel centres).
 double contour_chamfer_deg(const std::vector<char>& a, const std::vector<char>& b, int width, int height);
 
+/// The contour measures between the dense mesh's contour pixels `dense`
+/// and the simplified one's `simple` (docs/metrics.md). Distances are
+/// great-circle angles between pixel centres, each pixel's to the nearest
+/// pixel of the other set.
+///   recall    = the share of dense pixels with a simple pixel within tau,
+///   precision = the share of simple pixels with a dense pixel within tau,
+///   f         = 2 P R / (P + R) (0 when both are 0),
+///   chamfer_trunc_deg = the mean of the two directions' means of each
+///               distance capped at `cap_deg`.
+/// No contour on either side: all 1 and 0 degrees; on one side only: the
+/// empty side's measure 1, the other's 0, f 0, and the truncated chamfer cap_deg.
+struct ContourScores {
+  double precision = 1, recall = 1, f = 1;
+  double chamfer_trunc_deg = 0;
+};
+ContourScores contour_scores(const std::vector<char>& dense, const std::vector<char>& simple, int width, int height,
+                             double tau_deg = 0.5, double cap_deg = 2.0);
+
 struct SilhouetteOptions {
   int width = 1024;               ///< lat-long width of the depth renders
   double depth_tolerance = 0.02;  ///< wrong surface beyond this fraction of the dense distance
   double contour_threshold = 0.05;
-  int walk_samples = 0;  ///< extra viewpoints sampled in the walk volumes
+  double contour_tolerance_deg = 0.5;  ///< tau of the boundary F-score, degrees
+  double chamfer_cap_deg = 2.0;        ///< each distance's cap in the truncated chamfer, degrees
+  int walk_samples = 0;                ///< extra viewpoints sampled in the walk volumes
   std::uint64_t seed = 1;
   std::string images_dir;  ///< when set: <name>_diff.png and <name>_contours.png
   /// Also charge every erring pixel to the dense mesh's connected piece that
@@ -59,6 +79,10 @@ struct ViewpointSilhouette {
   std::string name;
   glm::dvec3 position{0.0};
   double coverage_error = 0, wrong_surface = 0, contour_chamfer_deg = 0;
+  /// The boundary F-score at contour_tolerance_deg and its parts, and the
+  /// truncated chamfer (ContourScores; the mean's are the viewpoints' means;
+  /// not charged to pieces).
+  double contour_f = 0, contour_precision = 0, contour_recall = 0, contour_chamfer_trunc_deg = 0;
 };
 
 /// The share of the mean metrics that one connected piece of the dense mesh

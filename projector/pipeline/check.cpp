@@ -26,6 +26,7 @@ void for_each_budget(B& b, F f) {
   f("max_faces", b.max_faces);
   f("max_wrong_surface", b.max_wrong_surface);
   f("max_contour_chamfer_deg", b.max_contour_chamfer_deg);
+  f("min_contour_f", b.min_contour_f);
   f("min_ws_psnr_db", b.min_ws_psnr_db);
   f("max_fallback_fraction", b.max_fallback_fraction);
 }
@@ -137,7 +138,7 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
     };
     add("faces", b.max_faces, double(simple.face_count()), true, "faces");
     EvaluateOptions eo;
-    eo.silhouette = b.max_wrong_surface || b.max_contour_chamfer_deg;
+    eo.silhouette = b.max_wrong_surface || b.max_contour_chamfer_deg || b.min_contour_f;
     eo.silhouette_options.width = opt.silhouette_width;
     eo.score = b.min_ws_psnr_db || b.max_fallback_fraction;
     std::optional<meshprep::Mesh> dense;
@@ -148,6 +149,7 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
       add("wrong_surface", b.max_wrong_surface, m.wrong_surface, true, "wrong surface against the dense mesh");
       add("contour_chamfer_deg", b.max_contour_chamfer_deg, m.contour_chamfer_deg, true,
           "contour chamfer against the dense mesh");
+      add("contour_f", b.min_contour_f, m.contour_f, false, "contour F-score against the dense mesh");
     }
     if (e.score) {
       const ProbeScore& m = e.score->mean;

@@ -23,7 +23,8 @@ inline CheckStatus worst(CheckStatus a, CheckStatus b) { return a > b ? a : b; }
 
 /// Absent: not checked. A scene's budgets override the drop's one by one.
 struct Budgets {
-  std::optional<double> max_faces, max_wrong_surface, max_contour_chamfer_deg, min_ws_psnr_db, max_fallback_fraction;
+  std::optional<double> max_faces, max_wrong_surface, max_contour_chamfer_deg, min_contour_f, min_ws_psnr_db,
+      max_fallback_fraction;
 };
 
 struct DropScene {
@@ -45,7 +46,7 @@ Manifest read_manifest(const std::string& path);
 /// limit) or fail; code "input" for a scene that could not be read (value
 /// and limit 0, the reason in the message).
 struct DropCheck {
-  std::string code;  ///< faces, wrong_surface, contour_chamfer_deg, ws_psnr_db, fallback_fraction, input
+  std::string code;  ///< faces, wrong_surface, contour_chamfer_deg, contour_f, ws_psnr_db, fallback_fraction, input
   CheckStatus status = CheckStatus::Pass;
   double value = 0, limit = 0;
   std::string message;

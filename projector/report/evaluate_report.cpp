@@ -14,8 +14,14 @@ nlohmann::json silhouette_metrics_json(double coverage, double wrong_surface, do
 
 namespace {
 
+/// A viewpoint's (or the mean's) metrics, with the contour F-score and the truncated chamfer.
 nlohmann::json metrics_of(const ViewpointSilhouette& v) {
-  return silhouette_metrics_json(v.coverage_error, v.wrong_surface, v.contour_chamfer_deg);
+  nlohmann::json j = silhouette_metrics_json(v.coverage_error, v.wrong_surface, v.contour_chamfer_deg);
+  j["contour_f"] = json_number(v.contour_f);
+  j["contour_precision"] = json_number(v.contour_precision);
+  j["contour_recall"] = json_number(v.contour_recall);
+  j["contour_chamfer_trunc_deg"] = json_number(v.contour_chamfer_trunc_deg);
+  return j;
 }
 
 nlohmann::json pieces_json(const SilhouetteReport& r, std::size_t n) {
@@ -43,7 +49,7 @@ nlohmann::json probe_score_json(const ProbeScore& p) {
 }  // namespace
 
 nlohmann::json silhouette_report_json(const SilhouetteReport& r, const std::string& dense, const std::string& simple,
-                                      int width, std::size_t pieces) {
+                                      const SilhouetteOptions& opt, std::size_t pieces) {
   nlohmann::json vps = nlohmann::json::array();
   for (const auto& v : r.viewpoints) {
     nlohmann::json j = metrics_of(v);
@@ -51,12 +57,19 @@ nlohmann::json silhouette_report_json(const SilhouetteReport& r, const std::stri
     j["position"] = {v.position.x, v.position.y, v.position.z};
     vps.push_back(j);
   }
-  nlohmann::json report = {{"dense", dense},    {"simple", simple},           {"width", width},
-                           {"viewpoints", vps}, {"mean", metrics_of(r.mean)}, {"seconds", r.seconds}};
+  nlohmann::json report = {{"dense", dense},
+                           {"simple", simple},
+                           {"width", opt.width},
+                           {"contour_tolerance_deg", opt.contour_tolerance_deg},
+                           {"chamfer_cap_deg", opt.chamfer_cap_deg},
+                           {"viewpoints", vps},
+                           {"mean", metrics_of(r.mean)},
+                           {"seconds", r.seconds}};
   if (pieces > 0) {
     report["pieces"] = pieces_json(r, pieces);
     report["pieces_with_a_share"] = r.pieces.size();
-    report["unattributed"] = metrics_of(r.unattributed);
+    const ViewpointSilhouette& u = r.unattributed;
+    report["unattributed"] = silhouette_metrics_json(u.coverage_error, u.wrong_surface, u.contour_chamfer_deg);
   }
   return report;
 }

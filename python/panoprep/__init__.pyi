@@ -90,6 +90,8 @@ def silhouette(
     walk_samples: int = 0,
     pieces: int = 0,
     images: str = "",
+    contour_tolerance_deg: float = 0.5,
+    chamfer_cap_deg: float = 2.0,
     progress: Progress = None,
 ) -> dict[str, Any]: ...
 def score(

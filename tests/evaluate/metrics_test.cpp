@@ -346,8 +346,8 @@ TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
   EXPECT_EQ(printed.str().rfind("piece 1 (" + std::to_string(sphere_faces) + " faces, Box3[(", 0), 0u) << printed.str();
   opts << o;
   EXPECT_EQ(opts.str(),
-            "SilhouetteOptions[1024 wide, depth tolerance 0.02, contour threshold 0.05, 0 walk samples, "
-            "seed 1, by piece]");
+            "SilhouetteOptions[1024 wide, depth tolerance 0.02, contour threshold 0.05, contour F within 0.5 deg, "
+            "chamfer capped at 2 deg, 0 walk samples, seed 1, by piece]");
   EXPECT_NEAR(p.bounds.center().x, 3.0, 1e-9);
   EXPECT_NEAR(p.wrong_surface, r.mean.wrong_surface, 1e-12) << "the rim over the wall is the sphere's";
   for (const PieceSilhouette& q : r.pieces) EXPECT_NE(q.piece, 0u) << "the left sphere did not change";

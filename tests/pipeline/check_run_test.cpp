@@ -110,3 +110,23 @@ TEST(Evaluate, TheSilhouetteNeedsADenseMeshAndScoresNeedImages) {
   s << same;
   EXPECT_EQ(s.str().rfind("Evaluation[silhouette ", 0), 0u) << s.str();
 }
+
+TEST(CheckRun, AContourFBudgetIsJudgedFromTheSilhouette) {
+  testutil::ScratchDir dir;
+  meshprep::write_mesh(testutil::make_sphere(48, 24, 1.0), dir.path("dense.glb"));
+  meshprep::write_mesh(testutil::make_sphere(6, 3, 1.0), dir.path("simple.glb"));
+  testutil::write_text(dir.path("layout.json"), R"({"version": 1, "probes": [{"name": "p0", "position": [0, 0, 4]}]})");
+  testutil::write_text(dir.path("drop.json"), R"({"version": 1, "scenes": [
+    {"name": "same", "dense": "dense.glb", "simple": "dense.glb", "layout": "layout.json",
+     "budgets": {"min_contour_f": 0.9}},
+    {"name": "coarse", "dense": "dense.glb", "simple": "simple.glb", "layout": "layout.json",
+     "budgets": {"min_contour_f": 0.9}}]})");
+  const CheckRun run = run_check(read_manifest(dir.path("drop.json")), {});
+  ASSERT_EQ(run.scenes.size(), 2u);
+  ASSERT_EQ(run.scenes[0].checks.size(), 1u);
+  EXPECT_EQ(run.scenes[0].checks[0].code, "contour_f");
+  EXPECT_EQ(run.scenes[0].checks[0].value, 1.0);
+  EXPECT_EQ(run.scenes[0].status, CheckStatus::Pass);
+  EXPECT_EQ(run.scenes[1].status, CheckStatus::Fail) << run.scenes[1];
+  EXPECT_LT(run.scenes[1].checks[0].value, 0.9);
+}
