@@ -10,7 +10,6 @@
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <array>
-#include <chrono>
 #include <vector>
 
 namespace bench {

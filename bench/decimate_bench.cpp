@@ -18,7 +18,6 @@
 #include <meshoptimizer.h>
 
 #include <cctype>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>

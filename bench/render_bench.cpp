@@ -8,7 +8,6 @@
 // skips the quality cases (for profiling the pixel loop).
 #include <tbb/parallel_for.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -90,30 +90,23 @@ py::object to_python(const nlohmann::json& j) {
   return json.attr("loads")(j.dump());
 }
 
-/// (n, 3) C-contiguous array of `T`; throws UsageError naming `what`.
+/// `a` as a C-contiguous (n, 3) array of T; throws UsageError naming `what` for another
+/// shape, or for a dtype that is not numbers (integers when T is).
 template <class T>
 py::array_t<T, py::array::c_style> rows_of_three(const py::handle& a, const char* what) {
-  if (!py::isinstance<py::array>(a) && !py::isinstance<py::sequence>(a))
-    throw UsageError(std::string(what) + " must be an array of shape (n, 3)");
   const py::array arr = py::array::ensure(a);
   if (!arr || arr.ndim() != 2 || arr.shape(1) != 3) throw UsageError(std::string(what) + " must have shape (n, 3)");
-  const py::dtype want = py::dtype::of<T>();
   const char kind = arr.dtype().kind();
-  if (std::is_floating_point<T>::value ? (kind != 'f' && kind != 'i' && kind != 'u') : (kind != 'i' && kind != 'u'))
+  const bool integer = kind == 'i' || kind == 'u';
+  if (!integer && !(std::is_floating_point<T>::value && kind == 'f'))
     throw UsageError(std::string(what) + " must be of " + (std::is_floating_point<T>::value ? "numbers" : "integers") +
                      ", not dtype " + py::str(arr.dtype()).cast<std::string>());
-  (void)want;
   return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(arr);
 }
 
 meshprep::Mesh mesh_from_arrays(const py::handle& positions, const py::handle& faces) {
   const auto p = rows_of_three<double>(positions, "positions");
-  const py::array f_in = py::array::ensure(faces);
-  if (!f_in || f_in.ndim() != 2 || f_in.shape(1) != 3) throw UsageError("faces must have shape (m, 3)");
-  const char kind = f_in.dtype().kind();
-  if (kind != 'i' && kind != 'u')
-    throw UsageError("faces must be of integers, not dtype " + py::str(f_in.dtype()).cast<std::string>());
-  const auto f = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(f_in);
+  const auto f = rows_of_three<std::int64_t>(faces, "faces");
   meshprep::Mesh m;
   const auto pr = p.unchecked<2>();
   m.positions.resize(std::size_t(pr.shape(0)));
@@ -291,7 +284,6 @@ PYBIND11_MODULE(_panoprep, m) {
          const py::object& progress) {
         if (faces == 0 && ratio <= 0 && max_error_deg < 0) throw UsageError("give faces=N, ratio=R or max_error_deg=E");
         if (faces > 0 && ratio > 0) throw UsageError("faces and ratio exclude each other");
-        if (ratio != 0 && !(ratio > 0 && ratio <= 1)) throw UsageError("ratio must be above 0 and at most 1");
         if (max_error_deg > 180) throw UsageError("max_error_deg must be at most 180");
         if (cull && !layout) throw UsageError("cull needs a layout");
         if (cull_samples < 0 || cull_samples > 4096) throw UsageError("cull_samples must be in [0, 4096]");

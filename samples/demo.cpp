@@ -1,6 +1,5 @@
 #include "samples/demo.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 

@@ -1,5 +1,4 @@
 // panoprep render MESH --layout L (--at X,Y,Z | --probe NAME) -o OUT
-#include <chrono>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>

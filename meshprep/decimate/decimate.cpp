@@ -1,6 +1,5 @@
 #include "meshprep/decimate.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ostream>

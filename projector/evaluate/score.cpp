@@ -1,7 +1,6 @@
 #include "projector/evaluate/score.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <ostream>

@@ -1,6 +1,5 @@
 #include "projector/pipeline/check.h"
 
-#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <ostream>

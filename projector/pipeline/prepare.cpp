@@ -95,11 +95,9 @@ const HiddenFaces& Preparer::hidden() {
   if (hidden_) return *hidden_;
   if (!layout_) throw std::invalid_argument("prepare: culling needs a layout");
   const meshprep::Mesh& m = cleaned();
-  meshprep::Timer t;
   show(setup_.cull_options);
   hidden_ = hidden_faces(m, *layout_, setup_.cull_options, &cull_report_);
   show(cull_report_);
-  cull_seconds_ = t.seconds();
   return *hidden_;
 }
 
@@ -119,7 +117,7 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
     p.decimate_options.hidden_sources = h.sources;
     p.decimate_options.hidden_margin = h.margin;
     p.cull = cull_report_;
-    p.seconds.cull = cull_seconds_;
+    p.seconds.cull = cull_report_.seconds;
   }
   if (in_place) {
     p.mesh = std::move(mesh_);

@@ -112,8 +112,7 @@ class Preparer {
   meshprep::CleanReport clean_report_;
   double clean_seconds_ = 0;
   std::optional<HiddenFaces> hidden_;
-  CullReport cull_report_;
-  double cull_seconds_ = 0;
+  CullReport cull_report_;  ///< its seconds are the cull stage's
 };
 
 /// One run on `mesh`.

@@ -1,7 +1,6 @@
 #include "projector/pipeline/sweep.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>

@@ -52,7 +52,7 @@ struct Api {
 };
 
 /// Loads the module (next to the executable, else where the build put it);
-/// throws std::runtime_error naming what was tried when it cannot.
+/// throws std::runtime_error naming each place looked in when it cannot.
 const Api& api();
 
 /// Writes `path` through a temporary beside it (same extension: it picks
