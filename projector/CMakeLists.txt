@@ -23,6 +23,7 @@ add_library(projector
   pipeline/bake.cpp
   pipeline/fallback_authoring.cpp
   pipeline/check.cpp
+  pipeline/scene_checks.cpp
   pipeline/sweep.cpp
   pipeline/evaluate.cpp
   report/html_report.cpp

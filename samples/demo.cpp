@@ -12,10 +12,12 @@
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/bake.h"
+#include "projector/pipeline/check.h"
 #include "projector/pipeline/fallback_authoring.h"
 #include "projector/pipeline/prepare.h"
 #include "projector/render/reference.h"
 #include "projector/render/renderer.h"
+#include "projector/report/check_report.h"
 #include "projector/report/html_report.h"
 #include "projector/scene/layout.h"
 #include "samples/sample_scene.h"
@@ -70,10 +72,10 @@ DemoResult run_demo(const DemoOptions& opt) {
     timings.push_back({what, fmt(t.seconds())});
   };
 
-  meshprep::log::info("[1/7] sample scene");
+  meshprep::log::info("[1/8] sample scene");
   SampleOptions so;
   so.detail = opt.detail;
-  so.reference_width = 0;  // baked below, with the views, at the preview width
+  so.reference_width = opt.preview_width;  // the drop's scores need them; the demo's own (with views) below
   SampleFiles files;
   meshprep::Mesh dense, simple;
   projector::Layout layout;
@@ -87,7 +89,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::log::info("  dense: " + std::to_string(ds.faces) +
                       " faces; low-poly stand-in: " + std::to_string(ss.faces) + " faces");
 
-  meshprep::log::info("[2/7] decimation of the dense mesh to 1 % and to the stand-in's face count");
+  meshprep::log::info("[2/8] decimation of the dense mesh to 1 % and to the stand-in's face count");
   projector::Preparer preparer(dense, &layout);
   auto decimate_to = [&](std::size_t faces, meshprep::Mesh& m) {
     projector::PrepareOptions o;
@@ -105,7 +107,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   meshprep::write_mesh(decimated, (out / "plaza_decimated.glb").string());
   meshprep::write_mesh(matched, (out / "plaza_matched.glb").string());
 
-  meshprep::log::info("[3/7] reference 360 images of the dense mesh (the offline renders' stand-in)");
+  meshprep::log::info("[3/8] reference 360 images of the dense mesh (the offline renders' stand-in)");
   projector::BakeReferenceOptions ref;
   ref.width = opt.preview_width;
   projector::Layout with_color;
@@ -113,7 +115,7 @@ DemoResult run_demo(const DemoOptions& opt) {
             std::to_string(ref.width) + " px",
         [&] { with_color = projector::bake_references(dense, layout, (out / "reference").string(), ref); });
 
-  meshprep::log::info("[4/7] depth maps of the low-poly mesh");
+  meshprep::log::info("[4/8] depth maps of the low-poly mesh");
   projector::BakeDepthOptions bd;
   bd.res = 2048;
   projector::Layout with_depth, with_depth_matched;
@@ -123,7 +125,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     with_depth_matched = projector::bake_depth_maps(matched, with_color, (out / "depth_matched").string(), bd);
   });
 
-  meshprep::log::info("[5/7] multiprobe renders in every view mode");
+  meshprep::log::info("[5/8] multiprobe renders in every view mode");
   std::vector<std::pair<std::string, std::string>> overview, refs, modes, exact;
   {
     const projector::RayScene scene(dense), scene_low(simple);
@@ -214,7 +216,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     exact.emplace_back("images/view0_reference.png", "view 0, reference render of the dense mesh");
   });
 
-  meshprep::log::info("[6/7] scores: silhouette against the dense mesh, images against the probes");
+  meshprep::log::info("[6/8] scores: silhouette against the dense mesh, images against the probes");
   projector::SilhouetteReport sil, sil_dec, sil_matched;
   projector::ScoreReport at_probe, loo, at_probe_matched, loo_matched;
   timed("silhouette: the stand-in and both decimations against dense, " +
@@ -243,7 +245,15 @@ DemoResult run_demo(const DemoOptions& opt) {
     loo_matched = projector::score(matched, files.layout, with_depth_matched, sc);
   });
 
-  meshprep::log::info("[7/7] report");
+  meshprep::log::info("[7/8] batch check of the sample's art drop");
+  projector::CheckRun check;
+  const std::string check_dir = (out / "check").string();
+  timed("check: the sample's art drop", [&] {
+    check = projector::run_check(projector::read_manifest(files.manifest), {});
+    projector::write_check_reports(check, check_dir);
+  });
+
+  meshprep::log::info("[8/8] report");
   projector::HtmlReport r("panoprep demo: the sample plaza");
   r.paragraph("Sample " + std::string(files.generated ? "generated now" : "reused from an earlier run") + " in " +
               fs::path(files.dense).parent_path().string() + ". Layout: " + std::to_string(layout.probes.size()) +
@@ -351,6 +361,20 @@ DemoResult run_demo(const DemoOptions& opt) {
     }
     r.figures(figs, 420);
   }
+  r.heading("Batch check of the sample's art drop");
+  r.raw(
+      "<p>The sample's drop.json: one scene that passes and four that fail one way each. The lead's page: <a "
+      "href=\"check/report.html\">check/report.html</a>.</p>");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& v : check.scenes) {
+      std::string failed;
+      for (const auto& c : v.checks)
+        if (c.status != projector::CheckStatus::Pass) failed += (failed.empty() ? "" : "; ") + c.message;
+      rows.push_back({v.name, projector::to_string(v.status), failed, fmt(v.seconds)});
+    }
+    r.table({"scene", "verdict", "what to do", "seconds"}, rows);
+  }
   r.heading("Timings");
   timings.push_back(
       {"render pixel loop alone: " + std::to_string(render_pixels) + " pixels",
@@ -358,6 +382,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.table({"stage", "seconds"}, timings);
   DemoResult res;
   res.report_html = (out / "report.html").string();
+  res.check_html = (fs::path(check_dir) / "report.html").string();
   meshprep::write_file_atomic(res.report_html, r.str());
   res.seconds = t0.seconds();
   return res;

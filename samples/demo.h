@@ -15,6 +15,7 @@ struct DemoOptions {
 
 struct DemoResult {
   std::string report_html;
+  std::string check_html;  ///< the batch check of the sample's drop
   double seconds = 0;
 };
 

@@ -4,14 +4,13 @@
 #include <filesystem>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "meshprep/algo/constants.h"
 #include "meshprep/io/mesh_io.h"
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "projector/pipeline/bake.h"
 #include "samples/builder.h"
+#include "samples/sample_drop.h"
 
 namespace samples {
 
@@ -19,7 +18,7 @@ namespace {
 
 using meshprep::kPi;
 /// Bumped whenever the generated scene changes, so caches are rebuilt.
-constexpr int kGeneratorVersion = 2;
+constexpr int kGeneratorVersion = 3;
 
 glm::dvec3 revolve(double r, double y, double theta, const glm::dvec3& c) {
   return c + glm::dvec3(r * std::sin(theta), y, r * std::cos(theta));
@@ -287,7 +286,7 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
         << opt.reference_width << "\n";
   std::error_code ec;
   if (!force && fs::exists(stamp_path, ec) && fs::exists(f.dense, ec) && fs::exists(f.simple, ec) &&
-      fs::exists(f.layout, ec) && fs::exists(f.manifest, ec) &&
+      fs::exists(f.layout, ec) && fs::exists(f.manifest, ec) && fs::exists(fs::path(dir) / "hall.glb", ec) &&
       (opt.reference_width == 0 || fs::exists(fs::path(dir) / "ref" / "layout.json", ec))) {
     try {
       if (meshprep::read_file(stamp_path) == stamp.str()) return f;
@@ -302,8 +301,6 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
   meshprep::write_mesh(dense.mesh, f.dense);
   meshprep::write_mesh(simple.mesh, f.simple);
   projector::Layout layout = dense.layout;
-  nlohmann::json budgets = {{"max_faces", 20000}, {"max_wrong_surface", 0.02}, {"max_contour_chamfer_deg", 0.3}};
-  nlohmann::json plaza_budgets = {{"max_faces", 5000}};
   if (opt.reference_width > 0) {
     // The offline renders' stand-in: without colour images at the probes
     // the manifest's score budgets cannot be judged (check fails the scene).
@@ -311,23 +308,9 @@ SampleFiles write_sample(const std::string& dir, const SampleOptions& opt, bool 
     ref.width = opt.reference_width;
     ref.views = false;  // the budgets score at the probes (leave one out)
     layout = projector::bake_references(dense.mesh, dense.layout, (fs::path(dir) / "ref").string(), ref);
-    budgets["min_ws_psnr_db"] = 25.0;
-    budgets["max_fallback_fraction"] = 0.02;
-    // Leave-one-out WS-PSNR is bounded by projection itself here: the dense
-    // mesh scores 24.7 dB against its own references at detail 1 (parallax
-    // and shading between probes), out of reach of the drop's 25 dB.
-    plaza_budgets["min_ws_psnr_db"] = 22.0;
   }
   projector::write_layout(f.layout, layout);  // image paths relative to plaza.json
-  nlohmann::json manifest = {{"version", 1},
-                             {"budgets", budgets},
-                             {"scenes",
-                              {{{"name", "plaza"},
-                                {"dense", "plaza_dense.glb"},
-                                {"simple", "plaza_low.glb"},
-                                {"layout", "plaza.json"},
-                                {"budgets", plaza_budgets}}}}};
-  meshprep::write_file_atomic(f.manifest, manifest.dump(2) + "\n");
+  write_sample_drop(dir, f, dense, layout, opt);
   meshprep::write_file_atomic(stamp_path, stamp.str());
   f.generated = true;
   return f;

@@ -40,9 +40,9 @@ struct SampleFiles {
 };
 
 /// Writes `dir`/plaza_dense.glb, plaza_low.glb (detail 0.02), plaza.json
-/// (layout), drop.json (art-drop manifest) and, with a reference width,
-/// ref/<probe>.exr (the dense mesh's colour at each probe, which plaza.json
-/// names). Reuses files written by the same generator version with the same
+/// (layout), the art drop (drop.json and its scenes' files: sample_drop.h)
+/// and, with a reference width, ref/<probe>.exr (the dense mesh's colour at
+/// each probe, which plaza.json names). Reuses files written by the same generator version with the same
 /// options unless `force`.
 SampleFiles write_sample(const std::string& dir, const SampleOptions& opt = {}, bool force = false);
 

@@ -29,6 +29,7 @@ add_executable(panoprep_tests
   pipeline/sweep_test.cpp
   pipeline/prepare_test.cpp
   pipeline/check_run_test.cpp
+  pipeline/scene_checks_test.cpp
   meshprep/progress_test.cpp
   meshprep/util_test.cpp
 )
@@ -39,10 +40,16 @@ gtest_discover_tests(panoprep_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 foreach(case info_json info_text info_missing_file info_malformed info_unknown_extension usage_errors help quiet convert
              bake_and_render clean_and_decimate
-             sample_and_demo)
+             sample_and_demo check_report_page)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:panoprep>
                                     ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
+
+# The sample's drop on a one-node Slurm cluster started by the test (skips,
+# saying why, only where the daemons cannot start).
+add_test(NAME farm.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:panoprep>
+                                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(farm.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 
 if(PANOPREP_PYTHON)
   # The Python API under Debian's interpreter, against this build's module and program.

@@ -1,5 +1,6 @@
 #include "projector/pipeline/check.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <ostream>
@@ -12,6 +13,8 @@
 #include "meshprep/util/progress.h"
 #include "meshprep/util/timer.h"
 #include "projector/pipeline/evaluate.h"
+#include "projector/raytrace/ray_scene.h"
+#include "projector/render/renderer.h"
 #include "projector/scene/json_input.h"
 #include "projector/scene/layout.h"
 
@@ -28,6 +31,7 @@ void for_each_budget(B& b, F f) {
   f("min_contour_f", b.min_contour_f);
   f("min_ws_psnr_db", b.min_ws_psnr_db);
   f("max_fallback_fraction", b.max_fallback_fraction);
+  f("max_uncovered_fraction", b.max_uncovered_fraction);
 }
 }  // namespace
 
@@ -75,18 +79,90 @@ void read_budgets(const JsonInput& in, const json& j, const std::string& where, 
   });
 }
 
+/// What a budget measures, and what to do when it is not met.
+struct BudgetText {
+  const char* code;
+  const char* what;
+  const char* todo;
+};
+constexpr BudgetText kBudgetTexts[] = {
+    {"faces", "faces", "decimate further (panoprep decimate --faces at the limit)"},
+    {"wrong_surface", "wrong surface against the dense mesh",
+     "keep faces where the outline errs (panoprep silhouette --pieces names the pieces)"},
+    {"contour_chamfer_deg", "contour chamfer against the dense mesh",
+     "keep faces where the outline errs (panoprep silhouette --pieces names the pieces)"},
+    {"contour_f", "contour F-score against the dense mesh",
+     "keep faces where the outline errs (panoprep silhouette --pieces names the pieces)"},
+    {"ws_psnr_db", "WS-PSNR against the probes' images (leave one out)",
+     "see where the projection errs (panoprep score --images) and fix the silhouette or the probes there"},
+    {"fallback_fraction", "fallback fraction (leave one out)",
+     "add probes where no other sees, or author fallback colours (panoprep author-fallback)"},
+};
+
 /// A budget's verdict: `upper` limits are maxima.
-DropCheck judge(const std::string& code, double value, double limit, bool upper, double margin,
-                const std::string& what) {
+DropCheck judge(const std::string& code, double value, double limit, bool upper, double margin) {
+  const BudgetText* t = &kBudgetTexts[0];
+  for (const BudgetText& b : kBudgetTexts)
+    if (code == b.code) t = &b;
   DropCheck c{code, CheckStatus::Pass, value, limit, ""};
   const bool met = upper ? value <= limit : value >= limit;
   const bool close = upper ? value > limit * (1 - margin) : value < limit * (1 + margin);
   c.status = !met ? CheckStatus::Fail : close ? CheckStatus::Warn : CheckStatus::Pass;
-  c.message = what +
+  c.message = std::string(t->what) +
               (met ? (close ? " is within " + std::to_string(int(margin * 100 + 0.5)) + " % of" : " meets")
                    : (upper ? " is above" : " is below")) +
-              " the budget";
+              " the budget" + (met && !close ? "" : std::string(": ") + t->todo);
   return c;
+}
+
+/// The checks every scene gets (scene_checks.h), and the coverage picture.
+void add_scene_checks(const meshprep::Mesh& dense, const Layout& layout, const Budgets& b, const DropCheckOptions& opt,
+                      std::vector<DropCheck>& checks, std::vector<CheckPicture>& pictures) {
+  const SceneChecker checker(dense, layout, opt.scene_checks);
+  checks.push_back(checker.probe_images());
+  checks.push_back(checker.probe_placement());
+  CoverageResult cov = checker.coverage(b.max_uncovered_fraction.value_or(opt.max_uncovered_fraction));
+  checks.push_back(cov.check);
+  if (!cov.picture.empty())
+    pictures.push_back({"coverage", "coverage from the worst viewpoint: red where no probe sees, else by how many do",
+                        std::move(cov.picture)});
+}
+
+/// Where the report's pictures look from: the layout's first view, else
+/// its first probe.
+std::optional<glm::dvec3> picture_viewpoint(const Layout& layout) {
+  if (!layout.views.empty()) return layout.views.front();
+  if (!layout.probes.empty()) return layout.probes.front().position;
+  return std::nullopt;
+}
+
+/// The report's pictures from one viewpoint: the silhouette difference of
+/// simple against dense and, where the probes have colour images, the
+/// simplified mesh as projected and its probe-index view.
+void add_pictures(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
+                  const DropCheckOptions& opt, SceneVerdict& v) {
+  const std::optional<glm::dvec3> at = picture_viewpoint(layout);
+  if (!at || opt.picture_width <= 0) return;
+  const RayScene dense_scene(dense), simple_scene(simple);
+  Image diff;
+  compare_depth_views(render_depth_view(dense_scene, *at, opt.picture_width),
+                      render_depth_view(simple_scene, *at, opt.picture_width), SilhouetteOptions{}, &diff);
+  v.pictures.push_back({"silhouette",
+                        "silhouette against the dense mesh (red: only dense, blue: only simple, "
+                        "yellow: wrong surface)",
+                        std::move(diff)});
+  if (std::none_of(layout.probes.begin(), layout.probes.end(), [](const Probe& p) { return !p.color.empty(); })) return;
+  RendererOptions ro;
+  ro.bake_res = opt.picture_width * 2;
+  const MultiProbeRenderer renderer(simple, layout, ro);
+  Camera cam;
+  cam.position = *at;
+  cam.width = opt.picture_width;
+  RenderOptions shaded, index;
+  index.mode = ViewMode::ProbeIndex;
+  v.pictures.push_back({"shaded", "projected from the probes", rgb_only(renderer.render(cam, shaded).image)});
+  v.pictures.push_back({"probe_index", "probe-index view: the colour of the probe chosen per pixel",
+                        rgb_only(renderer.render(cam, index).image)});
 }
 
 }  // namespace
@@ -129,35 +205,37 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
   SceneVerdict v;
   v.name = scene.name;
   const Budgets& b = scene.budgets;
+  std::vector<DropCheck> always;  // after the budgets, whatever happens to them
   try {
     const Layout layout = read_layout(scene.layout);
     const meshprep::Mesh simple = meshprep::read_mesh(scene.simple);
-    auto add = [&](const char* code, const std::optional<double>& budget, double value, bool upper, const char* what) {
-      if (budget) v.checks.push_back(judge(code, value, *budget, upper, opt.warn_margin, what));
+    auto add = [&](const char* code, const std::optional<double>& budget, double value, bool upper) {
+      if (budget) v.checks.push_back(judge(code, value, *budget, upper, opt.warn_margin));
     };
-    add("faces", b.max_faces, double(simple.face_count()), true, "faces");
+    add("faces", b.max_faces, double(simple.face_count()), true);
+    const meshprep::Mesh dense = meshprep::read_mesh(scene.dense);
+    add_scene_checks(dense, layout, b, opt, always, v.pictures);
+    add_pictures(dense, simple, layout, opt, v);
     EvaluateOptions eo;
     eo.silhouette = b.max_wrong_surface || b.max_contour_chamfer_deg || b.min_contour_f;
     eo.silhouette_options.width = opt.silhouette_width;
     eo.score = b.min_ws_psnr_db || b.max_fallback_fraction;
-    std::optional<meshprep::Mesh> dense;
-    if (eo.silhouette) dense = meshprep::read_mesh(scene.dense);
-    const Evaluation e = evaluate(simple, dense ? &*dense : nullptr, scene.layout, layout, eo);
+    const Evaluation e = evaluate(simple, eo.silhouette ? &dense : nullptr, scene.layout, layout, eo);
     if (e.silhouette) {
       const ViewpointSilhouette& m = e.silhouette->mean;
-      add("wrong_surface", b.max_wrong_surface, m.wrong_surface, true, "wrong surface against the dense mesh");
-      add("contour_chamfer_deg", b.max_contour_chamfer_deg, m.contour_chamfer_deg, true,
-          "contour chamfer against the dense mesh");
-      add("contour_f", b.min_contour_f, m.contour_f, false, "contour F-score against the dense mesh");
+      add("wrong_surface", b.max_wrong_surface, m.wrong_surface, true);
+      add("contour_chamfer_deg", b.max_contour_chamfer_deg, m.contour_chamfer_deg, true);
+      add("contour_f", b.min_contour_f, m.contour_f, false);
     }
     if (e.score) {
       const ProbeScore& m = e.score->mean;
-      add("ws_psnr_db", b.min_ws_psnr_db, m.ws_psnr_db, false, "WS-PSNR against the probes' images (leave one out)");
-      add("fallback_fraction", b.max_fallback_fraction, m.fallback_fraction, true, "fallback fraction (leave one out)");
+      add("ws_psnr_db", b.min_ws_psnr_db, m.ws_psnr_db, false);
+      add("fallback_fraction", b.max_fallback_fraction, m.fallback_fraction, true);
     }
   } catch (const meshprep::InputError& e) {
-    v.checks.push_back({"input", CheckStatus::Fail, 0, 0, e.what()});
+    always.push_back({"input", CheckStatus::Fail, 0, 0, e.what()});
   }
+  v.checks.insert(v.checks.end(), always.begin(), always.end());
   v.status = CheckStatus::Pass;
   for (const DropCheck& c : v.checks) v.status = worst(v.status, c.status);
   v.seconds = t0.seconds();

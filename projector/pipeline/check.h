@@ -9,22 +9,18 @@
 #include <string>
 #include <vector>
 
-#include "meshprep/util/enum_names.h"
+#include "projector/pipeline/scene_checks.h"
+#include "projector/pipeline/verdict.h"
 
 namespace projector {
-
-/// A verdict, from best to worst.
-enum class CheckStatus { Pass, Warn, Fail };
-inline constexpr meshprep::EnumTable<CheckStatus, 3> kCheckStatusNames{
-    {{CheckStatus::Pass, "pass"}, {CheckStatus::Warn, "warn"}, {CheckStatus::Fail, "fail"}}};
-inline const char* to_string(CheckStatus s) { return meshprep::enum_name(kCheckStatusNames, s); }
-/// The worse of two.
-inline CheckStatus worst(CheckStatus a, CheckStatus b) { return a > b ? a : b; }
 
 /// Absent: not checked. A scene's budgets override the drop's one by one.
 struct Budgets {
   std::optional<double> max_faces, max_wrong_surface, max_contour_chamfer_deg, min_contour_f, min_ws_psnr_db,
       max_fallback_fraction;
+  /// The coverage check's limit (it runs without one, at
+  /// DropCheckOptions::max_uncovered_fraction).
+  std::optional<double> max_uncovered_fraction;
 };
 
 struct DropScene {
@@ -42,42 +38,28 @@ struct Manifest {
 /// no scenes, two scenes of one name.
 Manifest read_manifest(const std::string& path);
 
-/// One budget's verdict: pass, warn (met, but within `warn_margin` of the
-/// limit) or fail; code "input" for a scene that could not be read (value
-/// and limit 0, the reason in the message).
-struct DropCheck {
-  std::string code;  ///< faces, wrong_surface, contour_chamfer_deg, contour_f, ws_psnr_db, fallback_fraction, input
-  CheckStatus status = CheckStatus::Pass;
-  double value = 0, limit = 0;
-  std::string message;
-};
-
-struct SceneVerdict {
-  std::string name;
-  CheckStatus status = CheckStatus::Pass;  ///< the worst of its checks
-  std::vector<DropCheck> checks;
-  double seconds = 0;
-};
-
 /// The budgets set ("Budgets[max_faces 5000, min_ws_psnr_db 25]"; none: "Budgets[none]").
 std::ostream& operator<<(std::ostream& os, const Budgets& b);
 std::ostream& operator<<(std::ostream& os, const DropScene& s);
-/// "wrong_surface pass: 0.0004 against 0.02 (message)".
-std::ostream& operator<<(std::ostream& os, const DropCheck& c);
-/// "SceneVerdict[plaza fail, 3 checks: ...; ..., 1.2 s]".
-std::ostream& operator<<(std::ostream& os, const SceneVerdict& v);
 
 struct DropCheckOptions {
   /// A met budget within this fraction of its limit warns (0.1: faces above
   /// 90 % of max_faces, PSNR below 110 % of its minimum).
   double warn_margin = 0.1;
   int silhouette_width = 1024;  ///< as `panoprep silhouette`
+  /// The coverage limit of scenes without a max_uncovered_fraction budget.
+  double max_uncovered_fraction = 0.02;
+  SceneCheckOptions scene_checks;
+  /// Equirect width of the report's pictures (silhouette difference, the
+  /// projection, probe index); 0: none.
+  int picture_width = 512;
 };
 
 /// Reads the scene's meshes and layout and judges every budget it has:
 /// faces by counting, wrong surface and chamfer by silhouette() from the
 /// layout's probes and views, WS-PSNR and fallback by score() with leave one
-/// out (which needs the probes' colour images).
+/// out (which needs the probes' colour images); then the checks every scene
+/// gets (scene_checks.h): probe_image, probe_placement, coverage.
 SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt);
 
 /// Scenes index, index + count, ... of a manifest (1-based): a CI shard.

@@ -1,6 +1,27 @@
 #include "projector/report/html_report.h"
 
+#include <algorithm>
+
+#include "meshprep/util/file.h"
+
 namespace projector {
+
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string o;
+  o.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    unsigned v = 0;
+    for (std::size_t j = 0; j < 3; ++j) v = v << 8 | (j < n ? static_cast<unsigned char>(bytes[i + j]) : 0u);
+    for (std::size_t j = 0; j < 4; ++j) o += j <= n ? k[(v >> (18 - 6 * j)) & 63] : '=';
+  }
+  return o;
+}
+
+std::string data_uri(const std::string& path, const std::string& mime) {
+  return "data:" + mime + ";base64," + base64(meshprep::read_file(path));
+}
 
 std::string html_escape(const std::string& s) {
   std::string o;

@@ -9,6 +9,12 @@ namespace projector {
 /// Text for HTML or XML, in elements and quoted attributes: & < > " ' escaped.
 std::string html_escape(const std::string& s);
 
+/// RFC 4648 base64 of `bytes` (padded).
+std::string base64(const std::string& bytes);
+/// A data: URI of a file's bytes (`mime`, e.g. "image/png"), for pages that
+/// work offline as one file. Throws meshprep::InputError when unreadable.
+std::string data_uri(const std::string& path, const std::string& mime);
+
 class HtmlReport {
  public:
   explicit HtmlReport(std::string title);

@@ -31,6 +31,8 @@ $normalised
 --- expected
 $(cat "$golden/$1")"
 }
+# scene_count REPORT: the scenes in a check or merge report.
+scene_count() { python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["scenes"]))' "$1"; }
 cube_obj() {
   cat >"$1" <<'OBJ'
 v 0 0 0
@@ -299,11 +301,38 @@ PY
     run 0 sample "$DIR/s" --detail 0.02
     run 0 info --json "$DIR/s/plaza_dense.glb"
     grep -q '"faces"' "$DIR/stdout" || fail "no faces in info"
-    # The sample's own drop passes as it is written: its layout has the
-    # probes' reference images that the score budgets need.
-    run 0 check "$DIR/s/drop.json" --report-dir "$DIR/chk0"
-    grep -Eq '^plaza: (pass|warn)' "$DIR/stdout" || fail "the sample's own drop did not pass: $(cat "$DIR/stdout")"
-    grep -q '"ws_psnr_db"' "$DIR/chk0/report.json" || fail "the sample's drop was not scored"
+    # The sample's own drop: one scene passes, four fail one way each.
+    run 1 check "$DIR/s/drop.json" --report-dir "$DIR/chk0" --junit "$DIR/chk0/junit.xml"
+    grep -q '^plaza: pass$' "$DIR/stdout" || fail "the sample's plaza did not pass: $(cat "$DIR/stdout")"
+    grep -q '^plaza_probe_in_wall: fail; probe_placement fail: probe p7 at (11, 1.7, 23) is inside a closed object' \
+      "$DIR/stdout" || fail "the probe in the wall was not named: $(cat "$DIR/stdout")"
+    python3 - "$DIR/chk0/report.json" <<'PY' || fail "the sample drop's verdicts: $(cat "$DIR/chk0/report.json")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+got = {s["name"]: (s["status"], sorted(c["code"] for c in s["checks"] if c["status"] != "pass")) for s in r["scenes"]}
+want = {"plaza": ("pass", []), "plaza_mobile": ("fail", ["faces"]), "plaza_truncated": ("fail", ["input"]),
+        "plaza_probe_in_wall": ("fail", ["probe_placement"]), "hall_corridor": ("fail", ["coverage"])}
+assert got == want, got
+assert r["status"] == "fail" and r["counts"]["fail"] == 4 and r["counts"]["warn"] == 0, r["counts"]
+assert "ws_psnr_db" in [c["code"] for c in r["scenes"][0]["checks"]], "the plaza was not scored"
+PY
+    grep -q '<testsuites name="panoprep check" tests="29" failures="4">' "$DIR/chk0/junit.xml" ||
+      fail "the sample drop's junit: $(head -3 "$DIR/chk0/junit.xml")"
+    for scene in plaza_mobile plaza_truncated plaza_probe_in_wall hall_corridor; do
+      grep -q "<testsuite name=\"$scene\" tests=\"[0-9]*\" failures=\"1\"" "$DIR/chk0/junit.xml" ||
+        fail "junit: $scene has not one failure"
+    done
+    # Shards 1/2 and 2/2, merged: the unsharded verdicts.
+    run 1 check "$DIR/s/drop.json" --report-dir "$DIR/chk0a" --shard 1/2
+    run 1 check "$DIR/s/drop.json" --report-dir "$DIR/chk0b" --shard 2/2
+    run 1 merge "$DIR/chk0a/report.json" "$DIR/chk0b/report.json" -o "$DIR/merged0.json"
+    python3 - "$DIR/chk0/report.json" "$DIR/merged0.json" <<'PY' || fail "merged shards differ from the whole"
+import json, sys
+def verdicts(path):
+    return sorted((s["name"], s["status"], [(c["code"], c["status"]) for c in s["checks"]])
+                  for s in json.load(open(path))["scenes"])
+assert verdicts(sys.argv[1]) == verdicts(sys.argv[2])
+PY
     # An art drop: one scene within its budgets, one over its face budget,
     # one with a missing file; the others are checked all the same.
     cat >"$DIR/s/drop3.json" <<'JSON'
@@ -320,21 +349,22 @@ JSON
     grep -q '^progress: 100% (check)$' "$DIR/stderr" || fail "check showed no progress: $(cat "$DIR/stderr")"
     ! grep -q '(score)$' "$DIR/stderr" || fail "check showed its scores' own progress: $(cat "$DIR/stderr")"
     grep -q '^good: pass$' "$DIR/stdout" || fail "check: the good scene did not pass: $(cat "$DIR/stdout")"
-    grep -q '^heavy: fail; faces fail: faces is above the budget$' "$DIR/stdout" || fail "check: heavy did not fail on faces"
+    grep -q '^heavy: fail; faces fail: faces is above the budget: decimate further' "$DIR/stdout" ||
+      fail "check: heavy did not fail on faces"
     grep -q '^lost: fail; input fail: .*nope.glb' "$DIR/stdout" || fail "check: the missing file was not named"
     [[ -s "$DIR/chk/report.json" && -s "$DIR/chk/report.html" ]] || fail "check wrote no report"
     # Two scenes fail, one check each, and the drop.
     [[ $(grep -c '"status": "fail"' "$DIR/chk/report.json") -eq 5 ]] || fail "check: report.json statuses"
-    grep -q '<testsuites name="panoprep check" tests="7" failures="2">' "$DIR/chk/junit.xml" || fail "check: junit"
+    grep -q '<testsuites name="panoprep check" tests="13" failures="2">' "$DIR/chk/junit.xml" || fail "check: junit"
     run 0 check "$DIR/s/drop3.json" --report-dir "$DIR/chk1" --shard 1/3
     grep -q '"shard": "1/3"' "$DIR/chk1/report.json" || fail "check: shard not reported"
-    [[ $(grep -c '"name":' "$DIR/chk1/report.json") -eq 1 ]] || fail "check --shard 1/3 checked other scenes"
+    [[ $(scene_count "$DIR/chk1/report.json") -eq 1 ]] || fail "check --shard 1/3 checked other scenes"
     run 2 check "$DIR/s/drop3.json" --shard 4/3
     # The other shards, merged with the first: the whole drop again.
     run 1 check "$DIR/s/drop3.json" --report-dir "$DIR/chk2of3" --shard 2/3
     run 1 check "$DIR/s/drop3.json" --report-dir "$DIR/chk3of3" --shard 3/3
     run 1 merge "$DIR/chk1/report.json" "$DIR/chk2of3/report.json" "$DIR/chk3of3/report.json" -o "$DIR/merged.json"
-    [[ $(grep -c '"name":' "$DIR/merged.json") -eq 3 ]] || fail "merge: not three scenes"
+    [[ $(scene_count "$DIR/merged.json") -eq 3 ]] || fail "merge: not three scenes"
     grep -q '^  "status": "fail"' "$DIR/merged.json" || fail "merge: the drop's status"
     run 3 merge "$DIR/chk1/report.json" "$DIR/chk1/report.json" -o "$DIR/merged2.json"
     grep -q "scene 'good' is in two reports" "$DIR/stderr" || fail "merge: a scene twice was not refused"
@@ -346,6 +376,9 @@ JSON
     run 0 demo "$DIR/demo" --detail 0.03 --preview-width 64
     grep -q "report: $DIR/demo/report.html" "$DIR/stdout" || fail "demo did not say where the report is"
     [[ -s "$DIR/demo/report.html" ]] || fail "no report.html"
+    grep -q "check of the sample's drop: $DIR/demo/check/report.html" "$DIR/stdout" || fail "demo: no check report"
+    grep -q 'href="check/report.html"' "$DIR/demo/report.html" || fail "the demo's report does not link the check"
+    grep -q '<td>hall_corridor</td><td>fail</td>' "$DIR/demo/report.html" || fail "the demo's report lacks the verdicts"
     grep -q "images/overview.png" "$DIR/demo/report.html" || fail "the report shows no overview"
     [[ -s "$DIR/demo/images/overview.png" ]] || fail "no overview image"
     # panoprep's mesh at the stand-in's budget, scored and shown beside it.
@@ -353,6 +386,23 @@ JSON
     [[ -s "$DIR/demo/plaza_matched.glb" && -s "$DIR/demo/images/view0_matched_shaded.png" ]] ||
       fail "no equal-budget mesh or render"
     ! find "$DIR" -name '*.tmp*' | grep -q . || fail "temporary files left behind"
+    ;;
+  check_report_page)
+    # The check's page in a real browser (headless Chromium): offline, no
+    # console errors, every scene, image and plot shown.
+    run 0 sample "$DIR/s" --detail 0.02 --reference-width 256
+    run 1 check "$DIR/s/drop.json" --report-dir "$DIR/r"
+    node "$src/tests/tools/check_report_page.js" "$DIR/r" >"$DIR/page.txt" 2>&1 ||
+      fail "the report page: $(cat "$DIR/page.txt")"
+    grep -q '^report page: ok (5 scenes, 16 images, 6 plots)$' "$DIR/page.txt" || fail "page: $(cat "$DIR/page.txt")"
+    # The same page with one picture broken: the browser check says so.
+    mkdir "$DIR/bad"
+    cp "$DIR/r/report.json" "$DIR/bad/"
+    sed '0,/base64,iVBORw0KGgo/s//base64,AAAAAAAAAA/' "$DIR/r/report.html" >"$DIR/bad/report.html"
+    node "$src/tests/tools/check_report_page.js" "$DIR/bad" >"$DIR/page.txt" 2>&1
+    [[ $? -eq 1 ]] || fail "a broken picture passed: $(cat "$DIR/page.txt")"
+    grep -q '^FAIL image not loaded: coverage from the worst viewpoint' "$DIR/page.txt" ||
+      fail "the broken picture was not named: $(cat "$DIR/page.txt")"
     ;;
   *)
     fail "unknown case"

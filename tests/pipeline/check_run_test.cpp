@@ -1,10 +1,13 @@
 // A check run over shards, its reports, and the merge of shards' reports.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
+#include "projector/image/image.h"
 #include "projector/pipeline/check.h"
 #include "projector/pipeline/evaluate.h"
 #include "projector/report/check_report.h"
@@ -19,7 +22,8 @@ namespace {
 std::string write_drop(const testutil::ScratchDir& dir, int n) {
   meshprep::write_mesh(testutil::make_cube(), dir.path("cube.glb"));
   testutil::write_text(dir.path("layout.json"),
-                       R"({"version": 1, "probes": [{"name": "p0", "position": [0.5, 0.5, 4]}]})");
+                       R"({"version": 1, "probes": [{"name": "p0", "position": [0.5, 0.5, 4], "color": "p0.exr"}]})");
+  write_image(dir.path("p0.exr"), Image(64, 32, 3, 0.5f));
   nlohmann::json scenes = nlohmann::json::array();
   for (int i = 0; i < n; ++i)
     scenes.push_back({{"name", "s" + std::to_string(i)},
@@ -83,11 +87,25 @@ TEST(CheckRun, JUnitCountsEveryCheckAndEachFailure) {
   testutil::ScratchDir dir;
   const CheckRun run = run_check(read_manifest(write_drop(dir, 3)), {});
   const std::string x = check_report_junit(run);
-  EXPECT_NE(x.find("<testsuites name=\"panoprep check\" tests=\"3\" failures=\"1\">"), std::string::npos) << x;
-  EXPECT_NE(x.find("<failure message=\"faces is above the budget\">value 12, limit 10</failure>"), std::string::npos)
+  // Four checks a scene: faces, probe_image, probe_placement, coverage.
+  EXPECT_NE(x.find("<testsuites name=\"panoprep check\" tests=\"12\" failures=\"1\">"), std::string::npos) << x;
+  EXPECT_NE(x.find("<failure message=\"faces is above the budget: decimate further (panoprep decimate --faces at "
+                   "the limit)\">value 12, limit 10</failure>"),
+            std::string::npos)
       << x;
-  const std::string h = check_report_html(run);
-  EXPECT_NE(h.find("<tr class=\"fail\"><td>s2</td><td>faces</td>"), std::string::npos) << h;
+  write_check_reports(run, dir.path("r"));
+  const std::string h = testutil::read_text(dir.path("r/report.html"));
+  EXPECT_NE(h.find("<tr class=\"fail\"><td><a href=\"#scene-s2\">s2</a></td><td>faces</td>"), std::string::npos) << h;
+  EXPECT_NE(h.find("3 scenes: 1 fail, 0 warn, 2 pass. Checks: 1 fail, 0 warn, 11 pass."), std::string::npos) << h;
+  // Each scene's pictures: written, listed in report.json, embedded in the page.
+  const nlohmann::json j = nlohmann::json::parse(testutil::read_text(dir.path("r/report.json")));
+  EXPECT_EQ(j["counts"], (nlohmann::json{{"fail", 1}, {"warn", 0}, {"pass", 11}}));
+  ASSERT_GE(j["scenes"][0]["pictures"].size(), 2u);
+  for (const auto& p : j["scenes"][0]["pictures"])
+    EXPECT_TRUE(std::filesystem::exists(dir.path("r/" + p["file"].get<std::string>()))) << p;
+  EXPECT_NE(h.find("<img alt=\"silhouette against the dense mesh"), std::string::npos);
+  EXPECT_NE(h.find("src=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos);
+  EXPECT_NE(h.find("<figure class=\"plot\" data-code=\"faces\">"), std::string::npos);
 }
 
 TEST(Evaluate, TheSilhouetteNeedsADenseMeshAndScoresNeedImages) {
@@ -123,10 +141,12 @@ TEST(CheckRun, AContourFBudgetIsJudgedFromTheSilhouette) {
      "budgets": {"min_contour_f": 0.9}}]})");
   const CheckRun run = run_check(read_manifest(dir.path("drop.json")), {});
   ASSERT_EQ(run.scenes.size(), 2u);
-  ASSERT_EQ(run.scenes[0].checks.size(), 1u);
+  // The budget's check comes first (then the checks every scene gets).
+  ASSERT_EQ(run.scenes[0].checks.size(), 4u);
   EXPECT_EQ(run.scenes[0].checks[0].code, "contour_f");
   EXPECT_EQ(run.scenes[0].checks[0].value, 1.0);
-  EXPECT_EQ(run.scenes[0].status, CheckStatus::Pass);
+  EXPECT_EQ(run.scenes[0].checks[0].status, CheckStatus::Pass);
+  EXPECT_EQ(run.scenes[1].checks[0].status, CheckStatus::Fail) << run.scenes[1];
   EXPECT_EQ(run.scenes[1].status, CheckStatus::Fail) << run.scenes[1];
   EXPECT_LT(run.scenes[1].checks[0].value, 0.9);
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "meshprep/io/mesh_io.h"
+#include "projector/image/image.h"
 #include "projector/pipeline/check.h"
 #include "projector/scene/layout.h"
 #include "tests/test_util.h"
@@ -12,7 +13,15 @@ using namespace projector;
 
 namespace {
 
-const char* kLayout = R"({"version": 1, "probes": [{"name": "p0", "position": [0.5, 0.5, 4]}]})";
+const char* kLayout = R"({"version": 1, "probes": [{"name": "p0", "position": [0.5, 0.5, 4], "color": "p0.exr"}]})";
+
+/// The checks of the scene's budgets (not the ones every scene gets).
+std::vector<DropCheck> budget_checks(const SceneVerdict& v) {
+  std::vector<DropCheck> out;
+  for (const DropCheck& c : v.checks)
+    if (c.code != "probe_image" && c.code != "probe_placement" && c.code != "coverage") out.push_back(c);
+  return out;
+}
 
 /// A drop of cubes: dense.glb (a cube tessellated 4 x 4 a side, 192 faces),
 /// simple.glb (the same cube in 12 faces) and layout.json, in `dir`.
@@ -36,6 +45,7 @@ void write_drop(const testutil::ScratchDir& dir) {
   }
   meshprep::write_mesh(dense, dir.path("dense.glb"));
   testutil::write_text(dir.path("layout.json"), kLayout);
+  write_image(dir.path("p0.exr"), Image(64, 32, 3, 0.5f));
 }
 
 }  // namespace
@@ -92,7 +102,7 @@ TEST(ArtDrop, BudgetsPassWarnWithinTenPercentAndFail) {
   auto status_for = [&](double max_faces) {
     s.budgets.max_faces = max_faces;
     const SceneVerdict v = check_scene(s, {});
-    EXPECT_EQ(v.checks.size(), 1u);
+    EXPECT_EQ(budget_checks(v).size(), 1u);
     EXPECT_EQ(v.checks[0].value, 12.0);
     return v.status;
   };
@@ -105,8 +115,8 @@ TEST(ArtDrop, BudgetsPassWarnWithinTenPercentAndFail) {
   s.budgets.max_wrong_surface = 0.01;
   s.budgets.max_contour_chamfer_deg = 0.05;
   const SceneVerdict v = check_scene(s, {});
-  ASSERT_EQ(v.checks.size(), 2u);
-  EXPECT_EQ(v.status, CheckStatus::Pass);
+  ASSERT_EQ(budget_checks(v).size(), 2u);
+  EXPECT_EQ(v.status, CheckStatus::Pass) << v;
   EXPECT_EQ(v.checks[0].code, "wrong_surface");
   EXPECT_LT(v.checks[0].value, 1e-3);
 }
@@ -126,6 +136,9 @@ TEST(ArtDrop, AMissingFileFailsTheSceneWithItsReason) {
   EXPECT_EQ(printed.str().rfind("SceneVerdict[cube fail, 1 checks: input fail: 0 against 0 (", 0), 0u) << printed.str();
   EXPECT_NE(printed.str().find("nope.glb"), std::string::npos) << printed.str();
   // A layout without colour images cannot be scored: the scene fails, saying so.
+  testutil::write_text(dir.path("bare.json"),
+                       R"({"version": 1, "probes": [{"name": "p0", "position": [0.5, 0.5, 4]}]})");
+  s.layout = dir.path("bare.json");
   s.simple = dir.path("simple.glb");
   s.budgets = {};
   s.budgets.min_ws_psnr_db = 20;
