@@ -1,4 +1,4 @@
-// panoprep check MANIFEST [--report-dir D] [--junit F] [--shard I/N]: batch
+// panoprep check MANIFEST [--report-dir D] [--junit F] [--shard I/N] [--jobs N]: batch
 // check of an art drop; report.json, report.html and JUnit XML.
 #include <cstdio>
 #include <stdexcept>
@@ -13,6 +13,7 @@ namespace panoprep::cli {
 Command add_check_command(CLI::App& app) {
   struct Opts {
     std::string manifest, report_dir = ".", junit, shard;
+    projector::DropCheckOptions check;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("check", "Batch check of an art drop against its budgets");
@@ -20,6 +21,10 @@ Command add_check_command(CLI::App& app) {
   sub->add_option("--report-dir", o->report_dir, "Folder for report.json and report.html")->capture_default_str();
   sub->add_option("--junit", o->junit, "Also a JUnit XML file");
   sub->add_option("--shard", o->shard, "I/N: check only scenes I, I + N, ... (1-based)");
+  sub->add_option("--jobs", o->check.parallel_scenes,
+                  "Scenes checked at once (0: as many as the cores and half the available memory allow)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_verbosity_flags(sub);
   return {sub, [o]() {
             projector::CheckShard shard;
@@ -29,13 +34,14 @@ Command add_check_command(CLI::App& app) {
                 throw UsageError(e.what());
               }
             const projector::Manifest m = projector::read_manifest(o->manifest);
-            const projector::CheckRun run = projector::run_check(m, shard, {}, [](const projector::SceneVerdict& v) {
-              std::printf("%s: %s", v.name.c_str(), projector::to_string(v.status));
-              for (const auto& c : v.checks)
-                if (c.status != projector::CheckStatus::Pass)
-                  std::printf("; %s %s: %s", c.code.c_str(), projector::to_string(c.status), c.message.c_str());
-              std::printf("\n");
-            });
+            const projector::CheckRun run =
+                projector::run_check(m, shard, o->check, [](const projector::SceneVerdict& v) {
+                  std::printf("%s: %s", v.name.c_str(), projector::to_string(v.status));
+                  for (const auto& c : v.checks)
+                    if (c.status != projector::CheckStatus::Pass)
+                      std::printf("; %s %s: %s", c.code.c_str(), projector::to_string(c.status), c.message.c_str());
+                  std::printf("\n");
+                });
             projector::write_check_reports(run, o->report_dir, o->junit);
             return run.failed ? kCheckFailed : kOk;
           }};

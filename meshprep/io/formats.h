@@ -24,8 +24,10 @@ std::string write_off(const Mesh& mesh);
 std::string write_stl(const Mesh& mesh);
 
 /// Throws InputError when a glTF field panoprep reads has the wrong JSON
-/// type (tinygltf skips those silently).
-void check_gltf_json(std::string_view json_text, const std::string& path);
+/// type (tinygltf skips those silently); a field it ignores with a type
+/// other than the glTF 2.0 schema's is a warning in `diag` naming its JSON
+/// path ("materials[0].normalTexture.scale must be a number").
+void check_gltf_json(std::string_view json_text, const std::string& path, Diagnostics& diag);
 
 /// Shortest text that reads back to exactly `v` (std::to_chars).
 void append_number(std::string& out, double v);

@@ -402,7 +402,7 @@ std::string_view check_glb_container(std::string_view b, const std::string& path
 
 Mesh read_gltf(std::string_view bytes, bool binary, const std::string& path, Diagnostics& diag) {
   if (bytes.size() > 0xffffffffu) throw InputError(path, "file larger than 4 GiB");
-  check_gltf_json(binary ? check_glb_container(bytes, path) : bytes, path);
+  check_gltf_json(binary ? check_glb_container(bytes, path) : bytes, path, diag);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keep_encoded, nullptr);
   tinygltf::Model model;

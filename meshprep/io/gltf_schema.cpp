@@ -2,6 +2,7 @@
 // properties of the wrong type silently ("scene": "0" becomes scene 0);
 // panoprep refuses them, since a file that says something else than what is
 // loaded is a broken file.
+#include <algorithm>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -52,15 +53,17 @@ class TypeCheck {
     const json* v = field(o, key);
     if (v && !v->is_string()) fail(where + "." + key, "a string");
   }
-  /// Calls fn(element, "name[i]") for each object of the array `key`.
+  /// Calls fn(element, "name[i]") for each object of the array `key`;
+  /// `parent` (the path of `o`) prefixes the names in messages.
   template <class Fn>
-  void objects(const json& o, const char* key, Fn fn) const {
+  void objects(const json& o, const char* key, Fn fn, const std::string& parent = "") const {
     const json* v = field(o, key);
     if (!v) return;
-    if (!v->is_array()) fail(key, "an array");
+    const std::string prefix = parent.empty() ? "" : parent + ".";
+    if (!v->is_array()) fail(prefix + key, "an array");
     for (std::size_t i = 0; i < v->size(); ++i) {
       const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
-      if (!(*v)[i].is_object()) fail(where, "an object");
+      if (!(*v)[i].is_object()) fail(prefix + where, "an object");
       fn((*v)[i], where);
     }
   }
@@ -69,9 +72,144 @@ class TypeCheck {
   const std::string& path_;
 };
 
+/// The glTF 2.0 schema's types of the fields panoprep ignores: one of
+/// another type is reported, not refused (what is loaded does not depend
+/// on it).
+class IgnoredFields {
+ public:
+  IgnoredFields(const std::string& path, Diagnostics& diag) : path_(path), diag_(diag) {}
+  enum class Kind { String, Number, Index, Bool, Object, Numbers, Strings };
+
+  void field(const json& o, const char* key, Kind kind, const std::string& where) const {
+    auto it = o.find(key);
+    if (it == o.end()) return;
+    const std::string name = where.empty() ? std::string(key) : where + "." + key;
+    const json& v = *it;
+    auto all = [&](auto pred) { return v.is_array() && std::all_of(v.begin(), v.end(), pred); };
+    switch (kind) {
+      case Kind::String:
+        if (!v.is_string()) warn(name, "a string");
+        break;
+      case Kind::Number:
+        if (!v.is_number()) warn(name, "a number");
+        break;
+      case Kind::Index:
+        if (!v.is_number_integer() || v.get<long long>() < 0) warn(name, "a non-negative integer");
+        break;
+      case Kind::Bool:
+        if (!v.is_boolean()) warn(name, "true or false");
+        break;
+      case Kind::Object:
+        if (!v.is_object()) warn(name, "an object");
+        break;
+      case Kind::Numbers:
+        if (!all([](const json& x) { return x.is_number(); })) warn(name, "an array of numbers");
+        break;
+      case Kind::Strings:
+        if (!all([](const json& x) { return x.is_string(); })) warn(name, "an array of strings");
+        break;
+    }
+  }
+  /// What every glTF object may have: a name, and extensions (an object of
+  /// objects).
+  void common(const json& o, const std::string& where) const {
+    if (!o.is_object()) return;
+    field(o, "name", Kind::String, where);
+    auto ext = o.find("extensions");
+    if (ext == o.end()) return;
+    const std::string name = where.empty() ? std::string("extensions") : where + ".extensions";
+    if (!ext->is_object()) return warn(name, "an object");
+    for (auto it = ext->begin(); it != ext->end(); ++it)
+      if (!it->is_object()) warn(name + "." + it.key(), "an object");
+  }
+  /// A texture reference (normalTexture, ...) at o[key].
+  void texture_info(const json& o, const char* key, const char* factor, const std::string& where) const {
+    auto it = o.find(key);
+    if (it == o.end()) return;
+    const std::string name = where + "." + key;
+    if (!it->is_object()) return warn(name, "an object");
+    common(*it, name);
+    field(*it, "index", Kind::Index, name);
+    field(*it, "texCoord", Kind::Index, name);
+    if (factor) field(*it, factor, Kind::Number, name);
+  }
+  /// Calls fn(element, "key[i]") for each object of the array o[key].
+  template <class Fn>
+  void each(const json& o, const char* key, Fn fn) const {
+    auto it = o.find(key);
+    if (it == o.end() || !it->is_array()) return;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
+      common((*it)[i], where);
+      if ((*it)[i].is_object()) fn((*it)[i], where);
+    }
+  }
+
+ private:
+  void warn(const std::string& where, const char* what) const {
+    diag_.warn(path_ + ": ignored field of the wrong JSON type: " + where + " must be " + what);
+  }
+  const std::string& path_;
+  Diagnostics& diag_;
+};
+
+/// Warns of every field panoprep ignores whose type is not the schema's.
+void check_ignored_fields(const json& j, const std::string& path, Diagnostics& diag) {
+  using K = IgnoredFields::Kind;
+  const IgnoredFields f(path, diag);
+  f.common(j, "");
+  f.field(j, "extensionsUsed", K::Strings, "");
+  f.field(j, "extensionsRequired", K::Strings, "");
+  for (const char* key : {"version", "generator", "minVersion", "copyright"})
+    f.field(j["asset"], key, K::String, "asset");
+  f.each(j, "scenes", [](const json&, const std::string&) {});
+  f.each(j, "nodes", [&](const json& n, const std::string& w) {
+    f.field(n, "camera", K::Index, w);
+    f.field(n, "skin", K::Index, w);
+    f.field(n, "weights", K::Numbers, w);
+  });
+  f.each(j, "meshes", [&](const json& m, const std::string& w) {
+    f.field(m, "weights", K::Numbers, w);
+    if (m.contains("primitives") && m["primitives"].is_array())
+      for (std::size_t i = 0; i < m["primitives"].size(); ++i)
+        f.common(m["primitives"][i], w + ".primitives[" + std::to_string(i) + "]");
+  });
+  f.each(j, "accessors", [&](const json& a, const std::string& w) {
+    f.field(a, "min", K::Numbers, w);
+    f.field(a, "max", K::Numbers, w);
+    f.field(a, "sparse", K::Object, w);
+  });
+  f.each(j, "bufferViews", [&](const json& v, const std::string& w) { f.field(v, "target", K::Index, w); });
+  f.each(j, "buffers", [](const json&, const std::string&) {});
+  f.each(j, "materials", [&](const json& m, const std::string& w) {
+    f.field(m, "emissiveFactor", K::Numbers, w);
+    f.field(m, "alphaMode", K::String, w);
+    f.field(m, "alphaCutoff", K::Number, w);
+    f.field(m, "doubleSided", K::Bool, w);
+    f.texture_info(m, "normalTexture", "scale", w);
+    f.texture_info(m, "occlusionTexture", "strength", w);
+    f.texture_info(m, "emissiveTexture", nullptr, w);
+    if (auto pbr = m.find("pbrMetallicRoughness"); pbr != m.end() && pbr->is_object()) {
+      const std::string pw = w + ".pbrMetallicRoughness";
+      f.common(*pbr, pw);
+      f.field(*pbr, "metallicFactor", K::Number, pw);
+      f.field(*pbr, "roughnessFactor", K::Number, pw);
+      f.texture_info(*pbr, "metallicRoughnessTexture", nullptr, pw);
+      if (auto b = pbr->find("baseColorTexture"); b != pbr->end() && b->is_object())
+        f.common(*b, pw + ".baseColorTexture");
+    }
+  });
+  f.each(j, "textures", [&](const json& t, const std::string& w) { f.field(t, "sampler", K::Index, w); });
+  f.each(j, "images", [](const json&, const std::string&) {});
+  f.each(j, "samplers", [&](const json& s, const std::string& w) {
+    for (const char* key : {"magFilter", "minFilter", "wrapS", "wrapT"}) f.field(s, key, K::Index, w);
+  });
+  for (const char* key : {"cameras", "animations", "skins"}) f.each(j, key, [](const json&, const std::string&) {});
+}
+
 }  // namespace
 
-void check_gltf_json(std::string_view text, const std::string& path) {
+void check_gltf_json(std::string_view text, const std::string& path, Diagnostics& diag) {
   json j;
   try {
     j = json::parse(text.begin(), text.end());
@@ -94,16 +232,19 @@ void check_gltf_json(std::string_view text, const std::string& path) {
   });
   t.objects(j, "meshes", [&](const json& m, const std::string& w) {
     if (!t.field(m, "primitives")) throw InputError(path, w + ".primitives is required");
-    t.objects(m, "primitives", [&](const json& p, const std::string& pw) {
-      const json* a = t.field(p, "attributes");
-      if (!a || !a->is_object()) t.fail(w + "." + pw + ".attributes", "an object");
-      for (auto it = a->begin(); it != a->end(); ++it)
-        if (!it->is_number_integer() || it->get<long long>() < 0)
-          t.fail(w + "." + pw + ".attributes." + it.key(), "an accessor index");
-      t.index(p, "indices", w + "." + pw);
-      t.index(p, "material", w + "." + pw);
-      t.index(p, "mode", w + "." + pw);
-    });
+    t.objects(
+        m, "primitives",
+        [&](const json& p, const std::string& pw) {
+          const json* a = t.field(p, "attributes");
+          if (!a || !a->is_object()) t.fail(w + "." + pw + ".attributes", "an object");
+          for (auto it = a->begin(); it != a->end(); ++it)
+            if (!it->is_number_integer() || it->get<long long>() < 0)
+              t.fail(w + "." + pw + ".attributes." + it.key(), "an accessor index");
+          t.index(p, "indices", w + "." + pw);
+          t.index(p, "material", w + "." + pw);
+          t.index(p, "mode", w + "." + pw);
+        },
+        w);
   });
   t.objects(j, "accessors", [&](const json& a, const std::string& w) {
     t.index(a, "bufferView", w);
@@ -141,6 +282,7 @@ void check_gltf_json(std::string_view text, const std::string& path) {
     t.string(x, "mimeType", w);
     t.index(x, "bufferView", w);
   });
+  check_ignored_fields(j, path, diag);
 }
 
 }  // namespace meshprep::io

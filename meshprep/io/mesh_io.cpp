@@ -1,5 +1,7 @@
 #include "meshprep/io/mesh_io.h"
 
+#include "meshprep/util/log.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -65,6 +67,8 @@ Mesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, const std:
   }
   io::require_finite_positions(mesh, path);
   mesh.validate();  // readers check everything; a failure here is a panoprep bug
+  if (!diag)
+    for (const std::string& w : local.warnings) log::warn(w);  // no caller to collect them: the user sees them
   return mesh;
 }
 

@@ -37,7 +37,8 @@ std::optional<MeshFormat> mesh_format_from_path(const std::string& path);
 const char* to_string(MeshFormat f);
 
 /// Reads the mesh at `path`. Throws InputError (missing, unreadable,
-/// malformed, unknown extension, empty).
+/// malformed, unknown extension, empty). Warnings go to `diag`, or to the
+/// log (stderr) without one.
 Mesh read_mesh(const std::string& path, Diagnostics* diag = nullptr);
 
 /// Parses `bytes` as `format`; `path` names the file in messages and anchors

@@ -18,4 +18,8 @@ void use_large_pages(char** argv);
 /// wait4 count).
 double peak_memory_mb();
 
+/// Memory the kernel says new work can take without swapping, MB
+/// (MemAvailable of /proc/meminfo; 0 where it does not say).
+double available_memory_mb();
+
 }  // namespace meshprep

@@ -19,6 +19,9 @@ ProgressSink::ProgressSink(Fn sink) : fn_(std::move(sink)), previous_(sink_here)
 ProgressSink::~ProgressSink() { sink_here = previous_; }
 const ProgressSink::Fn* ProgressSink::current() { return sink_here; }
 
+NestedProgress::NestedProgress() { ++live; }
+NestedProgress::~NestedProgress() { --live; }
+
 double Progress::default_after_seconds() {
   if (const char* s = std::getenv("PANOPREP_PROGRESS_AFTER")) {
     char* end = nullptr;

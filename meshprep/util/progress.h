@@ -45,6 +45,17 @@ class ProgressSink {
   const Fn* previous_;
 };
 
+/// For its lifetime, work started on this thread is nested in a Progress
+/// of another thread (a parallel loop's body): its own progress shows
+/// nothing, and the outer one reports.
+class NestedProgress {
+ public:
+  NestedProgress();
+  ~NestedProgress();
+  NestedProgress(const NestedProgress&) = delete;
+  NestedProgress& operator=(const NestedProgress&) = delete;
+};
+
 class Progress {
  public:
   /// `total` units of work named `label`, shown once it has run for

@@ -2,14 +2,21 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <vector>
+
+#include <tbb/parallel_pipeline.h>
 
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
+#include "meshprep/util/log.h"
+#include "meshprep/util/memory.h"
 #include "meshprep/util/progress.h"
 #include "meshprep/util/timer.h"
 #include "projector/pipeline/evaluate.h"
@@ -128,6 +135,16 @@ void add_scene_checks(const meshprep::Mesh& dense, const Layout& layout, const B
                         std::move(cov.picture)});
 }
 
+/// The readers' warnings as one check: code input, status warn, value
+/// their number (limit 0), the first five in the message.
+DropCheck reader_warnings(const meshprep::Diagnostics& diag) {
+  DropCheck c{"input", CheckStatus::Warn, double(diag.warnings.size()), 0, ""};
+  for (std::size_t i = 0; i < diag.warnings.size() && i < 5; ++i) c.message += (i ? "; " : "") + diag.warnings[i];
+  if (diag.warnings.size() > 5) c.message += "; and " + std::to_string(diag.warnings.size() - 5) + " more";
+  c.message += ": the meshes load, but fix the files (the glTF-Validator names the same fields)";
+  return c;
+}
+
 /// Where the report's pictures look from: the layout's first view, else
 /// its first probe.
 std::optional<glm::dvec3> picture_viewpoint(const Layout& layout) {
@@ -208,12 +225,14 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
   std::vector<DropCheck> always;  // after the budgets, whatever happens to them
   try {
     const Layout layout = read_layout(scene.layout);
-    const meshprep::Mesh simple = meshprep::read_mesh(scene.simple);
+    meshprep::Diagnostics diag;  // readers' warnings: a warn check of code input
+    const meshprep::Mesh simple = meshprep::read_mesh(scene.simple, &diag);
     auto add = [&](const char* code, const std::optional<double>& budget, double value, bool upper) {
       if (budget) v.checks.push_back(judge(code, value, *budget, upper, opt.warn_margin));
     };
     add("faces", b.max_faces, double(simple.face_count()), true);
-    const meshprep::Mesh dense = meshprep::read_mesh(scene.dense);
+    const meshprep::Mesh dense = meshprep::read_mesh(scene.dense, &diag);
+    if (!diag.warnings.empty()) always.push_back(reader_warnings(diag));
     add_scene_checks(dense, layout, b, opt, always, v.pictures);
     add_pictures(dense, simple, layout, opt, v);
     EvaluateOptions eo;
@@ -251,20 +270,59 @@ CheckShard parse_shard(const std::string& text) {
   return s;
 }
 
+double scene_memory_mb(const DropScene& scene) {
+  std::error_code ec;
+  double bytes = 0;
+  for (const std::string* f : {&scene.dense, &scene.simple}) {
+    const auto n = std::filesystem::file_size(*f, ec);
+    if (!ec) bytes += double(n);
+  }
+  return 12.0 * bytes / (1024.0 * 1024.0) + 64.0;
+}
+
+int scene_concurrency(const std::vector<DropScene>& scenes, const DropCheckOptions& opt, double available_mb) {
+  int k = opt.parallel_scenes > 0 ? opt.parallel_scenes : int(std::max(1u, std::thread::hardware_concurrency()));
+  k = std::min<int>(k, int(std::max<std::size_t>(scenes.size(), 1)));
+  double largest = 0;
+  for (const DropScene& s : scenes) largest = std::max(largest, scene_memory_mb(s));
+  if (available_mb > 0 && largest > 0) k = std::min(k, int(available_mb * opt.memory_fraction / largest));
+  return std::max(k, 1);
+}
+
 CheckRun run_check(const Manifest& manifest, const CheckShard& shard, const DropCheckOptions& opt,
                    const std::function<void(const SceneVerdict&)>& on_scene) {
   CheckRun run;
   run.manifest = manifest.path;
   run.shard = shard;
-  const std::size_t n = manifest.scenes.size();
+  std::vector<DropScene> picked;
+  for (std::size_t i = shard.index - 1; i < manifest.scenes.size(); i += shard.count)
+    picked.push_back(manifest.scenes[i]);
+  const int k = scene_concurrency(picked, opt, meshprep::available_memory_mb());
+  meshprep::log::debug("check: " + std::to_string(picked.size()) + " scenes, " + std::to_string(k) + " at once");
   // Each scene's renders and scores report through this.
-  meshprep::Progress progress("check", n >= shard.index ? (n - shard.index) / shard.count + 1 : 0);
-  for (std::size_t i = shard.index - 1; i < n; i += shard.count) {
-    run.scenes.push_back(check_scene(manifest.scenes[i], opt));
-    progress.advance();
-    run.failed |= run.scenes.back().status == CheckStatus::Fail;
-    if (on_scene) on_scene(run.scenes.back());
-  }
+  meshprep::Progress progress("check", picked.size());
+  std::size_t next = 0;
+  // At most k scenes live (read, checked, not yet handed on): memory stays
+  // within k scenes' worth whatever the drop's size.
+  tbb::parallel_pipeline(static_cast<std::size_t>(k),
+                         tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                                             [&](tbb::flow_control& fc) -> std::size_t {
+                                                               if (next == picked.size()) fc.stop();
+                                                               return next++;
+                                                             }) &
+                             tbb::make_filter<std::size_t, std::shared_ptr<SceneVerdict>>(
+                                 tbb::filter_mode::parallel,
+                                 [&](std::size_t i) {
+                                   const meshprep::NestedProgress nested;  // the scenes' own progress is this run's
+                                   return std::make_shared<SceneVerdict>(check_scene(picked[i], opt));
+                                 }) &
+                             tbb::make_filter<std::shared_ptr<SceneVerdict>, void>(
+                                 tbb::filter_mode::serial_in_order, [&](std::shared_ptr<SceneVerdict> v) {
+                                   run.failed |= v->status == CheckStatus::Fail;
+                                   run.scenes.push_back(std::move(*v));
+                                   progress.advance();
+                                   if (on_scene) on_scene(run.scenes.back());
+                                 }));
   return run;
 }
 

@@ -53,7 +53,23 @@ struct DropCheckOptions {
   /// Equirect width of the report's pictures (silhouette difference, the
   /// projection, probe index); 0: none.
   int picture_width = 512;
+  /// Scenes checked at once; 0: as many as scene_concurrency() allows.
+  int parallel_scenes = 0;
+  /// The share of the memory available when the run starts that the scenes
+  /// in flight may take together (scene_memory_mb() each).
+  double memory_fraction = 0.5;
 };
+
+/// What checking `scene` takes at its peak, MB, estimated from its files'
+/// sizes: the meshes as read and their ray scenes, about
+/// 12 x the bytes of the dense and simple files, plus 64 MB.
+double scene_memory_mb(const DropScene& scene);
+
+/// Scenes a run may check at once: at most `opt.parallel_scenes` when set,
+/// else the hardware threads; never more than `scenes`, and never more than
+/// the largest scene's estimate fits in `available_mb` x memory_fraction
+/// (at least 1).
+int scene_concurrency(const std::vector<DropScene>& scenes, const DropCheckOptions& opt, double available_mb);
 
 /// Reads the scene's meshes and layout and judges every budget it has:
 /// faces by counting, wrong surface and chamfer by silhouette() from the
@@ -76,8 +92,10 @@ struct CheckRun {
   bool failed = false;  ///< a scene failed
 };
 
-/// Checks the shard's scenes in manifest order; `on_scene` (may be empty)
-/// is called with each verdict as it is made. Progress counts the scenes.
+/// Checks the shard's scenes, scene_concurrency() of them at once (TBB;
+/// each scene's own work is parallel too); the verdicts and the calls of
+/// `on_scene` (may be empty) come in manifest order, from the calling
+/// thread's side of the pipeline, one at a time. Progress counts the scenes.
 CheckRun run_check(const Manifest& manifest, const CheckShard& shard, const DropCheckOptions& opt = {},
                    const std::function<void(const SceneVerdict&)>& on_scene = {});
 

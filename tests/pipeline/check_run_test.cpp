@@ -1,7 +1,9 @@
 // A check run over shards, its reports, and the merge of shards' reports.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -149,4 +151,45 @@ TEST(CheckRun, AContourFBudgetIsJudgedFromTheSilhouette) {
   EXPECT_EQ(run.scenes[1].checks[0].status, CheckStatus::Fail) << run.scenes[1];
   EXPECT_EQ(run.scenes[1].status, CheckStatus::Fail) << run.scenes[1];
   EXPECT_LT(run.scenes[1].checks[0].value, 0.9);
+}
+
+TEST(CheckRun, ScenesAtOnceFollowTheCoresTheScenesAndTheMemory) {
+  testutil::ScratchDir dir;
+  const Manifest m = read_manifest(write_drop(dir, 6));
+  DropCheckOptions o;
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(scene_concurrency(m.scenes, o, 1e9), std::min(cores, 6));
+  o.parallel_scenes = 4;
+  EXPECT_EQ(scene_concurrency(m.scenes, o, 1e9), 4);
+  EXPECT_EQ(scene_concurrency({m.scenes[0], m.scenes[1]}, o, 1e9), 2);  // never more than the scenes
+  // A scene's estimate is its files' bytes x 12 + 64 MB: twice it in half
+  // the memory fits one scene at a time, not more.
+  const double each = scene_memory_mb(m.scenes[0]);
+  EXPECT_GT(each, 64.0);
+  EXPECT_LT(each, 65.0);
+  EXPECT_EQ(scene_concurrency(m.scenes, o, 2 * each), 1);
+  EXPECT_EQ(scene_concurrency(m.scenes, o, 6 * each), 3);
+  EXPECT_EQ(scene_concurrency(m.scenes, o, 1.0), 1);  // at least one
+}
+
+TEST(CheckRun, ScenesInParallelGiveTheVerdictsOfOneAtATimeInManifestOrder) {
+  testutil::ScratchDir dir;
+  const Manifest m = read_manifest(write_drop(dir, 5));
+  DropCheckOptions one, many;
+  one.parallel_scenes = 1;
+  many.parallel_scenes = 3;
+  std::vector<std::string> order;
+  const CheckRun a = run_check(m, {}, one);
+  const CheckRun b = run_check(m, {}, many, [&](const SceneVerdict& v) { order.push_back(v.name); });
+  EXPECT_EQ(order, (std::vector<std::string>{"s0", "s1", "s2", "s3", "s4"}));
+  ASSERT_EQ(a.scenes.size(), b.scenes.size());
+  for (std::size_t i = 0; i < a.scenes.size(); ++i) {
+    EXPECT_EQ(a.scenes[i].name, b.scenes[i].name);
+    ASSERT_EQ(a.scenes[i].checks.size(), b.scenes[i].checks.size());
+    for (std::size_t k = 0; k < a.scenes[i].checks.size(); ++k) {
+      EXPECT_EQ(a.scenes[i].checks[k].code, b.scenes[i].checks[k].code);
+      EXPECT_EQ(a.scenes[i].checks[k].value, b.scenes[i].checks[k].value) << a.scenes[i].checks[k].code;
+    }
+  }
+  EXPECT_EQ(a.failed, b.failed);
 }

@@ -1,7 +1,10 @@
 // The art-drop manifest and the per-scene verdicts of `panoprep check`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "meshprep/io/mesh_io.h"
 #include "projector/image/image.h"
@@ -145,4 +148,27 @@ TEST(ArtDrop, AMissingFileFailsTheSceneWithItsReason) {
   const SceneVerdict w = check_scene(s, {});
   EXPECT_EQ(w.status, CheckStatus::Fail);
   EXPECT_NE(w.checks.back().message.find("colour image"), std::string::npos) << w.checks.back().message;
+}
+
+TEST(ArtDrop, ReaderWarningsAreAWarnCheckOfCodeInput) {
+  testutil::ScratchDir dir;
+  write_drop(dir);
+  // A glTF whose scene name is a number: loaded, with a warning naming it.
+  meshprep::write_mesh(testutil::make_cube(), dir.path("cube.gltf"));
+  nlohmann::json g = nlohmann::json::parse(testutil::read_text(dir.path("cube.gltf")));
+  g["scenes"][0]["name"] = 42;
+  testutil::write_text(dir.path("cube.gltf"), g.dump());
+  DropScene s{"named", dir.path("dense.glb"), dir.path("cube.gltf"), dir.path("layout.json"), {}};
+  s.budgets.max_faces = 100;
+  const SceneVerdict v = check_scene(s, {});
+  EXPECT_EQ(v.status, CheckStatus::Warn) << v;
+  const auto input =
+      std::find_if(v.checks.begin(), v.checks.end(), [](const DropCheck& c) { return c.code == "input"; });
+  ASSERT_NE(input, v.checks.end()) << v;
+  EXPECT_EQ(input->status, CheckStatus::Warn);
+  EXPECT_EQ(input->value, 1.0);
+  EXPECT_NE(input->message.find("cube.gltf: ignored field of the wrong JSON type: scenes[0].name must be a string"),
+            std::string::npos)
+      << input->message;
+  EXPECT_EQ(v.checks.front().code, "faces");  // the budgets first, then what every scene gets
 }

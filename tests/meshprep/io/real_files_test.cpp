@@ -136,3 +136,66 @@ TEST(RealFiles, KnownBrokenFilesAreInputErrors) {
   for (const auto& [rel, problem] : bad)
     testutil::expect_input_error([&] { read_mesh(kModels + rel); }, kModels + rel, problem);
 }
+
+TEST(RealFiles, GltfWrongTypesFailWhereTheGeometryDependsOnThemAndWarnElsewhere) {
+  const std::string dir = kModels + "glTF2/wrongTypes/";
+  if (!have("glTF2/wrongTypes/badNumber.gltf")) GTEST_SKIP() << "assimp-testmodels is not installed";
+  // Fields panoprep reads: the file is refused, the field named.
+  const std::pair<const char*, const char*> refused[] = {
+      {"badArray.gltf", "meshes[0].primitives must be an array"},
+      {"badObject.gltf", "materials[0].pbrMetallicRoughness must be an object"},
+      {"badUint.gltf", "materials[0].pbrMetallicRoughness.baseColorTexture.index must be a non-negative integer"},
+  };
+  for (const auto& [file, problem] : refused)
+    testutil::expect_input_error([&] { read_mesh(dir + file); }, dir + file, problem);
+  const std::string scene = kModels + "glTF2/SchemaFailures/sceneWrongType.gltf";
+  testutil::expect_input_error([&] { read_mesh(scene); }, scene, "scene must be a non-negative integer");
+  // Fields it ignores: the mesh loads, a warning names the JSON path.
+  const std::pair<const char*, const char*> warned[] = {
+      {"badNumber.gltf", "ignored field of the wrong JSON type: materials[0].normalTexture.scale must be a number"},
+      {"badString.gltf", "ignored field of the wrong JSON type: scenes[0].name must be a string"},
+      {"badExtension.gltf",
+       "ignored field of the wrong JSON type: "
+       "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform must be an object"},
+  };
+  const Mesh box = read_mesh(kModels + "glTF2/BoxTextured-glTF/BoxTextured.gltf");
+  for (const auto& [file, says] : warned) {
+    Diagnostics d;
+    const Mesh m = read_mesh(dir + file, &d);
+    EXPECT_EQ(m.face_count(), box.face_count()) << file;
+    bool found = false;
+    for (const std::string& w : d.warnings) found |= w == dir + file + ": " + says;
+    EXPECT_TRUE(found) << file << ": " << testing::PrintToString(d.warnings);
+  }
+  // The well-formed original has none of them.
+  Diagnostics clean;
+  read_mesh(kModels + "glTF2/BoxTextured-glTF/BoxTextured.gltf", &clean);
+  for (const std::string& w : clean.warnings) EXPECT_EQ(w.find("wrong JSON type"), std::string::npos) << w;
+}
+
+TEST(RealFiles, FilesCutShortAreInputErrorsNamingWhatIsMissing) {
+  if (!have("OFF/Wuson.off")) GTEST_SKIP() << "assimp-testmodels is not installed";
+  testutil::ScratchDir dir;
+  // Each file cut to 60 % of its bytes: its header promises more than is there.
+  const std::pair<const char*, const char*> cut[] = {
+      {"OFF/Wuson.off", "ends early"},
+      {"PLY/Wuson.ply", "truncated"},
+      {"PLY/cube_binary.ply", "truncated"},
+      {"STL/Spider_binary.stl", "claims 1368 facets (68484 bytes) but the file has 41090 bytes"},
+      {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "truncated"},
+  };
+  for (const auto& [rel, problem] : cut) {
+    const std::string bytes = testutil::read_text(kModels + rel);
+    const std::string path = dir.path(std::filesystem::path(rel).filename().string());
+    testutil::write_text(path, bytes.substr(0, bytes.size() * 6 / 10));
+    testutil::expect_input_error([&] { read_mesh(path); }, path, problem);
+  }
+  // A glTF whose external buffer is cut short.
+  const std::string gdir = kModels + "glTF2/BoxTextured-glTF/";
+  for (const char* f : {"BoxTextured.gltf", "CesiumLogoFlat.png"})
+    testutil::write_text(dir.path(f), testutil::read_text(gdir + f));
+  const std::string bin = testutil::read_text(gdir + "BoxTextured0.bin");
+  testutil::write_text(dir.path("BoxTextured0.bin"), bin.substr(0, bin.size() / 2));
+  testutil::expect_input_error([&] { read_mesh(dir.path("BoxTextured.gltf")); }, dir.path("BoxTextured.gltf"),
+                               "BoxTextured0.bin, requestedBytes 840, but got 420");
+}
