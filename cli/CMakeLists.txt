@@ -12,5 +12,6 @@ add_executable(panoprep
   parse.cpp
   commands/generate_sample.cpp
   commands/demo.cpp
+  commands/preview.cpp
 )
 target_link_libraries(panoprep PRIVATE meshprep projector panoprep_samples CLI11::CLI11)

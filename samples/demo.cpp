@@ -15,6 +15,7 @@
 #include "projector/pipeline/check.h"
 #include "projector/pipeline/fallback_authoring.h"
 #include "projector/pipeline/prepare.h"
+#include "projector/preview/preview_site.h"
 #include "projector/render/reference.h"
 #include "projector/render/renderer.h"
 #include "projector/report/check_report.h"
@@ -245,12 +246,18 @@ DemoResult run_demo(const DemoOptions& opt) {
     loo_matched = projector::score(matched, files.layout, with_depth_matched, sc);
   });
 
-  meshprep::log::info("[7/8] batch check of the sample's art drop");
+  meshprep::log::info("[7/8] batch check of the sample's art drop, and the browser preview");
   projector::CheckRun check;
   const std::string check_dir = (out / "check").string();
   timed("check: the sample's art drop", [&] {
     check = projector::run_check(projector::read_manifest(files.manifest), {});
     projector::write_check_reports(check, check_dir);
+  });
+
+  const std::string preview_dir = (out / "preview").string();
+  timed("preview: the WebGL2 site of the low-poly mesh", [&] {
+    projector::PreviewOptions po;
+    projector::write_preview(files.simple, files.layout, preview_dir, po);
   });
 
   meshprep::log::info("[8/8] report");
@@ -375,6 +382,12 @@ DemoResult run_demo(const DemoOptions& opt) {
     }
     r.table({"scene", "verdict", "what to do", "seconds"}, rows);
   }
+  r.heading("Browser preview");
+  r.raw(
+      "<p>The low-poly plaza projected in WebGL2, walkable (docs/preview.md): <a href=\"preview/index.html\">"
+      "preview/index.html</a>, served by <code>panoprep preview ... --serve</code> or any static server "
+      "(<code>python3 -m http.server -d " +
+      projector::html_escape(preview_dir) + "</code>): browsers refuse WebGL textures from file:// pages.</p>");
   r.heading("Timings");
   timings.push_back(
       {"render pixel loop alone: " + std::to_string(render_pixels) + " pixels",
@@ -383,6 +396,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   DemoResult res;
   res.report_html = (out / "report.html").string();
   res.check_html = (fs::path(check_dir) / "report.html").string();
+  res.preview_html = (fs::path(preview_dir) / "index.html").string();
   meshprep::write_file_atomic(res.report_html, r.str());
   res.seconds = t0.seconds();
   return res;

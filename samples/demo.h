@@ -15,7 +15,8 @@ struct DemoOptions {
 
 struct DemoResult {
   std::string report_html;
-  std::string check_html;  ///< the batch check of the sample's drop
+  std::string check_html;    ///< the batch check of the sample's drop
+  std::string preview_html;  ///< the WebGL2 preview of the low-poly mesh
   double seconds = 0;
 };
 

@@ -30,6 +30,7 @@ add_executable(panoprep_tests
   pipeline/prepare_test.cpp
   pipeline/check_run_test.cpp
   pipeline/scene_checks_test.cpp
+  preview/preview_site_test.cpp
   meshprep/progress_test.cpp
   meshprep/util_test.cpp
 )
@@ -40,7 +41,7 @@ gtest_discover_tests(panoprep_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 foreach(case info_json info_text info_missing_file info_malformed info_unknown_extension usage_errors help quiet convert
              bake_and_render clean_and_decimate
-             sample_and_demo check_report_page)
+             sample_and_demo check_report_page preview_in_browser)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:panoprep>
                                     ${PROJECT_SOURCE_DIR} ${case})
 endforeach()

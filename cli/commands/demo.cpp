@@ -20,8 +20,8 @@ Command add_demo_command(CLI::App& app) {
   add_verbosity_flags(sub);
   return {sub, [o]() {
             const samples::DemoResult r = samples::run_demo(*o);
-            std::printf("report: %s (%.1f s)\ncheck of the sample's drop: %s\n", r.report_html.c_str(), r.seconds,
-                        r.check_html.c_str());
+            std::printf("report: %s (%.1f s)\ncheck of the sample's drop: %s\npreview: %s\n", r.report_html.c_str(),
+                        r.seconds, r.check_html.c_str(), r.preview_html.c_str());
             return kOk;
           }};
 }

@@ -30,26 +30,23 @@ void use_large_pages(char** argv) {
     unsetenv("GLIBC_TUNABLES");
 }
 
-double peak_memory_mb() {
-  std::FILE* f = std::fopen("/proc/self/status", "r");
+namespace {
+/// The value in kB of the line "KEY: N kB" of a /proc file, in MB (0: none).
+double proc_mb(const char* file, const char* key) {
+  std::FILE* f = std::fopen(file, "r");
   if (!f) return 0;
   char line[256];
   double kb = 0;
+  const std::size_t n = std::strlen(key);
   while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "VmHWM: %lf kB", &kb) == 1) break;
+    if (std::strncmp(line, key, n) == 0 && line[n] == ':' && std::sscanf(line + n + 1, "%lf", &kb) == 1) break;
   std::fclose(f);
   return kb / 1024.0;
 }
+}  // namespace
 
-double available_memory_mb() {
-  std::FILE* f = std::fopen("/proc/meminfo", "r");
-  if (!f) return 0;
-  char line[256];
-  double kb = 0;
-  while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "MemAvailable: %lf kB", &kb) == 1) break;
-  std::fclose(f);
-  return kb / 1024.0;
-}
+double peak_memory_mb() { return proc_mb("/proc/self/status", "VmHWM"); }
+
+double available_memory_mb() { return proc_mb("/proc/meminfo", "MemAvailable"); }
 
 }  // namespace meshprep

@@ -378,6 +378,9 @@ JSON
     [[ -s "$DIR/demo/report.html" ]] || fail "no report.html"
     grep -q "check of the sample's drop: $DIR/demo/check/report.html" "$DIR/stdout" || fail "demo: no check report"
     grep -q 'href="check/report.html"' "$DIR/demo/report.html" || fail "the demo's report does not link the check"
+    grep -q "^preview: $DIR/demo/preview/index.html$" "$DIR/stdout" || fail "demo: no preview"
+    grep -q 'href="preview/index.html"' "$DIR/demo/report.html" || fail "the demo's report does not link the preview"
+    [[ -s "$DIR/demo/preview/shaders/multiprobe.frag.glsl" && -s "$DIR/demo/preview/site.json" ]] || fail "no preview site"
     grep -q '<td>hall_corridor</td><td>fail</td>' "$DIR/demo/report.html" || fail "the demo's report lacks the verdicts"
     grep -q "images/overview.png" "$DIR/demo/report.html" || fail "the report shows no overview"
     [[ -s "$DIR/demo/images/overview.png" ]] || fail "no overview image"
@@ -403,6 +406,79 @@ JSON
     [[ $? -eq 1 ]] || fail "a broken picture passed: $(cat "$DIR/page.txt")"
     grep -q '^FAIL image not loaded: coverage from the worst viewpoint' "$DIR/page.txt" ||
       fail "the broken picture was not named: $(cat "$DIR/page.txt")"
+    ;;
+  preview_in_browser)
+    # The WebGL2 preview in headless Chromium (SwiftShader) against the CPU
+    # renderer at the sample's walk views, in every view mode.
+    run 0 sample "$DIR/s" --detail 0.02 --reference-width 512
+    run 0 preview "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" -o "$DIR/site" --dense "$DIR/s/plaza_dense.glb" \
+      --depth-res 1024
+    grep -q "^preview: $DIR/site/index.html (7 probes; textures: colour 4.7 MB, depth 14.0 MB)$" "$DIR/stdout" ||
+      fail "preview: $(cat "$DIR/stdout")"
+    mkdir -p "$DIR/ref"
+    python3 - "$bin" "$DIR" <<'PY' || fail "the CPU references"
+import json, subprocess, sys
+bin, d = sys.argv[1], sys.argv[2]
+views = json.load(open(d + "/s/plaza.json"))["views"]
+cases = []
+for vi, v in enumerate(views):
+    at = ",".join(str(x) for x in v)
+    for m in ["shaded", "probe-index", "visible-count", "incidence", "uv", "fallback"]:
+        ref = "v%d_%s.png" % (vi, m)
+        subprocess.run([bin, "render", d + "/s/plaza_low.glb", "--layout", d + "/s/plaza.json", "--at", at, "--mode", m,
+                        "--width", "512", "--depth-res", "1024", "-o", d + "/ref/" + ref, "-q"], check=True)
+        c = {"query": "at=%s&mode=%s&capture=equirect&width=512" % (at, m), "reference": ref, "min_ws_psnr_db": 25}
+        if m == "shaded": c["min_ws_psnr_db"] = 30
+        if m == "probe-index": c["min_agree"] = 0.99
+        cases.append(c)
+subprocess.run([bin, "render", d + "/s/plaza_low.glb", "--layout", d + "/s/plaza.json", "--at", "4,1.6,4", "--camera",
+                "pinhole", "--yaw", "30", "--pitch", "-10", "--fov", "70", "--width", "640", "--height", "360",
+                "--depth-res", "1024", "-o", d + "/ref/pinhole.png", "-q"], check=True)
+cases.append({"query": "at=4,1.6,4&capture=pinhole&yaw=30&pitch=-10&fov=70&width=640&height=360",
+              "reference": "pinhole.png", "min_ws_psnr_db": 30})
+# A soft blend of the best 2, as render --blend 2.
+subprocess.run([bin, "render", d + "/s/plaza_low.glb", "--layout", d + "/s/plaza.json", "--at", "4,1.6,4", "--blend", "2",
+                "--width", "512", "--depth-res", "1024", "-o", d + "/ref/blend2.png", "-q"], check=True)
+cases.append({"query": "at=4,1.6,4&capture=equirect&width=512&blend=2", "reference": "blend2.png", "min_ws_psnr_db": 30})
+cases.append({"query": "at=4,1.6,4&capture=equirect&width=256&mesh=dense"})  # the dense mesh: it draws, no errors
+cases.append({"query": "at=4,1.6,4&capture=equirect&width=256&mode=probe-coverage&probe=p3"})
+json.dump(cases, open(d + "/ref/cases.json", "w"))
+PY
+    node "$src/tests/tools/preview_capture.js" "$DIR/site" "$DIR/ref/cases.json" >"$DIR/capture.txt" 2>&1 ||
+      fail "the preview against the CPU renderer:
+$(cat "$DIR/capture.txt")"
+    cat "$DIR/capture.txt"
+    [[ $(grep -c '^ok ' "$DIR/capture.txt") -eq 22 ]] || fail "not every capture ran: $(cat "$DIR/capture.txt")"
+    # Cube-map depth maps in u16 and rgba8, as bake-depth writes them: the same probes chosen.
+    for enc in u16 rgba8; do
+      run 0 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" --out-dir "$DIR/cube_$enc" --kind cubemap \
+        --res 256 --encoding "$enc"
+      run 0 preview "$DIR/s/plaza_low.glb" --layout "$DIR/cube_$enc/layout.json" -o "$DIR/site_$enc"
+      run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/cube_$enc/layout.json" --at 4,1.6,4 --mode probe-index \
+        --width 512 -o "$DIR/ref/cube_$enc.png"
+      echo "[{\"query\": \"at=4,1.6,4&mode=probe-index&capture=equirect&width=512\", \"reference\": \"cube_$enc.png\",
+              \"min_agree\": 0.99}]" >"$DIR/ref/cube.json"
+      node "$src/tests/tools/preview_capture.js" "$DIR/site_$enc" "$DIR/ref/cube.json" >"$DIR/capture.txt" 2>&1 ||
+        fail "cube-map $enc depth maps: $(cat "$DIR/capture.txt")"
+      cat "$DIR/capture.txt"
+    done
+    # A worse renderer fails: the preview with the probes' images swapped.
+    cp -r "$DIR/site" "$DIR/swapped"
+    cp "$DIR/site/probes/1.png" "$DIR/swapped/probes/0.png"
+    echo '[{"query": "at=-6,1.6,7.4&capture=equirect&width=512", "reference": "v0_shaded.png", "min_ws_psnr_db": 30}]' \
+      >"$DIR/ref/swapped.json"
+    node "$src/tests/tools/preview_capture.js" "$DIR/swapped" "$DIR/ref/swapped.json" >"$DIR/capture.txt" 2>&1
+    [[ $? -eq 1 ]] || fail "a wrong image passed: $(cat "$DIR/capture.txt")"
+    # --serve: the site over HTTP on loopback.
+    "$bin" preview "$DIR/s/plaza_low.glb" --layout "$DIR/s/plaza.json" -o "$DIR/site2" --depth-res 256 --serve 0 \
+      >"$DIR/serve.txt" 2>&1 &
+    pid=$!
+    for _ in $(seq 100); do grep -q '^serving: ' "$DIR/serve.txt" && break; sleep 0.1; done
+    url=$(sed -n 's/^serving: \(http[^ ]*\) .*/\1/p' "$DIR/serve.txt")
+    python3 -c "import sys, urllib.request as u; b = u.urlopen(sys.argv[1] + 'index.html').read(); assert b'preview.js' in b
+try: u.urlopen(sys.argv[1] + '../site.json'); sys.exit(1)
+except OSError: pass" "$url" || { kill $pid; fail "--serve: $(cat "$DIR/serve.txt")"; }
+    kill $pid
     ;;
   *)
     fail "unknown case"

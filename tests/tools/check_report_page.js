@@ -11,32 +11,13 @@
 const fs = require('fs');
 const path = require('path');
 
-let puppeteer;
-try {
-  puppeteer = require(path.join(__dirname, '..', '..', '.tools', 'node_modules', 'puppeteer-core'));
-} catch (e) {
-  console.error('puppeteer-core is not installed (run scripts/setup): ' + e.message);
-  process.exit(2);
-}
+const {launch} = require('./browser');
 const dir = path.resolve(process.argv[2]);
 const shot = process.argv[3];
 const report = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
-const chromium = process.env.PANOPREP_CHROMIUM || '/usr/bin/chromium';
 
 (async () => {
-  let browser;
-  try {
-    browser = await puppeteer.launch({
-      executablePath: chromium,
-      headless: true,
-      // No network here (the page must not need one), no sandbox as root.
-      args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-             '--disable-sync', '--no-first-run', '--disable-quic'],
-    });
-  } catch (e) {
-    console.error('chromium cannot start (' + chromium + '): ' + e.message);
-    process.exit(2);
-  }
+  const browser = await launch();
   const problems = [];
   const page = await browser.newPage();
   page.on('console', (m) => { if (m.type() === 'error') problems.push('console error: ' + m.text()); });

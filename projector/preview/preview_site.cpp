@@ -1,0 +1,167 @@
+#include "projector/preview/preview_site.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "meshprep/error.h"
+#include "meshprep/io/mesh_io.h"
+#include "meshprep/util/file.h"
+#include "projector/image/image.h"
+#include "projector/preview/site_files.h"
+#include "projector/raytrace/ray_scene.h"
+#include "projector/scene/layout.h"
+
+namespace projector {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::ostream& operator<<(std::ostream& os, const PreviewSite& s) {
+  return os << "PreviewSite[" << s.index << ", " << s.probes << " probes, colour " << s.color_width << " x "
+            << s.color_height << ", depth " << s.depth_kind << " " << s.depth_width << " x " << s.depth_height << ", "
+            << (s.color_bytes + s.depth_bytes) / (1024.0 * 1024.0) << " MB of textures]";
+}
+
+namespace {
+
+json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+/// The encoding's relative error as the shader takes it: a constant and a
+/// term over the distance (depth_map.h encoding_relative_error).
+void relative_error(const DepthMap& m, json& probe) {
+  double constant = 1e-6, over_d = 0;
+  switch (m.encoding) {
+    case DepthEncoding::F32:
+      break;
+    case DepthEncoding::F16:
+      constant = 4.9e-4;
+      break;
+    case DepthEncoding::U16:
+      constant = std::log(double(m.far) / m.near) / 65534.0 + 1e-6;
+      break;
+    case DepthEncoding::Rgba8:
+      over_d = 2.0 * m.far / 65025.0;
+      break;
+  }
+  probe["relative_error"] = constant;
+  probe["relative_error_over_distance"] = over_d;
+}
+
+/// The depth map a probe's visibility uses: its file, or baked from the mesh.
+DepthMap probe_depth(const Probe& p, const RayScene& scene, int res) {
+  if (!p.depth.empty()) return read_depth_map(p.depth);
+  return encode_decode(bake_depth(scene, p.position, DepthKind::LatLong, res), DepthEncoding::F32);
+}
+
+std::string float_bytes(const std::vector<float>& v) {
+  std::string b(v.size() * sizeof(float), '\0');
+  std::memcpy(b.data(), v.data(), b.size());  // little-endian on every target panoprep builds for
+  return b;
+}
+
+}  // namespace
+
+PreviewSite write_preview(const std::string& mesh_path, const std::string& layout_path, const std::string& dir,
+                          const PreviewOptions& opt) {
+  const meshprep::Mesh mesh = meshprep::read_mesh(mesh_path);
+  const Layout layout = read_layout(layout_path);
+  if (layout.probes.empty()) throw meshprep::InputError(layout_path, "no probes to preview");
+  const meshprep::Box3 box = mesh.bounds();
+  const fs::path out(dir);
+  fs::create_directories(out / "probes");
+  fs::create_directories(out / "depth");
+  fs::create_directories(out / "shaders");
+  PreviewSite site;
+  site.index = (out / "index.html").string();
+  site.probes = layout.probes.size();
+
+  json j = {{"version", 1},
+            {"origin", vec(box.center())},
+            {"diagonal", box.diagonal()},
+            {"mesh", "mesh.glb"},
+            {"bias",
+             {{"constant", opt.bias.constant},
+              {"slope", opt.bias.slope},
+              {"relative", opt.bias.relative},
+              {"max_slope_tan", opt.bias.max_slope_tan}}},
+            {"score",
+             {{"resolution", opt.score.resolution},
+              {"closer", opt.score.closer},
+              {"angle", opt.score.angle},
+              {"incidence", opt.score.incidence},
+              {"outside_volume", opt.score.outside_volume}}}};
+  meshprep::write_mesh(mesh, (out / "mesh.glb").string());
+  if (!opt.dense.empty()) {
+    meshprep::write_mesh(meshprep::read_mesh(opt.dense), (out / "dense.glb").string());
+    j["dense"] = "dense.glb";
+  }
+
+  const RayScene scene(mesh);
+  json probes = json::array();
+  const DepthMap* first_depth = nullptr;
+  std::vector<DepthMap> depths;
+  depths.reserve(layout.probes.size());
+  for (std::size_t i = 0; i < layout.probes.size(); ++i) {
+    const Probe& p = layout.probes[i];
+    if (p.color.empty()) throw meshprep::InputError(layout_path, "probe " + p.name + " has no colour image to preview");
+    const Image im = read_image(p.color);
+    if (i == 0) site.color_width = im.width, site.color_height = im.height;
+    if (im.width != site.color_width || im.height != site.color_height)
+      throw meshprep::InputError(p.color, "is " + std::to_string(im.width) + " x " + std::to_string(im.height) +
+                                              ", not the first probe's " + std::to_string(site.color_width) + " x " +
+                                              std::to_string(site.color_height) + " (one size for all probes)");
+    const std::string color = "probes/" + std::to_string(i) + ".png", depth = "depth/" + std::to_string(i) + ".f32";
+    write_image((out / color).string(), rgb_only(im));
+    depths.push_back(probe_depth(p, scene, opt.depth_res));
+    const DepthMap& d = depths.back();
+    if (!first_depth) first_depth = &d;
+    if (d.kind != first_depth->kind || d.width != first_depth->width || d.height != first_depth->height)
+      throw meshprep::InputError(p.depth.empty() ? layout_path : p.depth,
+                                 "probe " + p.name + "'s depth map differs in kind or size from the first probe's");
+    meshprep::write_file_atomic((out / depth).string(), float_bytes(d.distance));
+    json volumes = json::array();
+    for (const Volume& v : p.volumes)
+      volumes.push_back({{"min", vec(v.min)}, {"max", vec(v.max)}, {"weight", v.weight}});
+    json pj = {{"name", p.name},
+               {"position", vec(p.position)},
+               {"weight", p.weight},
+               {"volumes", volumes},
+               {"color", color},
+               {"depth", depth},
+               {"encoding", to_string(d.encoding)}};
+    relative_error(d, pj);
+    probes.push_back(pj);
+  }
+  j["probes"] = probes;
+  site.depth_kind = to_string(first_depth->kind);
+  site.depth_width = first_depth->width;
+  site.depth_height = first_depth->height;
+  j["depth"] = {
+      {"kind", site.depth_kind}, {"width", site.depth_width}, {"height", site.depth_height}, {"res", first_depth->res}};
+  j["color"] = {{"width", site.color_width}, {"height", site.color_height}};
+  j["global_probe"] = layout.global_probe.empty() ? -1 : layout.find(layout.global_probe);
+  j["fallback_color"] = layout.fallback_color ? vec(*layout.fallback_color) : json(nullptr);
+  json views = json::array(), walk = json::array();
+  for (const glm::dvec3& v : layout.views) views.push_back(vec(v));
+  for (const Volume& v : layout.walk_volumes) walk.push_back({{"min", vec(v.min)}, {"max", vec(v.max)}});
+  j["views"] = views;
+  j["walk_volumes"] = walk;
+  // RGBA8 with a full mip chain (4/3), R32F without.
+  site.color_bytes = std::size_t(site.color_width) * site.color_height * 4 * 4 / 3 * site.probes;
+  site.depth_bytes = std::size_t(site.depth_width) * site.depth_height * 4 * site.probes;
+  j["texture_bytes"] = {{"color", site.color_bytes}, {"depth", site.depth_bytes}};
+
+  for (const SiteFile& f : site_files()) {
+    fs::create_directories((out / f.path).parent_path());
+    meshprep::write_file_atomic((out / f.path).string(), f.text);
+  }
+  meshprep::write_file_atomic((out / "site.json").string(), j.dump(1) + "\n");
+  return site;
+}
+
+}  // namespace projector
