@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
     {
       projector::PrepareOptions o;
       o.faces = target;
+      o.cull = false;  // plain; culled below
       meshprep::DecimateOptions& d = o.decimate;
       if (const char* w = std::getenv("PANOPREP_CONTOUR_WEIGHT")) d.contour_weight = std::atof(w);
       if (const char* w = std::getenv("PANOPREP_MIN_VIEW_DISTANCE")) d.min_view_distance = std::atof(w);

@@ -63,7 +63,7 @@ Command add_decimate_command(CLI::App& app) {
     std::string in, out, layout, report, provenance;
     std::size_t faces = 0;
     double ratio = 0, max_error = -1;  // -1: not given
-    bool cull = false;
+    bool cull = false, no_cull = false;
     projector::CullOptions cull_opt = projector::decimation_cull_options();
   };
   auto o = std::make_shared<Opts>();
@@ -89,9 +89,10 @@ Command add_decimate_command(CLI::App& app) {
   sub->add_option("--report", o->report, "JSON report");
   sub->add_option("--provenance", o->provenance,
                   "JSON: for each output face, the input faces (file order) it stands for");
-  sub->add_flag("--cull", o->cull,
-                "With a layout, find the faces no viewer can see: they weigh almost nothing, and what stands for "
-                "them only is dropped at the end");
+  auto* cull = sub->add_flag("--cull", o->cull,
+                             "Find the faces no viewer can see: they weigh almost nothing, and what stands for them "
+                             "only is dropped at the end (the default with --layout)");
+  sub->add_flag("--no-cull", o->no_cull, "With --layout, judge every face (no culling)")->excludes(cull);
   sub->add_option(
          "--cull-ring", o->cull_opt.ring,
          "Rings of hidden faces around the seen ones kept at the end, as a margin (they count toward the target)")
@@ -113,7 +114,7 @@ Command add_decimate_command(CLI::App& app) {
             opt.faces = o->faces;
             opt.ratio = o->ratio;
             opt.max_error_deg = o->max_error;
-            opt.cull = o->cull;
+            if (o->cull || o->no_cull) opt.cull = o->cull;     // else: with the layout
             opt.decimate.provenance = !o->provenance.empty();  // only when asked for
             const projector::Prepared p =
                 projector::prepare_file(o->in, o->out, layout ? &*layout : nullptr, opt, setup);
@@ -124,8 +125,10 @@ Command add_decimate_command(CLI::App& app) {
                                   std::to_string(target) + ": " + meshprep::stop_reason_text(r));
             if (!o->provenance.empty()) meshprep::write_file_atomic(o->provenance, projector::provenance_json(r));
             if (!o->report.empty()) meshprep::write_file_atomic(o->report, projector::prepare_report(p).dump(2) + "\n");
-            std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s\n", o->out.c_str(), p.input_faces,
+            std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s", o->out.c_str(), p.input_faces,
                         r.output_faces, r.max_error_deg, meshprep::stop_reason_text(r).c_str(), r.seconds);
+            if (p.cull) std::printf("; culled %zu hidden faces in %.2f s", p.cull->removed_faces, p.seconds.cull);
+            std::printf("\n");
             return kOk;
           }};
 }

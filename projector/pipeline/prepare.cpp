@@ -59,7 +59,7 @@ std::ostream& operator<<(std::ostream& os, const PrepareOptions& o) {
   else
     os << "no face target";
   if (o.max_error_deg >= 0) os << ", max error " << o.max_error_deg << " deg";
-  return os << (o.cull ? ", culled" : ", not culled") << "]";
+  return os << (!o.cull ? ", culled with a layout" : *o.cull ? ", culled" : ", not culled") << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const StageSeconds& s) {
@@ -112,7 +112,7 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
   cleaned();
   p.clean = clean_report_;
   p.seconds.clean = clean_seconds_;
-  if (opt.cull) {
+  if (opt.culls(layout_ != nullptr)) {
     const HiddenFaces& h = hidden();
     p.decimate_options.hidden_sources = h.sources;
     p.decimate_options.hidden_margin = h.margin;

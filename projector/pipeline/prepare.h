@@ -3,7 +3,7 @@
 // benchmarks all prepare meshes through this one sequence.
 //
 //   Preparer p(mesh, &layout);          // the stages' shared settings
-//   PrepareOptions o;  o.faces = 2000;  o.cull = true;
+//   PrepareOptions o;  o.faces = 2000;  // culled: the Preparer has a layout
 //   Prepared a = p.run(o);              // cleaned and culled once,
 //   o.faces = 500;  Prepared b = p.run(o);  // reused here
 #pragma once
@@ -37,9 +37,12 @@ struct PrepareOptions {
   std::size_t faces = 0;      ///< at most this many faces (0: none)
   double ratio = 0;           ///< of the input's faces as given, in (0, 1] (0: none)
   double max_error_deg = -1;  ///< no collapse above this angle (negative: no limit)
-  /// With a layout: the faces no viewer sees weigh almost nothing, and what
-  /// stands for them only is dropped at the end (CullOptions in the setup).
-  bool cull = false;
+  /// The faces no viewer sees weigh almost nothing, and what stands for them
+  /// only is dropped at the end (CullOptions in the setup). Unset: whenever
+  /// the Preparer has a layout; true without one is std::invalid_argument.
+  std::optional<bool> cull;
+  /// Whether a run with a layout or none culls.
+  bool culls(bool has_layout) const { return cull.value_or(has_layout); }
   /// Everything else the decimator takes (weights, provenance). Its target,
   /// limit, viewing region and hidden faces are set from the above and the
   /// layout.

@@ -45,7 +45,7 @@ def decimate(
     ratio: float = 0.0,
     max_error_deg: float = -1.0,
     layout: Optional[Layout] = None,
-    cull: bool = False,
+    cull: Optional[bool] = None,
     cull_samples: int = 8,
     cull_ring: int = 0,
     provenance: bool = False,

@@ -256,6 +256,19 @@ PY
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull --cull-samples 4
     grep -q '^progress: 100% (culling)$' "$DIR/stderr" || fail "culling showed no progress: $(cat "$DIR/stderr")"
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --ratio 0.02 --cull
+    # Culling is the default with a layout, off with --no-cull and without one.
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/d.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" \
+      --cull-samples 4 --report "$DIR/d.json"
+    grep -q '"hidden_faces"' "$DIR/d.json" || fail "decimate with a layout did not cull"
+    grep -Eq '; culled [0-9]+ hidden faces in [0-9.]+ s$' "$DIR/stdout" || fail "no cull summary: $(cat "$DIR/stdout")"
+    cmp -s "$DIR/d.glb" "$DIR/c.glb" || fail "the default with a layout differs from --cull"
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/n.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --no-cull \
+      --report "$DIR/n.json"
+    ! grep -q '"hidden_faces"' "$DIR/n.json" || fail "--no-cull culled"
+    ! grep -q 'culled' "$DIR/stdout" || fail "--no-cull said it culled"
+    run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/n2.glb" --ratio 0.02 --report "$DIR/n2.json"
+    ! grep -q '"hidden_faces"' "$DIR/n2.json" || fail "decimate without a layout culled"
+    run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull --no-cull
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/e.glb" --max-error-deg 0.05 -q
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb"
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --faces 10 --ratio 0.5

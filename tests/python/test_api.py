@@ -204,7 +204,10 @@ def test_progress_reaches_100_and_a_callbacks_error_stops_the_call(sample):
     seen = []
     panoprep.decimate(dense, faces=300, layout=layout, progress=lambda label, pct: seen.append((label, pct)))
     assert seen and seen[-1] == ("decimation", 100)
-    assert [p for _, p in seen] == sorted(p for _, p in seen)
+    # Each stage's own percentages rise (culling comes first: a layout culls by default).
+    for label in {l for l, _ in seen}:
+        mine = [p for l, p in seen if l == label]
+        assert mine == sorted(mine), (label, mine)
 
     def stop(label, pct):
         raise RuntimeError("stop here")
