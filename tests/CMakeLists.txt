@@ -15,6 +15,7 @@ add_executable(panoprep_tests
   samples/sample_scene_test.cpp
   meshprep/toolchain_test.cpp
   render/depth_map_test.cpp
+  render/scale_free_test.cpp
   render/renderer_test.cpp
   render/probe_image_test.cpp
   evaluate/metrics_test.cpp

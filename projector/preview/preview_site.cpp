@@ -85,7 +85,7 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
             {"diagonal", box.diagonal()},
             {"mesh", "mesh.glb"},
             {"bias",
-             {{"constant", opt.bias.constant},
+             {{"distance", opt.bias.distance},
               {"slope", opt.bias.slope},
               {"relative", opt.bias.relative},
               {"max_slope_tan", opt.bias.max_slope_tan}}},

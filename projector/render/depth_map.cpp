@@ -67,7 +67,7 @@ std::ostream& operator<<(std::ostream& os, const DepthMap& d) {
 }
 
 std::ostream& operator<<(std::ostream& os, const DepthBias& b) {
-  return os << "DepthBias[constant " << b.constant << " m, slope " << b.slope << ", relative " << b.relative
+  return os << "DepthBias[distance " << b.distance << " x d, slope " << b.slope << ", relative " << b.relative
             << ", max slope tan " << b.max_slope_tan << "]";
 }
 

@@ -101,8 +101,10 @@ void write_depth_map(const std::string& path, const DepthMap& map, DepthEncoding
 DepthMap read_depth_map(const std::string& path);
 
 /// Visibility of a surface point from a probe through its depth map.
+/// Every term follows the point's distance from the probe, so that a scene
+/// and its layout scaled together are judged alike (docs/numerics.md).
 struct DepthBias {
-  float constant = 0.01f;      ///< metres (SIBR's 1e-2)
+  float distance = 1e-3f;      ///< x the distance (1 cm at 10 m: SIBR's 1e-2 m at a room's scale)
   float slope = 0.5f;          ///< x the distance a texel spans on the surface at this incidence
   float relative = 2.0f;       ///< x the encoding's relative error
   float max_slope_tan = 4.0f;  ///< beyond ~76 degrees the 2 x 2 maximum covers the slope
@@ -140,7 +142,7 @@ inline bool visible_given(const DepthMap& map, float stored, float angle, float 
   const float c = std::clamp(std::abs(cos_incidence), 1e-3f, 1.0f);
   const float tan_inc = std::min(std::sqrt(1.0f - c * c) / c, b.max_slope_tan);
   const float rel = map.encoding == DepthEncoding::F32 ? 1e-6f : encoding_relative_error(map, dist);
-  const float bias = b.constant + b.slope * dist * angle * tan_inc + b.relative * rel * dist;
+  const float bias = (b.distance + b.slope * angle * tan_inc + b.relative * rel) * dist;
   return dist <= stored + bias;
 }
 }  // namespace detail

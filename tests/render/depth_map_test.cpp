@@ -56,10 +56,10 @@ TEST(DepthMap, BakesEuclideanDistanceNotZDepth) {
 
 TEST(DepthMap, TheBiasPrintsItsTerms) {
   DepthBias b;
-  b.constant = 0.02f;
+  b.distance = 0.02f;
   std::ostringstream s;
   s << b;
-  EXPECT_EQ(s.str(), "DepthBias[constant 0.02 m, slope 0.5, relative 2, max slope tan 4]");
+  EXPECT_EQ(s.str(), "DepthBias[distance 0.02 x d, slope 0.5, relative 2, max slope tan 4]");
 }
 
 TEST(DepthMap, NoSurfaceIsInfinity) {

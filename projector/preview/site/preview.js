@@ -223,7 +223,7 @@ class Preview {
     }
     gl.uniform1f(u.uOutsideVolume, s.score.outside_volume);
     gl.uniform4f(u.uScore, s.score.resolution, s.score.closer, s.score.angle, s.score.incidence);
-    gl.uniform4f(u.uBias, s.bias.constant, s.bias.slope, s.bias.relative, s.bias.max_slope_tan);
+    gl.uniform4f(u.uBias, s.bias.distance, s.bias.slope, s.bias.relative, s.bias.max_slope_tan);
     gl.uniform1fv(u.uRelError, s.probes.map((p) => p.relative_error));
     gl.uniform1fv(u.uRelErrorOverD, s.probes.map((p) => p.relative_error_over_distance));
     gl.uniform1i(u.uDepthKind, s.depth.kind === 'cubemap' ? 1 : 0);

@@ -49,7 +49,7 @@ uniform float uVolumeWeight[MAX_VOLUMES];
 uniform float uOutsideVolume;  // influence of a probe with volumes, none containing the point
 
 uniform vec4 uScore;  // weights: resolution, closer, angle, incidence (probe_score.h)
-uniform vec4 uBias;   // depth test: constant (m), slope, relative, max slope tan (depth_map.h)
+uniform vec4 uBias;   // depth test, each x the distance: distance, slope, relative; max slope tan (depth_map.h)
 // Per probe, the depth encoding's relative error (depth_map.h encoding_relative_error):
 // rel(d) = uRelError + uRelErrorOverD / max(d, 1e-3); f32 1e-6, f16 4.9e-4,
 // u16 ln(far/near)/65534, rgba8 2 far/65025 over d.
@@ -166,7 +166,7 @@ bool sees(int k, vec3 d, float dist, float cosInc) {
   float c = clamp(abs(cosInc), 1e-3, 1.0);
   float tanInc = min(sqrt(1.0 - c * c) / c, uBias.w);
   float rel = uRelError[k] + uRelErrorOverD[k] / max(dist, 1e-3);
-  float bias = uBias.x + uBias.y * dist * angle * tanInc + uBias.z * rel * dist;
+  float bias = (uBias.x + uBias.y * angle * tanInc + uBias.z * rel) * dist;
   return dist <= stored + bias;
 }
 
