@@ -31,7 +31,11 @@ Command add_bake_depth_command(CLI::App& app) {
               throw UsageError("--res must be even for latlong");
             const projector::Layout layout = projector::read_layout(o->layout);
             const meshprep::Mesh mesh = meshprep::read_mesh(o->mesh);
-            projector::bake_depth_maps(mesh, layout, o->out_dir, opt);
+            try {
+              projector::bake_depth_maps(mesh, layout, o->out_dir, opt);
+            } catch (const std::invalid_argument& e) {  // the encoding cannot hold the scene
+              throw UsageError(e.what());
+            }
             std::printf("%zu depth maps and layout.json in %s\n", layout.probes.size(), o->out_dir.c_str());
             return kOk;
           }};

@@ -1,6 +1,8 @@
 #include "projector/pipeline/bake.h"
 
 #include <filesystem>
+#include <stdexcept>
+#include <vector>
 
 #include "meshprep/util/log.h"
 #include "meshprep/util/progress.h"
@@ -12,15 +14,23 @@ namespace fs = std::filesystem;
 
 Layout bake_depth_maps(const meshprep::Mesh& mesh, const Layout& layout, const std::string& out_dir,
                        const BakeDepthOptions& opt) {
-  fs::create_directories(out_dir);
   const RayScene scene(mesh);
   Layout out = layout;
   meshprep::Progress progress("depth maps", layout.probes.size());
-  for (Probe& p : out.probes) {
-    const std::string path = (fs::path(out_dir) / (p.name + depth_file_extension(opt.encoding))).string();
-    write_depth_map(path, bake_depth(scene, p.position, opt.kind, opt.res), opt.encoding);
-    p.depth = fs::absolute(path).string();
+  // Every map baked and checked before any is written: nothing half done.
+  std::vector<DepthMap> maps;
+  for (const Probe& p : out.probes) {
+    maps.push_back(bake_depth(scene, p.position, opt.kind, opt.res));
+    if (const std::string why = encoding_range_problem(maps.back(), opt.encoding); !why.empty())
+      throw std::invalid_argument("probe " + p.name + ": " + why);
     progress.advance();
+  }
+  fs::create_directories(out_dir);
+  for (std::size_t i = 0; i < out.probes.size(); ++i) {
+    Probe& p = out.probes[i];
+    const std::string path = (fs::path(out_dir) / (p.name + depth_file_extension(opt.encoding))).string();
+    write_depth_map(path, maps[i], opt.encoding);
+    p.depth = fs::absolute(path).string();
   }
   write_layout((fs::path(out_dir) / "layout.json").string(), out);
   return out;

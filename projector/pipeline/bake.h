@@ -7,8 +7,8 @@
 
 #include "meshprep/mesh.h"
 #include "projector/render/depth_map.h"
-#include "projector/scene/layout.h"
 #include "projector/render/reference.h"
+#include "projector/scene/layout.h"
 
 namespace projector {
 
@@ -20,6 +20,9 @@ struct BakeDepthOptions {
 
 /// `out_dir`/<probe>.exr (or .png for u16/rgba8) for every probe, and
 /// `out_dir`/layout.json with each probe's "depth" pointing at its map.
+/// Throws std::invalid_argument naming the probe and the distance when the
+/// encoding cannot hold a map (encoding_range_problem()); then nothing is
+/// written.
 Layout bake_depth_maps(const meshprep::Mesh& mesh, const Layout& layout, const std::string& out_dir,
                        const BakeDepthOptions& opt);
 

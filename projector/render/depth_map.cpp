@@ -149,6 +149,17 @@ DepthMap encode_decode(const DepthMap& map, DepthEncoding enc) {
   return out;
 }
 
+std::string encoding_range_problem(const DepthMap& map, DepthEncoding encoding) {
+  constexpr float kHalfMax = 65504.0f;
+  const float far = map.max_finite();
+  if (encoding == DepthEncoding::F16 && far > kHalfMax) {
+    std::ostringstream s;
+    s << "a surface " << far << " m away is beyond f16's largest value (65504 m): use f32 or u16";
+    return s.str();
+  }
+  return {};
+}
+
 float encoding_relative_error(const DepthMap& m, float d) {
   switch (m.encoding) {
     case DepthEncoding::F32:

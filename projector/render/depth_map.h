@@ -85,6 +85,12 @@ DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind k
 /// `far` for u16/rgba8 defaults to 1.01 x the largest finite distance.
 DepthMap encode_decode(const DepthMap& map, DepthEncoding encoding);
 
+/// Why `encoding` cannot hold `map`, or empty when it can: f16 holds no
+/// distance above 65504 m (it would come back as "no surface", letting
+/// every point behind it through). u16 and rgba8 hold any range, with the
+/// relative error encoding_relative_error() states (which the bias covers).
+std::string encoding_range_problem(const DepthMap& map, DepthEncoding encoding);
+
 /// Relative precision of an encoding at distance d over the map's range:
 /// an upper bound on |decoded - d| / d used by the visibility bias.
 float encoding_relative_error(const DepthMap& map, float d);

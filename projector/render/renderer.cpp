@@ -117,7 +117,10 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
         depths_[i] = read_depth_map(p.depth);
       } else {
         meshprep::log::debug("baking a depth map for probe " + p.name);
-        depths_[i] = encode_decode(bake_depth(*scene_, p.position, opt.bake_kind, opt.bake_res), opt.bake_encoding);
+        const DepthMap baked = bake_depth(*scene_, p.position, opt.bake_kind, opt.bake_res);
+        if (const std::string why = encoding_range_problem(baked, opt.bake_encoding); !why.empty())
+          throw std::invalid_argument("probe " + p.name + ": " + why);
+        depths_[i] = encode_decode(baked, opt.bake_encoding);
       }
     }
   }

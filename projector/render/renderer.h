@@ -109,7 +109,9 @@ class MultiProbeRenderer {
  public:
   /// Loads the probes' colour images and depth maps named in `layout` (and
   /// bakes, from `mesh`, depth maps a probe lacks when visibility is depth).
-  /// Throws meshprep::InputError for unreadable images or maps. `mesh` must
+  /// Throws meshprep::InputError for unreadable images or maps, and
+  /// std::invalid_argument (naming the probe) when the bake encoding cannot
+  /// hold a map it bakes (encoding_range_problem()). `mesh` must
   /// outlive the renderer.
   MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RendererOptions& opt = {});
   /// With probe images and depth maps given directly (for tests and the

@@ -122,6 +122,16 @@ case "$case_name" in
     done
     [[ -s "$DIR/depth_u16/p0.png" && -s "$DIR/depth_f16/p0.exr" ]] || fail "bake-depth outputs missing"
     run 0 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --out-dir "$DIR/cube" --kind cubemap --res 16 -q
+    # A mountain face 70 km away: f16 cannot hold it (exit 2, the probe and
+    # the distance named, nothing written); u16 can.
+    printf 'v 70000 -70000 -70000\nv 70000 70000 -70000\nv 70000 70000 70000\nv 70000 -70000 70000\nf 1 2 3\nf 1 3 4\n' \
+      >"$DIR/far.obj"
+    echo '{"version": 1, "probes": [{"name": "mast", "position": [0, 30, 0]}]}' >"$DIR/far.json"
+    run 2 bake-depth "$DIR/far.obj" --layout "$DIR/far.json" --out-dir "$DIR/far_f16" --res 64 --encoding f16
+    grep -Eq "probe mast: a surface [0-9.e+]+ m away is beyond f16's largest value \(65504 m\): use f32 or u16" \
+      "$DIR/stderr" || fail "f16 overflow: $(cat "$DIR/stderr")"
+    [[ ! -e "$DIR/far_f16" ]] || fail "a refused bake left files"
+    run 0 bake-depth "$DIR/far.obj" --layout "$DIR/far.json" --out-dir "$DIR/far_u16" --res 64 --encoding u16 -q
     for mode in shaded probe-index visible-count incidence uv fallback; do
       run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/depth_u16/layout.json" --at -6,1.6,7.4 -o "$DIR/r_$mode.exr" \
         --width 64 --mode $mode --report "$DIR/r_$mode.json"

@@ -168,3 +168,25 @@ TEST(DepthVisibility, GrazingGroundIsNotSelfShadowed) {
     EXPECT_EQ(rejected, 0) << to_string(e) << " rejected " << rejected << " of " << tested;
   }
 }
+
+TEST(DepthMap, F16CannotHoldSurfacesBeyond65504MetresAndSaysSo) {
+  // A wall 1 km away and one 70 km away, in every encoding.
+  for (const double far : {1000.0, 70000.0}) {
+    const meshprep::Mesh wall = testutil::make_cube(glm::dvec3(far, -far, -far), 2 * far);  // +-45 deg seen
+    const RayScene scene(wall);
+    const DepthMap d = bake_depth(scene, glm::dvec3(0.0), DepthKind::LatLong, 64);
+    for (DepthEncoding e : {DepthEncoding::F32, DepthEncoding::F16, DepthEncoding::U16, DepthEncoding::Rgba8}) {
+      const std::string why = encoding_range_problem(d, e);
+      const bool overflows = e == DepthEncoding::F16 && far > 65504;
+      EXPECT_EQ(why.empty(), !overflows) << far << " " << to_string(e) << ": " << why;
+      if (overflows) {
+        EXPECT_NE(why.find("beyond f16's largest value (65504 m): use f32 or u16"), std::string::npos) << why;
+        continue;
+      }
+      // What an encoding that holds the range gives back stays within its stated error.
+      const DepthMap back = encode_decode(d, e);
+      const float at = d.lookup({1, 0, 0}), got = back.lookup({1, 0, 0});
+      EXPECT_LE(std::abs(got - at) / at, encoding_relative_error(back, at)) << far << " " << to_string(e);
+    }
+  }
+}
