@@ -13,5 +13,6 @@ add_executable(panoprep
   commands/generate_sample.cpp
   commands/demo.cpp
   commands/preview.cpp
+  commands/advise.cpp
 )
 target_link_libraries(panoprep PRIVATE meshprep projector panoprep_samples CLI11::CLI11)

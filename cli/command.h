@@ -43,6 +43,7 @@ Command add_merge_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_generate_sample_command(CLI::App& app);
 Command add_preview_command(CLI::App& app);
+Command add_advise_command(CLI::App& app);
 
 /// -q / -v on a subcommand, applied to meshprep::log before it runs.
 void add_verbosity_flags(CLI::App* sub);

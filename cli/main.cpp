@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
                                          add_check_command(app),
                                          add_merge_command(app),
                                          add_sweep_command(app),
-                                         add_preview_command(app)};
+                                         add_preview_command(app),
+                                         add_advise_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -43,6 +43,7 @@ add_library(projector
   pipeline/fallback_authoring.cpp
   pipeline/check.cpp
   pipeline/scene_checks.cpp
+  pipeline/advise.cpp
   pipeline/sweep.cpp
   pipeline/evaluate.cpp
   report/html_report.cpp

@@ -31,6 +31,7 @@ add_executable(panoprep_tests
   pipeline/prepare_test.cpp
   pipeline/check_run_test.cpp
   pipeline/scene_checks_test.cpp
+  pipeline/advise_test.cpp
   preview/preview_site_test.cpp
   meshprep/progress_test.cpp
   meshprep/util_test.cpp

@@ -235,6 +235,7 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
     if (!diag.warnings.empty()) always.push_back(reader_warnings(diag));
     add_scene_checks(dense, layout, b, opt, always, v.pictures);
     add_pictures(dense, simple, layout, opt, v);
+    if (opt.advise) v.advice = advice_json(advise(simple, &dense, layout, opt.advice));
     EvaluateOptions eo;
     eo.silhouette = b.max_wrong_surface || b.max_contour_chamfer_deg || b.min_contour_f;
     eo.silhouette_options.width = opt.silhouette_width;

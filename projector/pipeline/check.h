@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "projector/pipeline/advise.h"
 #include "projector/pipeline/scene_checks.h"
 #include "projector/pipeline/verdict.h"
 
@@ -53,6 +54,17 @@ struct DropCheckOptions {
   /// Equirect width of the report's pictures (silhouette difference, the
   /// projection, probe index); 0: none.
   int picture_width = 512;
+  /// Each scene's advice (advise.h), in report.json and report.html; false: none.
+  bool advise = true;
+  /// Lighter than `advise`'s defaults: 8 viewpoints at 128 px, 24 places, two errors.
+  AdviseOptions advice = [] {
+    AdviseOptions o;
+    o.errors_deg = {0.1, 0.5};
+    o.candidates = 24;
+    o.coverage.coverage_viewpoints = 8;
+    o.coverage.coverage_width = 128;
+    return o;
+  }();
   /// Scenes checked at once; 0: as many as scene_concurrency() allows.
   int parallel_scenes = 0;
   /// The share of the memory available when the run starts that the scenes

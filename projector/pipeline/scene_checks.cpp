@@ -197,20 +197,32 @@ DropCheck SceneChecker::probe_placement() const {
       "every probe stands clear of surfaces" + std::string(l.walk_volumes.empty() ? "" : ", inside a walk volume"));
 }
 
-CoverageResult SceneChecker::coverage(double limit) const {
+bool SceneChecker::inside(const glm::dvec3& p) const {
+  PointSurroundings s;
+  cast_rays(impl_->renderer->scene(), p, impl_->opt, s);
+  return s.inside;
+}
+
+std::vector<glm::dvec3> SceneChecker::viewpoints() const {
   const Layout& l = impl_->layout;
-  CoverageResult r;
-  std::vector<glm::dvec3> points = l.views;
+  std::vector<glm::dvec3> points;
+  for (const glm::dvec3& p : l.views)
+    if (!inside(p)) points.push_back(p);
   for (const glm::dvec3& p : sample_viewing_region(l, impl_->opt.coverage_viewpoints, impl_->opt.seed))
-    points.push_back(p);
+    if (!inside(p)) points.push_back(p);
+  return points;
+}
+
+const MultiProbeRenderer& SceneChecker::renderer() const { return *impl_->renderer; }
+
+CoverageResult SceneChecker::coverage(double limit) const {
+  CoverageResult r;
+  const std::vector<glm::dvec3> points = viewpoints();
   RenderOptions ro;
   ro.mode = ViewMode::VisibleCount;  // red where no probe sees
   double sum = 0;
   r.worst_fraction = -1;
   for (const glm::dvec3& p : points) {
-    PointSurroundings s;
-    cast_rays(impl_->renderer->scene(), p, impl_->opt, s);
-    if (s.inside) continue;
     Camera cam;
     cam.position = p;
     cam.width = impl_->opt.coverage_width;

@@ -20,6 +20,8 @@
 
 namespace projector {
 
+class MultiProbeRenderer;
+
 struct SceneCheckOptions {
   /// probe_placement: a probe nearer a surface than this fraction of the
   /// dense mesh's bounding-box diagonal fails (0.002: 10 cm in a 50 m scene).
@@ -89,6 +91,15 @@ class SceneChecker {
 
   /// The clearance a probe needs (m): the fraction of the diagonal.
   double min_clearance() const;
+
+  /// Whether `p` is inside a closed object (the rays alone).
+  bool inside(const glm::dvec3& p) const;
+  /// Where coverage is judged from: the layout's views and the viewing
+  /// region's samples, those inside closed objects left out.
+  std::vector<glm::dvec3> viewpoints() const;
+  /// The exact-visibility renderer of the dense mesh that coverage uses
+  /// (every probe has a plain image: a fallback means no probe sees).
+  const MultiProbeRenderer& renderer() const;
 
  private:
   struct Impl;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "meshprep/util/enum_names.h"
 #include "projector/image/image.h"
 
@@ -45,6 +47,7 @@ struct SceneVerdict {
   CheckStatus status = CheckStatus::Pass;  ///< the worst of its checks
   std::vector<DropCheck> checks;
   std::vector<CheckPicture> pictures;
+  nlohmann::json advice;  ///< advice_json() of the scene (pipeline/advise.h); null when it could not be read
   double seconds = 0;
 };
 

@@ -92,6 +92,34 @@ std::string budget_plot(const std::string& code, const CheckRun& run) {
   return o.str();
 }
 
+/// The scene's advice as tables (nothing when there is none).
+std::string advice_html(const nlohmann::json& a) {
+  if (!a.is_object()) return "";
+  std::ostringstream h;
+  h << "<h4>Advice</h4><table class=\"advice\"><tr><th>probe</th><th>depth map</th><th>thinnest seen</th>"
+       "<th>sees alone</th></tr>";
+  for (const auto& p : a["probes"])
+    h << "<tr><td>" << html_escape(p["name"].get<std::string>()) << "</td><td>" << p["depth_res"].get<int>() << " "
+      << p["depth_encoding"].get<std::string>() << "</td><td>" << number_text(p["smallest_feature_m"].get<double>())
+      << " m at " << number_text(p["feature_distance_m"].get<double>()) << " m</td><td>"
+      << number_text(100 * p["unique_coverage"].get<double>()) << " %</td></tr>";
+  h << "</table><p>";
+  if (!a["redundant_probes"].empty()) {
+    h << "Probes that add nothing to what the others see:";
+    for (const auto& r : a["redundant_probes"]) h << " " << html_escape(r.get<std::string>());
+    h << ". ";
+  }
+  for (const auto& s : a["suggested_probes"])
+    h << "A probe at (" << number_text(s["position"][0].get<double>()) << ", "
+      << number_text(s["position"][1].get<double>()) << ", " << number_text(s["position"][2].get<double>())
+      << ") would add " << number_text(100 * s["coverage_gain"].get<double>()) << " % of the surface. ";
+  for (const auto& f : a["faces_for_error"])
+    h << "Faces for " << number_text(f["max_error_deg"].get<double>()) << " deg: " << f["faces"].get<std::size_t>()
+      << ". ";
+  h << "</p>";
+  return h.str();
+}
+
 /// The picture's file, relative to the report's folder.
 std::string picture_file(const SceneVerdict& s, const CheckPicture& p) {
   return "images/" + file_stem(s.name) + "_" + p.name + ".png";
@@ -119,6 +147,7 @@ nlohmann::json check_report_json(const CheckRun& run) {
                   {"counts", status_counts(own)},
                   {"checks", checks},
                   {"pictures", pictures},
+                  {"advice", s.advice},
                   {"seconds", s.seconds}});
   }
   return {{"manifest", run.manifest},
@@ -174,7 +203,7 @@ std::string check_report_html(const CheckRun& run, const std::string& dir) {
       h << "<figure><img alt=\"" << html_escape(p.caption) << "\" width=\"512\" src=\""
         << data_uri((std::filesystem::path(dir) / picture_file(s, p)).string(), "image/png") << "\"><figcaption>"
         << html_escape(p.caption) << "</figcaption></figure>";
-    h << "</div></section>\n";
+    h << "</div>" << advice_html(s.advice) << "</section>\n";
   }
   h << "</body></html>\n";
   return h.str();
@@ -237,7 +266,7 @@ MergedReports merge_check_reports(const std::vector<std::string>& paths) {
     for (std::size_t i = 0; i < r["scenes"].size(); ++i) {
       const nlohmann::json& sc = r["scenes"][i];
       const std::string where = "scenes[" + std::to_string(i) + "]";
-      in.only_keys(sc, where, {"name", "status", "counts", "checks", "pictures", "seconds"});
+      in.only_keys(sc, where, {"name", "status", "counts", "checks", "pictures", "advice", "seconds"});
       if (!sc.contains("name") || !sc.contains("status")) in.fail(where, "needs a name and a status");
       const std::string name = in.string(sc["name"], where + ".name");
       CheckStatus status;
