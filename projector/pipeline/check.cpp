@@ -278,7 +278,7 @@ double scene_memory_mb(const DropScene& scene) {
     const auto n = std::filesystem::file_size(*f, ec);
     if (!ec) bytes += double(n);
   }
-  return 12.0 * bytes / (1024.0 * 1024.0) + 64.0;
+  return 20.0 * bytes / (1024.0 * 1024.0) + 64.0;
 }
 
 int scene_concurrency(const std::vector<DropScene>& scenes, const DropCheckOptions& opt, double available_mb) {

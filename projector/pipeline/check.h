@@ -74,7 +74,7 @@ struct DropCheckOptions {
 
 /// What checking `scene` takes at its peak, MB, estimated from its files'
 /// sizes: the meshes as read and their ray scenes, about
-/// 12 x the bytes of the dense and simple files, plus 64 MB.
+/// 20 x the bytes of the dense and simple files, plus 64 MB.
 double scene_memory_mb(const DropScene& scene);
 
 /// Scenes a run may check at once: at most `opt.parallel_scenes` when set,

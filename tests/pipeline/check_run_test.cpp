@@ -162,7 +162,7 @@ TEST(CheckRun, ScenesAtOnceFollowTheCoresTheScenesAndTheMemory) {
   o.parallel_scenes = 4;
   EXPECT_EQ(scene_concurrency(m.scenes, o, 1e9), 4);
   EXPECT_EQ(scene_concurrency({m.scenes[0], m.scenes[1]}, o, 1e9), 2);  // never more than the scenes
-  // A scene's estimate is its files' bytes x 12 + 64 MB: twice it in half
+  // A scene's estimate is its files' bytes x 20 + 64 MB: twice it in half
   // the memory fits one scene at a time, not more.
   const double each = scene_memory_mb(m.scenes[0]);
   EXPECT_GT(each, 64.0);
