@@ -123,9 +123,8 @@ DropCheck judge(const std::string& code, double value, double limit, bool upper,
 }
 
 /// The checks every scene gets (scene_checks.h), and the coverage picture.
-void add_scene_checks(const meshprep::Mesh& dense, const Layout& layout, const Budgets& b, const DropCheckOptions& opt,
+void add_scene_checks(const SceneChecker& checker, const Budgets& b, const DropCheckOptions& opt,
                       std::vector<DropCheck>& checks, std::vector<CheckPicture>& pictures) {
-  const SceneChecker checker(dense, layout, opt.scene_checks);
   checks.push_back(checker.probe_images());
   checks.push_back(checker.probe_placement());
   CoverageResult cov = checker.coverage(b.max_uncovered_fraction.value_or(opt.max_uncovered_fraction));
@@ -155,12 +154,13 @@ std::optional<glm::dvec3> picture_viewpoint(const Layout& layout) {
 
 /// The report's pictures from one viewpoint: the silhouette difference of
 /// simple against dense and, where the probes have colour images, the
-/// simplified mesh as projected and its probe-index view.
-void add_pictures(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
+/// simplified mesh as projected and its probe-index view. `dense_scene` is
+/// the dense mesh's (the scene checks' renderer holds one).
+void add_pictures(const RayScene& dense_scene, const meshprep::Mesh& simple, const Layout& layout,
                   const DropCheckOptions& opt, SceneVerdict& v) {
   const std::optional<glm::dvec3> at = picture_viewpoint(layout);
   if (!at || opt.picture_width <= 0) return;
-  const RayScene dense_scene(dense), simple_scene(simple);
+  const RayScene simple_scene(simple);
   Image diff;
   compare_depth_views(render_depth_view(dense_scene, *at, opt.picture_width),
                       render_depth_view(simple_scene, *at, opt.picture_width), SilhouetteOptions{}, &diff);
@@ -233,8 +233,9 @@ SceneVerdict check_scene(const DropScene& scene, const DropCheckOptions& opt) {
     add("faces", b.max_faces, double(simple.face_count()), true);
     const meshprep::Mesh dense = meshprep::read_mesh(scene.dense, &diag);
     if (!diag.warnings.empty()) always.push_back(reader_warnings(diag));
-    add_scene_checks(dense, layout, b, opt, always, v.pictures);
-    add_pictures(dense, simple, layout, opt, v);
+    const SceneChecker checker(dense, layout, opt.scene_checks);  // its ray scene serves the pictures too
+    add_scene_checks(checker, b, opt, always, v.pictures);
+    add_pictures(checker.renderer().scene(), simple, layout, opt, v);
     if (opt.advise) v.advice = advice_json(advise(simple, &dense, layout, opt.advice));
     EvaluateOptions eo;
     eo.silhouette = b.max_wrong_surface || b.max_contour_chamfer_deg || b.min_contour_f;

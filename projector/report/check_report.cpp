@@ -196,7 +196,6 @@ std::string check_report_html(const CheckRun& run, const std::string& dir) {
     h << "<section class=\"scene\" id=\"scene-" << file_stem(s.name) << "\" data-scene=\"" << html_escape(s.name)
       << "\"><h3 class=\"" << to_string(s.status) << "\">" << html_escape(s.name) << ": " << to_string(s.status)
       << "</h3>\n";
-    std::vector<std::pair<std::string, std::string>> figs;
     if (s.pictures.empty()) h << "<p>No pictures: the scene could not be read.</p>\n";
     h << "<div class=\"figs\">";
     for (const auto& p : s.pictures)
