@@ -51,6 +51,15 @@
 
 namespace meshprep {
 
+/// The lengths decimation derives from the viewer's scale, as fractions of
+/// the viewing region's extent (ViewingRegion::extent(); the region around
+/// the mesh when none is given): a scene read in other units, with its
+/// layout, decimates the same. Chosen so that the sample plaza's 42.4 m
+/// gives the metres these options held as constants (1, 5, 0.6).
+constexpr double kMinViewDistancePerExtent = 1.0 / 40;
+constexpr double kContourEyeSpacingPerExtent = 1.0 / 8;
+constexpr double kThinPieceSizePerExtent = 1.0 / 70;
+
 struct DecimateOptions {
   std::size_t target_faces = 0;  ///< stop at or below this many faces (0: no face target)
   /// Make no collapse (or piece removal) above this error. Infinite: no
@@ -63,8 +72,9 @@ struct DecimateOptions {
   ViewingRegion viewing;  ///< empty: ViewingRegion::around(the mesh's bounds)
   /// Metres: D is never taken below this (an eye is not closer than that to
   /// what it looks at). Larger gives far contours more faces and near
-  /// surfaces fewer.
-  double min_view_distance = 1.0;
+  /// surfaces fewer. Negative (the default): kMinViewDistancePerExtent x
+  /// the viewing region's extent (1.06 m for a 30 x 30 m walk volume).
+  double min_view_distance = -1.0;
   /// m^2 (negative: from the walk volumes, below; 0: off). A face's planes
   /// weigh area x (1 / D^2 + this x the sum over the region's points of
   /// 1 / D_i^4): D to the nearest place, D_i to point i (both never below
@@ -87,8 +97,9 @@ struct DecimateOptions {
   double contour_weight = 32.0;
   /// Metres between the eyes a box is sampled with for contours (a single
   /// layer across a side shorter than this): a 30 x 30 m walk volume gets
-  /// 7 x 1 x 7 eyes at 5 m.
-  double contour_eye_spacing = 5.0;
+  /// 7 x 1 x 7 eyes at 5.3 m. Negative (the default):
+  /// kContourEyeSpacingPerExtent x the viewing region's extent.
+  double contour_eye_spacing = -1.0;
   double max_normal_turn_deg = 80.0;  ///< a face turning more than this is a flip
   /// The survivor goes to the minimiser of its quadric plus this x the
   /// quadric's mean eigenvalue x the squared distance to the edge's
@@ -104,8 +115,10 @@ struct DecimateOptions {
   /// its removal weighted by thin_piece_size / thickness (its contour
   /// planes by the square root of that): the contour the views see per
   /// unit of area grows as 1 / thickness, and the quadric charges area:
-  /// railings, balusters and cables keep their cross-sections.
-  double thin_piece_size = 0.6;
+  /// railings, balusters and cables keep their cross-sections. Negative
+  /// (the default): kThinPieceSizePerExtent x the viewing region's extent
+  /// (0.61 m for a 30 x 30 m walk volume).
+  double thin_piece_size = -1.0;
   /// When more than this fraction of the faces spans more than one of the
   /// parallel part's blocks of consecutive vertices, the mesh is first put
   /// in spatial order (meshprep/spatial_order.h; 1: never, 0: whenever a
@@ -128,6 +141,10 @@ struct DecimateOptions {
   /// sampled viewpoints miss.
   std::vector<std::uint32_t> hidden_margin;
 };
+
+/// `opt` with every derived length (negative) set from the viewing region
+/// (opt.viewing, or the region around `bounds` when it is empty).
+DecimateOptions with_derived_lengths(const DecimateOptions& opt, const Box3& bounds);
 
 /// Why a decimation stopped.
 enum class StopReason {

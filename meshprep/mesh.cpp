@@ -13,6 +13,17 @@ Box3 Mesh::bounds() const {
   return b;
 }
 
+void scale_and_move(Mesh& mesh, double scale, const glm::dvec3& offset) {
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    throw std::invalid_argument("scale must be positive and finite, got " + std::to_string(scale));
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    glm::dvec3& p = mesh.positions[i];
+    p = scale * p + offset;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite once scaled and moved");
+  }
+}
+
 void Mesh::append(const Mesh& other, const glm::dmat4& xf, std::uint32_t source_offset) {
   const std::size_t v0 = positions.size();
   const std::size_t f0 = faces.size();

@@ -82,6 +82,12 @@ struct Mesh {
   void validate() const;
 };
 
+/// Maps every position of `mesh` by p -> scale p + offset (scale > 0, as a
+/// scene authored in other units or placed elsewhere); normals, attributes,
+/// faces and sources are unchanged. Throws std::invalid_argument when scale
+/// is not positive and finite or a mapped position is not finite.
+void scale_and_move(Mesh& mesh, double scale, const glm::dvec3& offset);
+
 /// A position as every printer writes one: "(x, y, z)".
 struct Xyz {
   glm::dvec3 p;

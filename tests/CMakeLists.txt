@@ -48,6 +48,12 @@ foreach(case info_json info_text info_missing_file info_malformed info_unknown_e
                                     ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
 
+# The extremes of docs/numerics.md through the commands.
+foreach(case scales beyond_range degenerate probes_on_and_inside)
+  add_test(NAME extremes.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/extremes_test.sh $<TARGET_FILE:panoprep>
+                                         ${PROJECT_SOURCE_DIR} ${case})
+endforeach()
+
 # The sample's drop on a one-node Slurm cluster started by the test (skips,
 # saying why, only where the daemons cannot start).
 add_test(NAME farm.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:panoprep>

@@ -1,5 +1,6 @@
 #include "meshprep/decimate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -26,16 +27,20 @@ std::ostream& operator<<(std::ostream& os, const DecimateOptions& o) {
     os << "(around the mesh)";
   else
     os << o.viewing;
-  os << ", min view distance " << o.min_view_distance << " m, point viewer area ";
+  auto length = [&](double v) -> std::ostream& { return v < 0 ? os << "(derived)" : os << v << " m"; };
+  os << ", min view distance ";
+  length(o.min_view_distance) << ", point viewer area ";
   if (o.point_viewer_area < 0)
     os << "(from the walk volumes)";
   else
     os << o.point_viewer_area << " m^2";
-  os << ", border weight " << o.border_weight << ", contour weight " << o.contour_weight << ", contour eye spacing "
-     << o.contour_eye_spacing << " m, max normal turn " << o.max_normal_turn_deg << " deg, placement regularisation "
-     << o.placement_regularisation << (o.remove_pieces ? ", pieces may be removed" : ", pieces kept")
-     << ", thin piece size " << o.thin_piece_size << " m, sort above spanning " << o.sort_above_spanning
-     << (o.provenance ? ", provenance" : ", no provenance");
+  os << ", border weight " << o.border_weight << ", contour weight " << o.contour_weight << ", contour eye spacing ";
+  length(o.contour_eye_spacing) << ", max normal turn " << o.max_normal_turn_deg << " deg, placement regularisation "
+                                << o.placement_regularisation
+                                << (o.remove_pieces ? ", pieces may be removed" : ", pieces kept")
+                                << ", thin piece size ";
+  length(o.thin_piece_size) << ", sort above spanning " << o.sort_above_spanning
+                            << (o.provenance ? ", provenance" : ", no provenance");
   if (!o.hidden_sources.empty()) os << ", " << o.hidden_sources.size() << " hidden faces";
   return os << "]";
 }
@@ -63,8 +68,19 @@ std::string stop_reason_text(const DecimateResult& r) {
   return s;
 }
 
-DecimateResult decimate(Mesh& mesh, const DecimateOptions& opt) {
+DecimateOptions with_derived_lengths(const DecimateOptions& opt, const Box3& bounds) {
+  DecimateOptions o = opt;
+  const double extent = (o.viewing.empty() ? ViewingRegion::around(bounds) : o.viewing).extent();
+  const double unit = extent > 0 ? extent : std::max(bounds.diagonal(), 1e-300);
+  if (o.min_view_distance < 0) o.min_view_distance = kMinViewDistancePerExtent * unit;
+  if (o.contour_eye_spacing < 0) o.contour_eye_spacing = kContourEyeSpacingPerExtent * unit;
+  if (o.thin_piece_size < 0) o.thin_piece_size = kThinPieceSizePerExtent * unit;
+  return o;
+}
+
+DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
   const meshprep::Timer t0;
+  const DecimateOptions opt = with_derived_lengths(options, mesh.bounds());
   const double spanning = spanning_faces(mesh, decimation::kOwnBlock);
   const bool sort = spanning > opt.sort_above_spanning;
   if (sort) sort_spatially(mesh);

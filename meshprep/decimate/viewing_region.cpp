@@ -35,6 +35,13 @@ ViewingRegion::Reach ViewingRegion::reach(const glm::dvec3& p, double floor2) co
   return {std::max(nearest_box2(boxes, p, best), floor2), sum};
 }
 
+double ViewingRegion::extent() const {
+  Box3 b;
+  for (const glm::dvec3& p : points) b.extend(p);
+  for (const auto& [lo, hi] : boxes) b.extend(lo), b.extend(hi);
+  return b.diagonal();
+}
+
 double ViewingRegion::distance(const glm::dvec3& p) const { return std::sqrt(distance2(p)); }
 
 std::ostream& operator<<(std::ostream& os, const ViewingRegion& r) {

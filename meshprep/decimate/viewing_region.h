@@ -28,6 +28,12 @@ struct ViewingRegion {
   };
   Reach reach(const glm::dvec3& p, double floor2) const;
   bool empty() const { return points.empty() && boxes.empty(); }
+  /// The viewer's scale that derived lengths follow (decimation, culling,
+  /// reference bakes): the diagonal of the bounds of every point and box.
+  /// The sample plaza's 30 x 30 m walk volume gives 42.4 m; a scene read in
+  /// other units gives the same in those units. 0 for an empty region or a
+  /// single point.
+  double extent() const;
   /// 26 viewpoints around `b` (corners, edge and face centres of the box
   /// grown to twice its size): "seen from all around".
   static ViewingRegion around(const Box3& b);

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "meshprep/error.h"
 #include "meshprep/io/formats.h"
@@ -72,6 +73,31 @@ Mesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, const std:
   return mesh;
 }
 
+std::string position_range_problem(const Mesh& mesh) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
+    const glm::dvec3& p = mesh.positions[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      s << "vertex " << i << " position is not finite";
+      return s.str();
+    }
+    const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (m > kMaxCoordinate) {
+      s << "vertex " << i << " is at " << Xyz{p} << ", beyond " << kMaxCoordinate
+        << " m from the origin (a scene in other units? panoprep convert --scale)";
+      return s.str();
+    }
+  }
+  const glm::dvec3 size = mesh.bounds().size();  // its largest side: a diagonal's squares underflow
+  const double extent = std::max({size.x, size.y, size.z});
+  if (extent > 0 && extent < kMinExtent) {
+    s << "the mesh spans " << extent << " m, less than " << kMinExtent
+      << " m: too small to ray-trace in float (a scene in other units? panoprep convert --scale)";
+    return s.str();
+  }
+  return {};
+}
+
 Mesh read_mesh(const std::string& path, Diagnostics* diag) {
   const MeshFormat f = require_format(path);
   const std::string bytes = read_file(path);
@@ -127,11 +153,8 @@ void append_number(std::string& out, float v) {
 }
 
 void require_finite_positions(const Mesh& mesh, const std::string& path) {
-  for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
-    const auto& p = mesh.positions[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw InputError(path, "vertex " + std::to_string(i) + " position is not finite");
-  }
+  const std::string problem = position_range_problem(mesh);
+  if (!problem.empty()) throw InputError(path, problem);
 }
 
 }  // namespace io

@@ -36,8 +36,19 @@ inline constexpr EnumTable<MeshFormat, 6> kMeshFormatNames{{{MeshFormat::Glb, "g
 std::optional<MeshFormat> mesh_format_from_path(const std::string& path);
 const char* to_string(MeshFormat f);
 
+/// The positions panoprep holds: finite, within kMaxCoordinate metres of
+/// the origin on every axis (double positions keep 0.1 mm there, and the
+/// ray tracer's float offsets about the scene's centre square without
+/// overflow), and a scene at least kMinExtent across (its largest
+/// side) when it spans anything (its float distances square without underflow).
+constexpr double kMaxCoordinate = 1e15;
+constexpr double kMinExtent = 1e-6;
+/// What is wrong with `mesh`'s positions by the rule above (the first
+/// vertex that breaks it), or empty.
+std::string position_range_problem(const Mesh& mesh);
+
 /// Reads the mesh at `path`. Throws InputError (missing, unreadable,
-/// malformed, unknown extension, empty). Warnings go to `diag`, or to the
+/// malformed, unknown extension, empty, positions outside the range above). Warnings go to `diag`, or to the
 /// log (stderr) without one.
 Mesh read_mesh(const std::string& path, Diagnostics* diag = nullptr);
 

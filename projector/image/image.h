@@ -36,7 +36,8 @@ enum class ImageKind {
 };
 
 /// Reads any image OpenImageIO reads; 8-bit colour comes back linear.
-/// Throws meshprep::InputError naming the file.
+/// Throws meshprep::InputError naming the file, and the pixel and channel
+/// where a value is NaN or infinite (no stage takes those as colour).
 Image read_image(const std::string& path, ImageKind kind = ImageKind::LinearColor);
 
 /// Writes through a temporary name and a rename. Throws meshprep::InputError

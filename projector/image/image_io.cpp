@@ -49,6 +49,14 @@ Image read_image(const std::string& path, ImageKind kind) {
   Image im(h.width, h.height, h.channels);
   if (!in.read(codec::Pixel::Float, im.pixels.data(), &err))
     throw meshprep::InputError(path, "cannot read image data: " + err);
+  const auto bad = std::find_if(im.pixels.begin(), im.pixels.end(), [](float v) { return !std::isfinite(v); });
+  if (bad != im.pixels.end()) {
+    const std::size_t i = std::size_t(bad - im.pixels.begin()), px = i / std::size_t(im.channels);
+    throw meshprep::InputError(path, std::string("a non-finite value (") + (std::isnan(*bad) ? "NaN" : "Inf") +
+                                         ") at pixel (" + std::to_string(px % std::size_t(im.width)) + ", " +
+                                         std::to_string(px / std::size_t(im.width)) + "), channel " +
+                                         std::to_string(i % std::size_t(im.channels)));
+  }
   const bool eight_bit = h.bytes_per_channel == 1;
   if (kind == ImageKind::LinearColor && eight_bit) {
     const int color_channels = std::min(h.channels, 3);

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "projector/render/materials.h"
 #include "projector/raytrace/ray_scene.h"
+#include "projector/render/materials.h"
 
 namespace projector {
 
@@ -13,6 +13,8 @@ FallbackAuthoringResult author_fallbacks(const meshprep::Mesh& simple, const mes
                                          const Layout& layout, const FallbackAuthoringOptions& opt) {
   const RayScene ss(simple), sd(dense);
   const MaterialSampler mats(dense);
+  const double extent = sd.extent();
+  const double search = opt.search_distance >= 0 ? opt.search_distance : kFallbackSearchPerExtent * extent;
   const std::size_t nf = simple.face_count();
   std::vector<int> best_probe(nf, -1);
   std::vector<glm::vec3> color(nf, glm::vec3(0.5f));
@@ -37,11 +39,11 @@ FallbackAuthoringResult author_fallbacks(const meshprep::Mesh& simple, const mes
       for (std::size_t k = 0; k < layout.probes.size(); ++k) {
         const glm::dvec3 v = p - layout.probes[k].position;
         const double dist = glm::length(v);
-        if (!(dist > 1e-9)) continue;
+        if (!(dist > 1e-9 * extent)) continue;
         const glm::dvec3 d = v / dist;
         const double cos_inc = std::abs(glm::dot(n, d));  // two-sided: the side the probe faces
         if (cos_inc < 1e-3) continue;
-        const float eps = static_cast<float>(1e-4 * (1.0 + dist));
+        const float eps = static_cast<float>(1e-4 * (1e-2 * extent + dist));
         if (ss.occluded(layout.probes[k].position, d, 0.0f, static_cast<float>(dist) - eps)) continue;
         const double footprint = dist / std::max(cos_inc, 0.05);
         if (footprint < best) best = footprint, bk = static_cast<int>(k);
@@ -49,9 +51,8 @@ FallbackAuthoringResult author_fallbacks(const meshprep::Mesh& simple, const mes
       if (bk >= 0) ++votes[bk];
       // Colour from the dense surface nearest along the normal, either way.
       for (const double sign : {1.0, -1.0}) {
-        const double off = 1e-3 * (1.0 + glm::length(p));
-        const Hit h = sd.intersect(p - sign * n * opt.search_distance, sign * n, 0.0f,
-                                   static_cast<float>(2 * opt.search_distance + off));
+        const double off = 1e-3 * (1e-2 * extent + glm::length(p - sd.origin()));
+        const Hit h = sd.intersect(p - sign * n * search, sign * n, 0.0f, static_cast<float>(2 * search + off));
         if (h.hit()) {
           acc += glm::vec3(mats.albedo(h));
           ++found;

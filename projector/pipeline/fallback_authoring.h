@@ -10,9 +10,15 @@
 
 namespace projector {
 
+/// The search along the normal as a fraction of the dense mesh's extent.
+constexpr double kFallbackSearchPerExtent = 1.0 / 150;
+
 struct FallbackAuthoringOptions {
-  int samples_per_face = 4;      ///< the centroid and points towards the corners
-  double search_distance = 0.5;  ///< metres along the normal to look for the dense surface
+  int samples_per_face = 4;  ///< the centroid and points towards the corners
+  /// Metres along the normal to look for the dense surface; negative (the
+  /// default): kFallbackSearchPerExtent x the dense mesh's extent (its
+  /// bounds' diagonal: 0.5 m for the sample plaza's 74.5 m).
+  double search_distance = -1.0;
 };
 
 struct FallbackAuthoringResult {

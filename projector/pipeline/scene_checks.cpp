@@ -144,13 +144,6 @@ DropCheck SceneChecker::probe_images() const {
                       ", not 2:1 (an equirect 360 image)");
       continue;
     }
-    const auto bad = std::find_if(im.pixels.begin(), im.pixels.end(), [](float v) { return !std::isfinite(v); });
-    if (bad != im.pixels.end()) {
-      const std::size_t px = std::size_t(bad - im.pixels.begin()) / std::size_t(std::max(im.channels, 1));
-      fails.push_back(where + " has a non-finite value at pixel (" + std::to_string(px % std::size_t(im.width)) + ", " +
-                      std::to_string(px / std::size_t(im.width)) + ")");
-      continue;
-    }
     if (first.empty()) {
       first = p.name, width = im.width, height = im.height;
     } else if (im.width != width || im.height != height) {

@@ -31,25 +31,12 @@ namespace {
 
 json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
-/// The encoding's relative error as the shader takes it: a constant and a
-/// term over the distance (depth_map.h encoding_relative_error).
+/// The encoding's relative error as the shader takes it (depth_map.h
+/// encoding_error).
 void relative_error(const DepthMap& m, json& probe) {
-  double constant = 1e-6, over_d = 0;
-  switch (m.encoding) {
-    case DepthEncoding::F32:
-      break;
-    case DepthEncoding::F16:
-      constant = 4.9e-4;
-      break;
-    case DepthEncoding::U16:
-      constant = std::log(double(m.far) / m.near) / 65534.0 + 1e-6;
-      break;
-    case DepthEncoding::Rgba8:
-      over_d = 2.0 * m.far / 65025.0;
-      break;
-  }
-  probe["relative_error"] = constant;
-  probe["relative_error_over_distance"] = over_d;
+  const EncodingError e = encoding_error(m);
+  probe["relative_error"] = e.constant;
+  probe["relative_error_over_distance"] = e.over_distance;
 }
 
 /// The depth map a probe's visibility uses: its file, or baked from the mesh.

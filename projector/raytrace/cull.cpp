@@ -21,7 +21,13 @@ namespace projector {
 std::ostream& operator<<(std::ostream& os, const CullOptions& o) {
   os << "CullOptions[" << o.walk_samples << " walk samples, images " << o.image_width << " wide, "
      << o.face_test_viewpoints << " viewpoints a face test";
-  if (o.near_eyes) os << " and the nearest places of the walk volumes (" << o.near_eye_spacing << " m apart)";
+  if (o.near_eyes) {
+    os << " and the nearest places of the walk volumes (";
+    if (o.near_eye_spacing < 0)
+      os << "derived spacing and steps)";
+    else
+      os << o.near_eye_spacing << " m apart, steps of " << o.normal_eye_step << " m)";
+  }
   if (o.solids_hide_their_backs) os << ", solids hide their backs";
   return os << ", ring " << o.ring << ", seed " << o.seed << "]";
 }
@@ -47,6 +53,9 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
   for (const auto& p : layout.probes) vps.push_back(p.position);
   for (const auto& v : layout.views) vps.push_back(v);
   const std::vector<Volume> region = layout.viewing_region();
+  const double extent = to_viewing_region(layout).extent();
+  const double near_spacing = opt.near_eye_spacing >= 0 ? opt.near_eye_spacing : kNearEyeSpacingPerExtent * extent;
+  const double normal_step = opt.normal_eye_step >= 0 ? opt.normal_eye_step : kNormalEyeStepPerExtent * extent;
   for (const glm::dvec3& p : sample_viewing_region(layout, opt.walk_samples, meshprep::seed_state(opt.seed, 3)))
     vps.push_back(p);
   rep.viewpoints = vps.size();
@@ -99,11 +108,11 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
             if (top > 0) q.y = v.max.y;
             for (const glm::dvec2 o :
                  {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
-              eyes.push_back(glm::clamp(q + opt.near_eye_spacing * glm::dvec3(o.x, 0.0, o.y), v.min, v.max));
+              eyes.push_back(glm::clamp(q + near_spacing * glm::dvec3(o.x, 0.0, o.y), v.min, v.max));
           }
           if (std::isfinite(n.x))
             for (const double d : {-10.0, -3.0, -1.0, 1.0, 3.0, 10.0})
-              eyes.push_back(glm::clamp(ctr + d * n, v.min, v.max));
+              eyes.push_back(glm::clamp(ctr + d * normal_step * n, v.min, v.max));
         }
       // A solid's face turned away from an eye outside its bounds is
       // behind the solid's front from there.
@@ -128,7 +137,7 @@ CullReport find_invisible(const meshprep::Mesh& m, const Layout& layout, const C
             ++rays;
             // Nothing may lie before the face (any hit ends the test: an
             // occlusion ray, not a first-hit one).
-            if (!scene.occluded(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 - 1e-5) - 1e-4))) return true;
+            if (!scene.occluded(vp, d / dist, 0.0f, static_cast<float>(dist * (1.0 - 2e-5)))) return true;
           }
         return false;
       };

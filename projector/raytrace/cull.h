@@ -26,6 +26,11 @@
 
 namespace projector {
 
+/// Culling's lengths as fractions of the viewing region's extent: a scene
+/// read in other units, with its layout, culls the same faces.
+constexpr double kNearEyeSpacingPerExtent = 1.0 / 56;
+constexpr double kNormalEyeStepPerExtent = 1.0 / 40;
+
 struct CullOptions {
   /// Extra viewpoints drawn in the viewing region (seeded by `seed`).
   int walk_samples = 8;
@@ -37,11 +42,17 @@ struct CullOptions {
   int ring = 1;                   ///< rings of faces (by shared vertices) kept around the visible ones
   /// Face rays also from each walk volume's places nearest the face (at
   /// its height and at the volume's top, and near_eye_spacing metres to
-  /// either side along X and Z) and along its normal (1, 3 and 10 m, either
-  /// side, clamped into the volume): surfaces only a viewer close by, or
-  /// one facing them, sees.
+  /// either side along X and Z) and along its normal (1, 3 and 10 x
+  /// normal_eye_step, either side, clamped into the volume): surfaces only
+  /// a viewer close by, or one facing them, sees.
   bool near_eyes = true;
-  double near_eye_spacing = 0.75;
+  /// Metres; negative (the default): kNearEyeSpacingPerExtent x the viewing
+  /// region's extent (meshprep::ViewingRegion::extent(); 0.76 m for the
+  /// sample's 30 x 30 m walk volume).
+  double near_eye_spacing = -1.0;
+  /// Metres; negative (the default): kNormalEyeStepPerExtent x the extent
+  /// (1.06 m for the sample).
+  double normal_eye_step = -1.0;
   /// A face of a solid (meshprep/solids.h: closed, consistently oriented,
   /// normals out) turned away from an eye outside the solid's bounds is
   /// hidden from it by the solid's own front: no rays from that eye.

@@ -18,7 +18,9 @@ struct RayScene::Impl {
 };
 
 RayScene::RayScene(const meshprep::Mesh& mesh) : impl_(std::make_unique<Impl>()) {
-  origin_ = mesh.bounds().empty() ? glm::dvec3(0.0) : mesh.bounds().center();
+  const meshprep::Box3 bounds = mesh.bounds();
+  origin_ = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
+  extent_ = bounds.diagonal();
   impl_->device = rtcNewDevice("verbose=0");
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   impl_->scene = rtcNewScene(impl_->device);

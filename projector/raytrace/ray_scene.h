@@ -63,6 +63,9 @@ class RayScene {
   bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, float tnear, float tfar) const;
 
   const glm::dvec3& origin() const { return origin_; }
+  /// The diagonal of the mesh's bounds (0 when empty): the scale offsets
+  /// and distances that follow the scene are fractions of.
+  double extent() const { return extent_; }
   std::size_t face_count() const { return normals_.size(); }
 
  private:
@@ -72,6 +75,7 @@ class RayScene {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   glm::dvec3 origin_;
+  double extent_ = 0;
   std::vector<glm::vec3> normals_;  ///< unit, right-handed (counter-clockwise = front)
 };
 

@@ -120,14 +120,29 @@ float rgba8_decode(const std::uint8_t c[4], float far) {
   return v * far;
 }
 
-float default_far(const DepthMap& m) { return m.far > 0 ? m.far : std::max(1.01f * m.max_finite(), 1.0f); }
+float default_far(const DepthMap& m) {
+  if (m.far > 0) return m.far;
+  const float far = m.max_finite();
+  return far > 0 ? 1.01f * far : 1.0f;
+}
+
+float default_near(const DepthMap& m, float far) {
+  if (m.near > 0) return m.near;
+  float nearest = std::numeric_limits<float>::infinity();
+  for (const float d : m.distance)
+    if (d > 0 && d < nearest) nearest = d;
+  return std::max(std::isfinite(nearest) ? 0.99f * nearest : 0.5f * far, 1e-6f * far);
+}
 
 }  // namespace
 
 DepthMap encode_decode(const DepthMap& map, DepthEncoding enc) {
   DepthMap out = map;
   out.encoding = enc;
-  if (enc == DepthEncoding::U16 || enc == DepthEncoding::Rgba8) out.far = default_far(map);
+  if (enc == DepthEncoding::U16 || enc == DepthEncoding::Rgba8) {
+    out.far = default_far(map);
+    out.near = default_near(map, out.far);
+  }
   for (float& d : out.distance) {
     switch (enc) {
       case DepthEncoding::F32:
@@ -160,20 +175,25 @@ std::string encoding_range_problem(const DepthMap& map, DepthEncoding encoding) 
   return {};
 }
 
-float encoding_relative_error(const DepthMap& m, float d) {
+EncodingError encoding_error(const DepthMap& m) {
   switch (m.encoding) {
     case DepthEncoding::F32:
-      return 1e-6f;
+      return {1e-6f, 0.0f};
     case DepthEncoding::F16:
-      return 4.9e-4f;
+      return {4.9e-4f, 0.0f};
     case DepthEncoding::U16:
-      return static_cast<float>(std::log(double(m.far) / m.near) / 65534.0) + 1e-6f;
+      return {static_cast<float>(std::log(double(m.far) / m.near) / 65534.0) + 1e-6f, 0.0f};
     case DepthEncoding::Rgba8:
       // Measured (tests/render/depth_map_test.cpp): the float32 packing slips up to
       // about 1/255^2 of the range.
-      return 2.0f * m.far / 65025.0f / std::max(d, 1e-3f) + 1e-6f;
+      return {1e-6f, 2.0f * m.far / 65025.0f};
   }
-  return 0;
+  return {};
+}
+
+float encoding_relative_error(const DepthMap& m, float d) {
+  const EncodingError e = encoding_error(m);
+  return e.over_distance > 0 ? e.constant + e.over_distance / std::max(d, 1e-6f * m.far) : e.constant;
 }
 
 const char* depth_file_extension(DepthEncoding e) {

@@ -56,7 +56,10 @@ struct DepthMap {
   int width = 0, height = 0;  ///< the texel grid (cube map: 6*res x res)
   std::vector<float> distance;
   DepthEncoding encoding = DepthEncoding::F32;  ///< what the values went through
-  float near = 0.05f, far = 0.0f;               ///< u16/rgba8 range (far = 0: not set)
+  /// u16/rgba8 range, 0 where not set: encode_decode() sets them from the
+  /// map (near 0.99 x its nearest surface, at least 1e-6 x far; far 1.01 x
+  /// its farthest), so that the range follows what the probe sees.
+  float near = 0.0f, far = 0.0f;
 
   static constexpr float kNone = std::numeric_limits<float>::infinity();
 
@@ -82,7 +85,7 @@ std::ostream& operator<<(std::ostream& os, const DepthMap& d);
 DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind kind, int res);
 
 /// The map as `encoding` stores and gives it back (quantised values).
-/// `far` for u16/rgba8 defaults to 1.01 x the largest finite distance.
+/// Unset `near` and `far` (0) for u16/rgba8 are set as DepthMap states.
 DepthMap encode_decode(const DepthMap& map, DepthEncoding encoding);
 
 /// Why `encoding` cannot hold `map`, or empty when it can: f16 holds no
@@ -90,6 +93,13 @@ DepthMap encode_decode(const DepthMap& map, DepthEncoding encoding);
 /// every point behind it through). u16 and rgba8 hold any range, with the
 /// relative error encoding_relative_error() states (which the bias covers).
 std::string encoding_range_problem(const DepthMap& map, DepthEncoding encoding);
+
+/// An encoding's relative error as two terms: constant + over_distance / d
+/// (rgba8's step is absolute, the others' relative).
+struct EncodingError {
+  float constant = 0, over_distance = 0;
+};
+EncodingError encoding_error(const DepthMap& map);
 
 /// Relative precision of an encoding at distance d over the map's range:
 /// an upper bound on |decoded - d| / d used by the visibility bias.

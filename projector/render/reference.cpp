@@ -34,13 +34,15 @@ glm::vec4 shade(const RayScene& scene, const MaterialSampler& mats, const glm::d
   // Secondary rays start off the surface along the normal, by an amount that
   // grows with the coordinates' magnitude (float steps grow with distance
   // from the scene's origin).
-  const double eps = 1e-4 * (1.0 + glm::length(p - scene.origin()) + h.t);
+  const double eps = 1e-4 * (1e-2 * scene.extent() + glm::length(p - scene.origin()) + h.t);
   const glm::dvec3 q = p + n * eps;
   const double ndl = glm::dot(n, opt.sun_direction);
   float sun = 0.0f;
   if (ndl > 0 && !scene.occluded(q, opt.sun_direction, 0.0f, 1e30f)) sun = static_cast<float>(ndl);
   float ao = 1.0f;
   if (opt.ao_rays > 0) {
+    const float ao_distance =
+        opt.ao_distance >= 0 ? opt.ao_distance : static_cast<float>(kAoDistancePerExtent * scene.extent());
     const glm::dvec3 t =
         glm::normalize(std::abs(n.x) > 0.5 ? glm::cross(n, glm::dvec3(0, 1, 0)) : glm::cross(n, glm::dvec3(1, 0, 0)));
     const glm::dvec3 b = glm::cross(n, t);
@@ -51,7 +53,7 @@ glm::vec4 shade(const RayScene& scene, const MaterialSampler& mats, const glm::d
       const float u2 = unit(hash(seed * 2246822519u + 2 * i + 1));
       const double r = std::sqrt(u1), phi = 6.283185307179586 * u2;
       const glm::dvec3 dir = r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0 - u1) * n;
-      open += !scene.occluded(q, dir, 0.0f, opt.ao_distance);
+      open += !scene.occluded(q, dir, 0.0f, ao_distance);
     }
     ao = float(open) / opt.ao_rays;
   }

@@ -5,20 +5,27 @@
 // output does not depend on the thread count), with supersampling.
 #pragma once
 
-#include "projector/raytrace/camera.h"
 #include "projector/image/image.h"
-#include "projector/render/materials.h"
+#include "projector/raytrace/camera.h"
 #include "projector/raytrace/ray_scene.h"
+#include "projector/render/materials.h"
 
 namespace projector {
+
+/// Ambient occlusion's reach as a fraction of the scene's extent: a scene
+/// read in other units shades the same.
+constexpr double kAoDistancePerExtent = 1.0 / 50;
 
 struct ShadeOptions {
   glm::dvec3 sun_direction = glm::normalize(glm::dvec3(0.45, 0.8, 0.35));  ///< towards the sun
   float sun = 0.9f;                                                        ///< sun strength
   float sky = 0.45f;                                                       ///< sky (ambient) strength
   int spp = 2;                                                             ///< samples per pixel along each axis
-  int ao_rays = 4;           ///< ambient-occlusion rays a sample (0: none)
-  float ao_distance = 1.5f;  ///< metres an occluder counts within
+  int ao_rays = 4;  ///< ambient-occlusion rays a sample (0: none)
+  /// Metres an occluder counts within; negative (the default):
+  /// kAoDistancePerExtent x the scene's extent (RayScene::extent(): 1.49 m
+  /// for the sample plaza's 74.5 m bounds).
+  float ao_distance = -1.0f;
 };
 
 /// RGBA linear; alpha = 1 where the mesh is hit (the sky colour elsewhere).

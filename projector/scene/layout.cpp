@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <ostream>
 #include <set>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -105,6 +106,25 @@ Layout parse_layout(const nlohmann::json& j, const std::string& path) {
     for (std::size_t k = 0; k < j["walk_volumes"].size(); ++k)
       l.walk_volumes.push_back(p.volume(j["walk_volumes"][k], "walk_volumes[" + std::to_string(k) + "]", false));
   }
+  return l;
+}
+
+Layout scaled_and_moved(const Layout& layout, double scale, const glm::dvec3& offset) {
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    throw std::invalid_argument("scale must be positive and finite, got " + std::to_string(scale));
+  auto map = [&](const glm::dvec3& p) { return scale * p + offset; };
+  auto map_volume = [&](Volume v) {
+    v.min = map(v.min), v.max = map(v.max);
+    return v;
+  };
+  Layout l = layout;
+  for (Probe& p : l.probes) {
+    p.position = map(p.position);
+    p.depth.clear();
+    for (Volume& v : p.volumes) v = map_volume(v);
+  }
+  for (glm::dvec3& v : l.views) v = map(v);
+  for (Volume& v : l.walk_volumes) v = map_volume(v);
   return l;
 }
 

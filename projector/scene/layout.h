@@ -60,6 +60,12 @@ void write_layout(const std::string& path, const Layout& layout);
 /// the working directory) where they are inside it.
 nlohmann::json layout_json(const Layout& layout, const std::string& base_dir);
 
+/// The layout moved with its scene: every probe position, view and volume
+/// mapped by p -> scale p + offset (scale > 0). Depth maps hold the old
+/// scene's distances, so they are dropped (bake them again); colour images
+/// are kept (a scene's look does not depend on its units).
+Layout scaled_and_moved(const Layout& layout, double scale, const glm::dvec3& offset);
+
 std::ostream& operator<<(std::ostream& os, const Volume& v);
 std::ostream& operator<<(std::ostream& os, const Probe& p);
 std::ostream& operator<<(std::ostream& os, const Layout& l);

@@ -96,7 +96,7 @@ TEST(Decimate, OptionsAndResultPrintWhatTheySay) {
   std::ostringstream around;
   around << o;
   for (const char* part : {"DecimateOptions[faces (no target), max error (no limit), viewing (around the mesh), min "
-                           "view distance 1 m, point viewer area (from the walk volumes)",
+                           "view distance (derived), point viewer area (from the walk volumes)",
                            "contour weight 32", "pieces may be removed"})
     EXPECT_NE(around.str().find(part), std::string::npos) << around.str() << " lacks " << part;
   // A sphere seen from one point, to a face target.
@@ -104,11 +104,15 @@ TEST(Decimate, OptionsAndResultPrintWhatTheySay) {
   o.target_faces = 60;
   o.viewing.points = {{0, 0, 5}};
   const DecimateResult r = decimate(m, o);
-  std::ostringstream so, sr;
+  std::ostringstream so, sr, resolved;
   so << o;
+  resolved << with_derived_lengths(o, m.bounds());
+  // One point has no extent: the lengths follow the mesh's bounds (a
+  // diagonal of 2 sqrt(3)).
+  EXPECT_NE(resolved.str().find("min view distance 0.086"), std::string::npos) << resolved.str();
   sr << r;
   EXPECT_NE(so.str().find("DecimateOptions[faces <= 60, max error (no limit), viewing ViewingRegion[1 point (0, 0, 5), "
-                          "0 boxes], min view distance 1 m"),
+                          "0 boxes], min view distance (derived)"),
             std::string::npos)
       << so.str();
   for (const std::string& part :
@@ -1158,7 +1162,7 @@ TEST(Decimate, ThinPiecesKeepTheirCrossSection) {
     o.viewing.boxes = {{glm::dvec3(-3, 1.4, -1), glm::dvec3(3, 1.8, 1)}};
     const DecimateResult res = decimate(m, o);
     EXPECT_LE(m.face_count(), o.target_faces);
-    EXPECT_EQ(res.thin_pieces, thin_size > 0 ? 1u : 0u);
+    EXPECT_EQ(res.thin_pieces, thin_size != 0 ? 1u : 0u);  // derived (negative): 1/70 of the region's 6.3 m
     // The tube's half-width in each horizontal direction, at its middle
     // faces' height range: its outline from a viewer at that bearing.
     std::size_t faces = 0;

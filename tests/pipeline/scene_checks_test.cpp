@@ -99,7 +99,7 @@ TEST(SceneChecks, ProbeImagesMustBeReadableTwoToOneFiniteAndOfOneSize) {
   EXPECT_EQ(c.code, "probe_image");
   EXPECT_EQ(c.status, CheckStatus::Fail);
   EXPECT_EQ(c.value, 4.0) << c.message;
-  for (const char* says : {"probe p1", "not 2:1", "probe p2", "non-finite value at pixel (5, 7)", "probe p3",
+  for (const char* says : {"probe p1", "not 2:1", "probe p2", "a non-finite value (NaN) at pixel (5, 7)", "probe p3",
                            "128 x 64, probe p0's 64 x 32", "probe p4", "broken.exr"})
     EXPECT_NE(c.message.find(says), std::string::npos) << says << " in: " << c.message;
   EXPECT_EQ(c.message.find("probe p0 ("), std::string::npos) << c.message;

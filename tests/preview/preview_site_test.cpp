@@ -52,7 +52,7 @@ TEST(PreviewSite, SiteJsonHoldsTheLayoutTheDepthMapsAndTheirErrors) {
   EXPECT_EQ(j["probes"][0]["weight"], 2.0);
   EXPECT_EQ(j["probes"][0]["volumes"][0]["weight"], 3.0);
   EXPECT_EQ(j["probes"][0]["encoding"], "f32");
-  EXPECT_DOUBLE_EQ(j["probes"][0]["relative_error"].get<double>(), 1e-6);
+  EXPECT_NEAR(j["probes"][0]["relative_error"].get<double>(), 1e-6, 1e-12);
   EXPECT_EQ(j["probes"][1]["encoding"], "u16");
   const DepthMap u16 = read_depth_map(dir.path("b_depth.png"));
   EXPECT_NEAR(j["probes"][1]["relative_error"].get<double>(), encoding_relative_error(u16, 1.0f), 1e-7);
