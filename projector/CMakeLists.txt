@@ -26,6 +26,7 @@ add_library(projector
   raytrace/ray_scene.cpp
   raytrace/cull.cpp
   image/image_io.cpp
+  image/resample.cpp
   image/codec/codec_loader.cpp
   image/codec/write_file.cpp
   render/depth_map.cpp

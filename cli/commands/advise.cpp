@@ -39,6 +39,13 @@ Command add_advise_command(CLI::App& app) {
               std::printf("suggested: a probe at (%.2f, %.2f, %.2f) adds %.2f %%\n", s.position.x, s.position.y,
                           s.position.z, 100 * s.coverage_gain);
             for (const auto& f : a.faces_for_error) std::printf("faces for %.3g deg: %zu\n", f.max_error_deg, f.faces);
+            if (a.image.width > 0) {
+              std::printf("probe images: %d of %d px suffice leave one out%s (", a.image.sufficient_width,
+                          a.image.width, a.image.still_improving ? ", and wider ones may still gain" : "");
+              for (std::size_t i = 0; i < a.image.steps.size(); ++i)
+                std::printf("%s%d px %.2f dB", i ? ", " : "", a.image.steps[i].width, a.image.steps[i].ws_psnr_db);
+              std::printf(")\n");
+            }
             return kOk;
           }};
 }

@@ -8,9 +8,12 @@
 #include "meshprep/algo/constants.h"
 #include "meshprep/stats.h"
 #include "meshprep/util/timer.h"
+#include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
+#include "projector/image/image.h"
 #include "projector/pipeline/prepare.h"
 #include "projector/render/renderer.h"
+#include "projector/report/json_number.h"
 #include "projector/scene/viewing_region.h"
 
 namespace projector {
@@ -27,7 +30,8 @@ std::ostream& operator<<(std::ostream& os, const Advice& a) {
     os << "; " << p.name << ": " << p.depth_res << " " << to_string(p.depth_encoding) << ", feature "
        << p.smallest_feature_m << " m at " << p.feature_distance_m << " m, unique " << p.unique_coverage;
   os << "; redundant " << a.redundant_probes.size() << ", " << a.suggested_probes.size() << " suggested, uncovered "
-     << a.uncovered << ", " << a.seconds << " s]";
+     << a.uncovered << ", images " << a.image.sufficient_width << " of " << a.image.width << " px suffice"
+     << (a.image.still_improving ? " (still improving)" : "") << ", " << a.seconds << " s]";
   return os;
 }
 
@@ -56,8 +60,9 @@ std::vector<double> piece_thickness(const meshprep::Mesh& m, std::vector<std::ui
 DepthEncoding choose_encoding(double near, double far, double max_error) {
   DepthMap m;
   m.far = static_cast<float>(1.01 * far);
+  m.near = static_cast<float>(std::max(0.99 * near, 1e-6 * m.far));  // as encode_decode sets them
   m.encoding = DepthEncoding::U16;
-  const double u16 = encoding_relative_error(m, static_cast<float>(std::max(near, 1e-3)));
+  const double u16 = encoding_relative_error(m, m.near);
   const double f16 = far <= 65504.0 ? 4.9e-4 : std::numeric_limits<double>::infinity();
   const double best = std::min(u16, f16);
   if (best > max_error) return DepthEncoding::F32;
@@ -210,6 +215,43 @@ void suggest(const MultiProbeRenderer& r, const SceneChecker& checker, const std
   }
 }
 
+/// Leave-one-out scores of `mesh` with the probes' images at their width
+/// and narrower, and the narrowest that suffices.
+ImageAdvice image_advice(const meshprep::Mesh& mesh, const Layout& layout, const AdviseOptions& opt) {
+  ImageAdvice a;
+  int first = -1;
+  for (std::size_t k = 0; k < layout.probes.size() && first < 0; ++k)
+    if (!layout.probes[k].color.empty()) first = int(k);
+  if (opt.image_widths <= 0 || first < 0 || layout.probes.size() < 2) return a;
+  a.width = read_image(layout.probes[std::size_t(first)].color).width;
+  Layout l = layout;
+  for (Probe& p : l.probes) p.depth.clear();  // baked at one resolution for every width
+  for (int w = a.width, n = 0; n < opt.image_widths && w >= opt.min_image_width; w /= 2, ++n) {
+    ScoreOptions so;
+    so.leave_one_out = true;
+    so.renderer.bake_res = opt.image_depth_res;
+    so.renderer.color_width = w == a.width ? 0 : w;
+    a.steps.push_back({w, score(mesh, layout.probes[std::size_t(first)].color, l, so).mean.ws_psnr_db});
+    if (w % 2) break;
+  }
+  // A narrower width suffices when the error it adds (WS-MSE, colour in
+  // [0, 1]) is within the tolerance of the full width's, or below one 8-bit
+  // step RMS: nothing a display shows.
+  auto mse = [](double db) { return std::pow(10.0, -db / 10.0); };
+  auto suffices = [&](const ImageAdvice::Step& narrow, const ImageAdvice::Step& wide) {
+    const double added = mse(narrow.ws_psnr_db) - mse(wide.ws_psnr_db);
+    return added <= (std::pow(10.0, opt.image_tolerance_db / 10.0) - 1.0) * mse(wide.ws_psnr_db) ||
+           added <= 1.0 / (255.0 * 255.0);
+  };
+  a.sufficient_width = a.width;
+  for (const ImageAdvice::Step& s : a.steps) {
+    if (!suffices(s, a.steps.front())) break;
+    a.sufficient_width = s.width;
+  }
+  a.still_improving = a.steps.size() > 1 && !suffices(a.steps[1], a.steps[0]);
+  return a;
+}
+
 }  // namespace
 
 Advice advise(const meshprep::Mesh& mesh, const meshprep::Mesh* dense, const Layout& layout, const AdviseOptions& opt) {
@@ -227,6 +269,7 @@ Advice advise(const meshprep::Mesh& mesh, const meshprep::Mesh* dense, const Lay
     o.max_error_deg = e;
     a.faces_for_error.push_back({e, preparer.run(o).decimate.output_faces});
   }
+  a.image = image_advice(mesh, layout, opt);
   a.seconds = t0.seconds();
   return a;
 }
@@ -246,11 +289,19 @@ nlohmann::json advice_json(const Advice& a) {
     suggested.push_back({{"position", {s.position.x, s.position.y, s.position.z}}, {"coverage_gain", s.coverage_gain}});
   for (const Advice::FacesForError& f : a.faces_for_error)
     faces.push_back({{"max_error_deg", f.max_error_deg}, {"faces", f.faces}});
+  nlohmann::json steps = nlohmann::json::array();
+  for (const ImageAdvice::Step& s : a.image.steps)
+    steps.push_back({{"width", s.width}, {"ws_psnr_db", json_number(s.ws_psnr_db)}});
   return {{"probes", probes},
           {"redundant_probes", a.redundant_probes},
           {"suggested_probes", suggested},
           {"uncovered", a.uncovered},
           {"faces_for_error", faces},
+          {"image",
+           {{"width", a.image.width},
+            {"sufficient_width", a.image.sufficient_width},
+            {"still_improving", a.image.still_improving},
+            {"steps", steps}}},
           {"seconds", a.seconds}};
 }
 

@@ -4,7 +4,8 @@
 // keeps the depth error below a stated fraction; the surface each probe
 // alone covers (and so which probes add nothing); places where a new probe
 // would cover the most of what no probe sees; and the faces decimation
-// needs for a range of silhouette errors.
+// needs for a range of silhouette errors; and the probe-image width beyond
+// which the leave-one-out score stops improving.
 #pragma once
 
 #include <cstdint>
@@ -39,6 +40,15 @@ struct AdviseOptions {
   double min_gain = 0.005;   ///< a suggestion must cover at least this fraction more
   int uncovered_stride = 2;  ///< every n-th uncovered pixel (each axis) stands for its neighbours
   std::vector<double> errors_deg = {0.05, 0.1, 0.25, 0.5, 1.0};  ///< faces_for_error's targets
+  /// The probes' colour images are scored leave-one-out at their width W
+  /// and resampled to W/2, W/4, ... (this many widths in all, none below
+  /// min_image_width; 0: no image advice). A width suffices when the
+  /// error it adds to W's (WS-MSE) is within image_tolerance_db of it, or
+  /// below one 8-bit step RMS (1/255).
+  int image_widths = 4;
+  int min_image_width = 64;
+  double image_tolerance_db = 0.1;
+  int image_depth_res = 1024;  ///< depth maps baked for those renders (lat-long width)
   /// Viewpoints as check's coverage, rendered 256 wide (a probe's share is
   /// a difference of coverages: one render per probe and viewpoint).
   SceneCheckOptions coverage = [] {
@@ -65,6 +75,20 @@ struct SuggestedProbe {
   double coverage_gain = 0;  ///< the fraction of the surface a probe there adds
 };
 
+/// The image resolution the leave-one-out score asks for.
+struct ImageAdvice {
+  int width = 0;             ///< the probes' images' own width (0: none, or not measured)
+  int sufficient_width = 0;  ///< the narrowest width that suffices (AdviseOptions), each wider one sufficing too
+  /// width / 2 does not suffice: images wider than the probes' may still
+  /// improve the projection.
+  bool still_improving = false;
+  struct Step {
+    int width = 0;
+    double ws_psnr_db = 0;  ///< leave-one-out, mean over the probes
+  };
+  std::vector<Step> steps;  ///< widest first
+};
+
 struct Advice {
   std::vector<ProbeAdvice> probes;
   std::vector<std::string> redundant_probes;  ///< removable together, least unique first
@@ -75,6 +99,7 @@ struct Advice {
     std::size_t faces = 0;
   };
   std::vector<FacesForError> faces_for_error;
+  ImageAdvice image;
   double seconds = 0;
 };
 
@@ -82,14 +107,18 @@ std::ostream& operator<<(std::ostream& os, const Advice& a);
 
 /// Advice for `mesh` (what is projected) under `layout`; features and
 /// coverage are judged on `dense` when given (else `mesh`), and
-/// faces_for_error decimates `dense` when given (else `mesh`).
+/// faces_for_error decimates `dense` when given (else `mesh`); the image
+/// advice projects `mesh` (it needs the probes' colour images: without any
+/// it is left empty). Throws meshprep::InputError for unreadable images.
 Advice advise(const meshprep::Mesh& mesh, const meshprep::Mesh* dense, const Layout& layout,
               const AdviseOptions& opt = {});
 
 /// {"probes": [{"name", "depth_res", "depth_encoding", "smallest_feature_m",
 /// "feature_distance_m", "near_m", "far_m", "unique_coverage"}],
 /// "redundant_probes", "suggested_probes": [{"position", "coverage_gain"}],
-/// "uncovered", "faces_for_error": [{"max_error_deg", "faces"}]}.
+/// "uncovered", "faces_for_error": [{"max_error_deg", "faces"}], "image":
+/// {"width", "sufficient_width", "still_improving", "steps": [{"width",
+/// "ws_psnr_db"}]}}.
 nlohmann::json advice_json(const Advice& a);
 
 }  // namespace projector

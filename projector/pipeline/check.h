@@ -56,13 +56,15 @@ struct DropCheckOptions {
   int picture_width = 512;
   /// Each scene's advice (advise.h), in report.json and report.html; false: none.
   bool advise = true;
-  /// Lighter than `advise`'s defaults: 8 viewpoints at 128 px, 24 places, two errors.
+  /// Lighter than `advise`'s defaults: 8 viewpoints at 128 px, 24 places,
+  /// two errors, three image widths.
   AdviseOptions advice = [] {
     AdviseOptions o;
     o.errors_deg = {0.1, 0.5};
     o.candidates = 24;
     o.coverage.coverage_viewpoints = 8;
     o.coverage.coverage_width = 128;
+    o.image_widths = 3;
     return o;
   }();
   /// Scenes checked at once; 0: as many as scene_concurrency() allows.

@@ -44,6 +44,7 @@ struct Setting {
   Visibility visibility = Visibility::Depth;
   std::size_t probes = 0;  ///< 0: all
   int spp = 1;
+  int image_width = 0;  ///< 0: the probes' colour images as they are
 };
 
 long long positive(const std::string& name, const std::string& v, long long min) {
@@ -75,12 +76,15 @@ void apply(const std::string& name, const std::string& v, Setting& s) {
     s.probes = std::size_t(positive(name, v, 2));
   else if (name == "spp")
     s.spp = int(positive(name, v, 1));
+  else if (name == "image-width")
+    s.image_width = int(positive(name, v, 8));
   else if (name == "cull") {
     if (v != "off" && v != "on") throw std::invalid_argument("--param cull: '" + v + "' (off | on)");
     s.cull = v == "on";
   } else
-    throw std::invalid_argument("--param: unknown parameter '" + name +
-                                "' (faces, cull, depth-res, depth-kind, depth-encoding, visibility, probes, spp)");
+    throw std::invalid_argument(
+        "--param: unknown parameter '" + name +
+        "' (faces, cull, depth-res, depth-kind, depth-encoding, visibility, probes, spp, image-width)");
 }
 
 }  // namespace
@@ -160,6 +164,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     so.renderer.bake_kind = s.kind;
     so.renderer.bake_encoding = s.encoding;
     so.renderer.bake_res = s.depth_res > 0 ? s.depth_res : default_depth_res(s.kind);
+    so.renderer.color_width = s.image_width;
     const ScoreReport r = score(m, layout_path, l, so);
     row.seconds = dec->second.seconds + t0.seconds();
     row.peak_mb = meshprep::peak_memory_mb();

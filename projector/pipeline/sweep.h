@@ -13,7 +13,7 @@
 namespace projector {
 
 /// One swept parameter: faces, cull, depth-res, depth-kind, depth-encoding,
-/// visibility, probes, spp. Values as the corresponding flags take them
+/// visibility, probes, spp, image-width. Values as the corresponding flags take them
 /// (cull: off | on).
 struct SweepParam {
   std::string name;
@@ -48,7 +48,10 @@ std::ostream& operator<<(std::ostream& os, const SweepRow& r);
 /// probes (at least 2, for leave one out), depth maps are baked in memory
 /// at `depth-res` / `depth-kind` / `depth-encoding` (maps named in the
 /// layout are not used), `visibility` is depth or ray, `spp` the samples
-/// per pixel along each axis. The layout's probes need colour images.
+/// per pixel along each axis, `image-width` the width the probes' colour
+/// images are resampled down to before projection (the held-out probe's
+/// own image, the truth, stays as it is; a width at or above the images'
+/// keeps them). The layout's probes need colour images.
 std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh* dense, const std::string& layout_path,
                                 const Layout& layout, const std::vector<SweepParam>& params);
 

@@ -11,6 +11,7 @@
 #include "meshprep/error.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/timer.h"
+#include "projector/image/resample.h"
 #include "projector/render/fast_math.h"
 
 namespace projector {
@@ -44,7 +45,9 @@ std::ostream& operator<<(std::ostream& os, const RendererOptions& o) {
     os << ", without";
     for (const std::string& e : o.exclude) os << " " << e;
   }
-  return os << ", baked " << to_string(o.bake_kind) << " " << o.bake_res << " " << to_string(o.bake_encoding) << "]";
+  os << ", baked " << to_string(o.bake_kind) << " " << o.bake_res << " " << to_string(o.bake_encoding);
+  if (o.color_width > 0) os << ", colour images at " << o.color_width << " px";
+  return os << "]";
 }
 
 std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
@@ -99,6 +102,15 @@ glm::vec3 MultiProbeRenderer::fallback_color(Fallback f) {
   return {0, 0, 0};
 }
 
+namespace {
+/// `im` resampled down to `width` (height half) when that is set and below its own.
+Image color_at_width(Image im, int width, const std::string& path) {
+  if (width <= 0 || width >= im.width) return im;
+  if (im.width != 2 * im.height) throw meshprep::InputError(path, "a probe image must be twice as wide as high");
+  return downsample(im, width, std::max(1, width / 2));
+}
+}  // namespace
+
 MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RendererOptions& opt)
     : mesh_(mesh), layout_(layout), setup_(opt) {
   const meshprep::Timer t0;
@@ -109,7 +121,7 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
     const Probe& p = layout_.probes[i];
     if (std::find(opt.exclude.begin(), opt.exclude.end(), p.name) != opt.exclude.end()) continue;
     if (!p.color.empty())
-      colors_[i] = ProbeImage(read_image(p.color));
+      colors_[i] = ProbeImage(color_at_width(read_image(p.color), opt.color_width, p.color));
     else
       meshprep::log::warn("probe " + p.name + " has no colour image: it cannot colour anything");
     if (opt.visibility == Visibility::Depth) {

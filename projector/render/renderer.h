@@ -75,6 +75,10 @@ struct RendererOptions {
   DepthKind bake_kind = DepthKind::LatLong;  ///< for depth maps baked in memory
   int bake_res = 2048;                       ///< lat-long width or cube face size
   DepthEncoding bake_encoding = DepthEncoding::F32;
+  /// 0: the probes' colour images as read; else each is area-resampled
+  /// down to this width (height half), as if rendered at it (image
+  /// resolution's share of the score: sweep image-width, advise).
+  int color_width = 0;
 };
 
 /// What each render may change.

@@ -116,6 +116,21 @@ std::string advice_html(const nlohmann::json& a) {
   for (const auto& f : a["faces_for_error"])
     h << "Faces for " << number_text(f["max_error_deg"].get<double>()) << " deg: " << f["faces"].get<std::size_t>()
       << ". ";
+  if (a.contains("image") && a["image"]["width"].get<int>() > 0) {
+    const auto& im = a["image"];
+    h << "Probe images: " << im["sufficient_width"].get<int>() << " px of " << im["width"].get<int>()
+      << " score as well leave one out";
+    if (im["still_improving"].get<bool>()) h << ", and the full width still gains: wider images would help";
+    h << " (";
+    bool first = true;
+    for (const auto& st : im["steps"]) {
+      h << (first ? "" : ", ") << st["width"].get<int>()
+        << " px: " << (st["ws_psnr_db"].is_number() ? number_text(st["ws_psnr_db"].get<double>()) : std::string("-"))
+        << " dB";
+      first = false;
+    }
+    h << "). ";
+  }
   h << "</p>";
   return h.str();
 }

@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "projector/image/image.h"
 #include "projector/pipeline/advise.h"
 #include "samples/sample_drop.h"
 #include "tests/test_util.h"
@@ -84,4 +86,48 @@ TEST(Advise, TheCorridorNoProbeSeesIsWhereAProbeIsSuggested) {
   EXPECT_EQ(j["suggested_probes"][0]["position"].size(), 3u);
   for (const char* key : {"name", "depth_res", "depth_encoding", "smallest_feature_m", "unique_coverage"})
     EXPECT_TRUE(j["probes"][0].contains(key)) << key;
+}
+
+TEST(Advise, ImagesWithFineDetailNeedTheirWidthAndSmoothOnesDoNot) {
+  // Two probes 1 mm apart in a closed 10 m room, each with the same image:
+  // leave one out, each is predicted from the other's image almost texel
+  // for texel. Stripes 4 px apart in longitude are lost at a quarter of the
+  // width (and blurred at half); a smooth gradient is not.
+  meshprep::Mesh room;
+  add_box(room, {-5, -1, -5}, {5, 4, 5});
+  testutil::ScratchDir dir;
+  auto advice_for = [&](const char* name, auto value) {
+    Image im(256, 128, 3);
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x)
+        for (int c = 0; c < 3; ++c) im.at(x, y)[c] = value(x, y);
+    write_image(dir.path(name), im);
+    Layout l = testutil::layout_of({{0, 1.6, 0}, {0.001, 1.6, 0}});
+    for (Probe& p : l.probes) p.color = dir.path(name);
+    AdviseOptions o;
+    o.image_widths = 3;
+    o.errors_deg = {};
+    o.candidates = 0;
+    o.coverage.coverage_viewpoints = 2;
+    o.coverage.coverage_width = 64;
+    o.feature_view_width = 128;
+    return advise(room, nullptr, l, o).image;
+  };
+  const ImageAdvice stripes = advice_for("stripes.exr", [](int x, int) { return (x / 2) % 2 ? 0.8f : 0.2f; });
+  ASSERT_EQ(stripes.steps.size(), 3u);
+  EXPECT_EQ(stripes.steps[0].width, 256);
+  EXPECT_EQ(stripes.steps[2].width, 64);
+  EXPECT_GT(stripes.steps[0].ws_psnr_db, stripes.steps[1].ws_psnr_db + 3.0);
+  EXPECT_GT(stripes.steps[1].ws_psnr_db, stripes.steps[2].ws_psnr_db);
+  EXPECT_EQ(stripes.sufficient_width, 256);
+  EXPECT_TRUE(stripes.still_improving);
+  const ImageAdvice smooth = advice_for("smooth.exr", [](int x, int y) {
+    return 0.5f + 0.2f * std::sin(float(2 * M_PI * x / 256.0)) * std::cos(float(M_PI * y / 128.0));
+  });
+  ASSERT_EQ(smooth.steps.size(), 3u);
+  EXPECT_EQ(smooth.sufficient_width, 64) << smooth.steps[0].ws_psnr_db << " " << smooth.steps[2].ws_psnr_db;
+  EXPECT_FALSE(smooth.still_improving);
+  const nlohmann::json j = advice_json(Advice{{}, {}, {}, 0, {}, smooth, 0});
+  EXPECT_EQ(j["image"]["sufficient_width"], 64);
+  EXPECT_EQ(j["image"]["steps"].size(), 3u);
 }
