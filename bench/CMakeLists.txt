@@ -22,6 +22,10 @@ target_link_libraries(panoprep_bench_pipeline PRIVATE meshprep projector panopre
 add_executable(panoprep_bench_cull cull_bench.cpp)
 target_link_libraries(panoprep_bench_cull PRIVATE projector panoprep_samples TBB::tbb)
 
+# Depth-map visibility against exact rays, by resolution, encoding and distance.
+add_executable(panoprep_bench_visibility visibility_bench.cpp)
+target_link_libraries(panoprep_bench_visibility PRIVATE projector panoprep_samples TBB::tbb)
+
 # Each harness at a tiny size in the suite (bench/smoke.sh): it runs and prints its rows.
 if(PANOPREP_TESTS)
   set(smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh)
@@ -35,6 +39,9 @@ if(PANOPREP_TESTS)
                    $<TARGET_FILE:panoprep_bench_render> 64)
   add_test(NAME bench.cull COMMAND ${smoke} "^sample at detail;^walk samples +32 +face-ray viewpoints 16 +ring 1 +near eyes on .*holes"
                                    $<TARGET_FILE:panoprep_bench_cull> 0.02 2 64 64)
+  add_test(NAME bench.visibility
+           COMMAND ${smoke} "^plaza: [0-9]+ points;^plaza +res +512 f32 .*0-5 m wrong [0-9.]+ %;^plaza\\+5km +res +1024 rgba8"
+                   $<TARGET_FILE:panoprep_bench_visibility> 0.02 64 1024)
   add_test(NAME bench.io COMMAND ${smoke} "^BM_panoprep_read/obj;^BM_openmesh_read/ply;^BM_panoprep_write/glb"
                                  $<TARGET_FILE:panoprep_bench_io> --benchmark_min_time=0.001)
   # Its files in the build tree, not the machine's /tmp (570 MB at detail 1).

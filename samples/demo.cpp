@@ -1,5 +1,6 @@
 #include "samples/demo.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -15,6 +16,7 @@
 #include "projector/pipeline/check.h"
 #include "projector/pipeline/fallback_authoring.h"
 #include "projector/pipeline/prepare.h"
+#include "projector/pipeline/sweep.h"
 #include "projector/preview/preview_site.h"
 #include "projector/render/reference.h"
 #include "projector/render/renderer.h"
@@ -246,12 +248,26 @@ DemoResult run_demo(const DemoOptions& opt) {
     loo_matched = projector::score(matched, files.layout, with_depth_matched, sc);
   });
 
-  meshprep::log::info("[7/8] batch check of the sample's art drop, and the browser preview");
+  meshprep::log::info("[7/8] sweep, batch check of the sample's art drop, and the browser preview");
   projector::CheckRun check;
   const std::string check_dir = (out / "check").string();
   timed("check: the sample's art drop", [&] {
     check = projector::run_check(projector::read_manifest(files.manifest), {});
     projector::write_check_reports(check, check_dir);
+  });
+
+  // The trade measured: depth maps and probe images at two sizes each, and
+  // the original technique's 8-bit packing, leave one out.
+  const std::vector<projector::SweepParam> sweep_params = {
+      {"depth-res", {"512", "2048"}},
+      {"depth-encoding", {"f32", "rgba8"}},
+      {"image-width", {std::to_string(std::max(16, opt.preview_width / 4)), std::to_string(opt.preview_width)}}};
+  std::vector<projector::SweepRow> sweep_rows;
+  timed("sweep: depth resolution x encoding x image width, leave one out (8 settings)", [&] {
+    const std::string layout_path = (out / "reference/layout.json").string();
+    sweep_rows = projector::run_sweep(simple, nullptr, layout_path, with_color, sweep_params);
+    meshprep::write_file_atomic((out / "sweep.csv").string(), projector::sweep_csv(sweep_params, sweep_rows));
+    meshprep::write_file_atomic((out / "images/sweep.svg").string(), projector::sweep_svg(sweep_rows));
   });
 
   const std::string preview_dir = (out / "preview").string();
@@ -367,6 +383,25 @@ DemoResult run_demo(const DemoOptions& opt) {
       figs.emplace_back(std::string("images/score_loo/") + p + "_error.png", std::string(p) + ": leave-one-out error");
     }
     r.figures(figs, 420);
+  }
+  r.heading("The speed / accuracy trade");
+  {
+    std::vector<std::vector<std::string>> rows;
+    const std::vector<std::size_t> front = projector::pareto_front(sweep_rows);
+    for (std::size_t i = 0; i < sweep_rows.size(); ++i) {
+      const projector::SweepRow& w = sweep_rows[i];
+      const bool best = std::find(front.begin(), front.end(), i) != front.end();
+      rows.push_back({w.values[0], w.values[1], w.values[2], fmt(w.seconds), fmt(w.ws_psnr_db),
+                      fmt(100 * w.fallback_fraction, 2), best ? "yes" : ""});
+    }
+    r.table({"depth-res", "depth-encoding", "image-width", "seconds", "leave-one-out WS-PSNR (dB)", "fallback (%)",
+             "Pareto front"},
+            rows);
+    r.paragraph(
+        "panoprep sweep of the low-poly stand-in (sweep.csv): each setting bakes its depth maps in memory and "
+        "predicts every probe from the others. Error (WS-MSE) against cost, the Pareto front joined "
+        "(docs/tradeoffs.md has the full sweeps and the recommendations drawn from them):");
+    r.figures({{"images/sweep.svg", "error against cost, Pareto front"}}, 640);
   }
   r.heading("Batch check of the sample's art drop");
   r.raw(
