@@ -49,7 +49,7 @@ foreach(case info_json info_text info_missing_file info_malformed info_unknown_e
 endforeach()
 
 # The extremes of docs/numerics.md through the commands.
-foreach(case scales beyond_range degenerate probes_on_and_inside)
+foreach(case scales beyond_range degenerate probes_on_and_inside grazing_poles_seam)
   add_test(NAME extremes.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/extremes_test.sh $<TARGET_FILE:panoprep>
                                          ${PROJECT_SOURCE_DIR} ${case})
 endforeach()

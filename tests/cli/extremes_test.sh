@@ -201,6 +201,48 @@ assert "p7" in msg["inside"] and "inside" in msg["inside"], msg
 assert "ground" in msg["on_ground"], msg
 PY
     ;;
+  grazing_poles_seam)
+    # A probe in a closed room renders its own image back at its own place,
+    # at the poles and across the seam as in the middle: a checker whose
+    # squares meet the seam and fill the top and bottom rows. And a ground
+    # 400 m across seen from 1.7 m, out to grazing incidence (89.5 deg at
+    # 200 m), from a view beside the probe: no ground point is hidden from
+    # the probe by its own depth map.
+    /usr/bin/python3 - "$DIR" <<'PY'
+import json, sys
+d = sys.argv[1]
+def box(lo, hi):
+    v = [(x, y, z) for z in (lo[2], hi[2]) for y in (lo[1], hi[1]) for x in (lo[0], hi[0])]
+    q = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
+    return v, q
+with open(f"{d}/room.obj", "w") as f:
+    v, q = box((-5, -1, -4), (6, 4, 5))
+    for p in v: f.write("v %r %r %r\n" % p)
+    for t in q: f.write("f %d %d %d %d\n" % t)
+with open(f"{d}/ground.obj", "w") as f:
+    f.write("v -200 0 -200\nv 200 0 -200\nv 200 0 200\nv -200 0 200\nf 1 4 3 2\n")
+for name, pos in [("room", [0.3, 1.6, -0.2]), ("ground", [0.0, 1.7, 0.0])]:
+    json.dump({"version": 1, "probes": [{"name": "p", "position": pos, "color": "checker.exr"}],
+               "views": [[pos[0] + 0.5, pos[1], pos[2] + 0.3]]}, open(f"{d}/{name}.json", "w"))
+PY
+    oiiotool --pattern checker:width=8:height=8:color1=0.9,0.8,0.1:color2=0.1,0.2,0.7 512x256 3 -d float \
+      -o "$DIR/checker.exr" || fail "oiiotool cannot make the checker"
+    run 0 render "$DIR/room.obj" --layout "$DIR/room.json" --probe p --width 512 --filter bilinear -o "$DIR/back.exr" -q
+    oiiotool "$DIR/back.exr" --ch R,G,B -o "$DIR/back_rgb.exr"
+    for roi in "512x2+0+0:the north pole's rows" "512x2+0+254:the south pole's rows" \
+      "4x256+0+0:the first columns (the seam)" "4x256+508+0:the last columns (the seam)" "512x256+0+0:the whole image"; do
+      oiiotool "$DIR/back_rgb.exr" --cut "${roi%%:*}" "$DIR/checker.exr" --cut "${roi%%:*}" --fail 0.02 --failpercent 1 --diff \
+        >"$DIR/diff" 2>&1 || fail "${roi#*:} differ from the probe's image: $(cat "$DIR/diff")"
+    done
+    run 0 render "$DIR/ground.obj" --layout "$DIR/ground.json" --at 0.5,1.7,0.3 --width 1024 -o "$DIR/ground.exr" \
+      --report "$DIR/ground_report.json" -q
+    /usr/bin/python3 - "$DIR/ground_report.json" <<'PY' || fail "grazing ground hidden from its probe: $(cat "$DIR/ground_report.json")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+# Stated tolerance: none of the ground seen is left to a fallback.
+assert r["hit_pixels"] > 0 and r["fallback_fraction"] == 0, r
+PY
+    ;;
   *)
     fail "unknown case"
     ;;
