@@ -6,8 +6,14 @@ target_link_libraries(panoprep_bench_io PRIVATE meshprep panoprep_samples benchm
 target_compile_options(panoprep_bench_io PRIVATE -Wno-maybe-uninitialized)
 
 # A harness that prints one line a case (speed and quality in one run).
+add_library(panoprep_bench_scene STATIC bench_scene.cpp)
+target_link_libraries(panoprep_bench_scene PUBLIC projector panoprep_samples)
 add_executable(panoprep_bench_render render_bench.cpp)
-target_link_libraries(panoprep_bench_render PRIVATE projector panoprep_samples)
+target_link_libraries(panoprep_bench_render PRIVATE panoprep_bench_scene)
+
+# Between the probes: naive, panoprep and the oracles at the walk views, and popping along a path.
+add_executable(panoprep_bench_between between_probes_bench.cpp)
+target_link_libraries(panoprep_bench_between PRIVATE panoprep_bench_scene TBB::tbb)
 
 # Decimation against meshoptimizer and CGAL's Lindstrom-Turk (in its own TU), scored by the silhouette metrics.
 add_executable(panoprep_bench_decimate decimate_bench.cpp cgal_peer.cpp)
@@ -42,6 +48,9 @@ if(PANOPREP_TESTS)
   add_test(NAME bench.visibility
            COMMAND ${smoke} "^plaza: [0-9]+ points;^plaza +res +512 f32 .*0-5 m wrong [0-9.]+ %;^plaza\\+5km +res +1024 rgba8"
                    $<TARGET_FILE:panoprep_bench_visibility> 0.02 64 1024)
+  add_test(NAME bench.between
+           COMMAND ${smoke} "^between low +mean: naive [0-9.]+, scored best [0-9.]+.*oracle probe [0-9.]+;^popping low +naive +4 steps"
+                   $<TARGET_FILE:panoprep_bench_between> 64 4 0.02)
   add_test(NAME bench.io COMMAND ${smoke} "^BM_panoprep_read/obj;^BM_openmesh_read/ply;^BM_panoprep_write/glb"
                                  $<TARGET_FILE:panoprep_bench_io> --benchmark_min_time=0.001)
   # Its files in the build tree, not the machine's /tmp (570 MB at detail 1).

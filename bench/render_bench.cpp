@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_scene.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/timer.h"
 #include "projector/evaluate/image_metrics.h"
@@ -58,41 +59,15 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);               // a line as each case ends, even into a file
   meshprep::log::set_level(meshprep::log::Level::Quiet);  // the rows only: no progress of each call
   const int width = argc > 1 ? std::atoi(argv[1]) : 2048;
-  const samples::SampleScene dense = samples::build_sample_scene();
-  samples::SampleOptions lo;
-  lo.detail = 0.02;
-  const samples::SampleScene low = samples::build_sample_scene(lo);
-  Layout layout = dense.layout;
-  for (const glm::dvec3 extra : {glm::dvec3(5, 1.7, -5), glm::dvec3(-5, 1.7, 10)}) {  // nine probes
-    Probe p;
-    p.name = "p" + std::to_string(layout.probes.size());
-    p.position = extra;
-    layout.probes.push_back(p);
-  }
-
-  // Reference renders of the dense mesh at the probes and the views.
-  const meshprep::Timer t_ref;
-  const RayScene dense_scene(dense.mesh);
-  const MaterialSampler mats(dense.mesh);
-  ShadeOptions shade;
-  // Supersampled as the film's renders are (bake-reference's default).
-  shade.spp = 2;
-  std::vector<ProbeImage> colors;
-  std::vector<Image> probe_truth;
+  const BenchScene bs = build_bench_scene(width);
+  const samples::SampleScene &dense = bs.dense, &low = bs.low;
+  const Layout& layout = bs.layout;
+  const std::vector<ProbeImage>& colors = bs.colors;
+  const std::vector<Image>&probe_truth = bs.probe_truth, &view_refs = bs.view_refs;
   Camera cam;
   cam.width = width;
-  for (const Probe& p : layout.probes) {
-    cam.position = p.position;
-    probe_truth.push_back(render_shaded(dense_scene, mats, cam, shade));
-    colors.emplace_back(probe_truth.back());
-  }
-  std::vector<Image> view_refs;
-  for (const auto& v : layout.views) {
-    cam.position = v;
-    view_refs.push_back(render_shaded(dense_scene, mats, cam, shade));
-  }
   std::printf("setup: %zu reference images of %d x %d in %.1f s\n", colors.size() + view_refs.size(), width, width / 2,
-              t_ref.seconds());
+              bs.seconds);
 
   for (const auto* scene_mesh : {&dense, &low}) {
     const char* name = scene_mesh == &dense ? "dense" : "low";

@@ -24,8 +24,9 @@ Command add_sweep_command(CLI::App& app) {
   sub->add_option("MESH", o->mesh, "The mesh to project")->required();
   sub->add_option("--layout", o->layout, "Probe layout with colour images")->required();
   sub->add_option("--dense", o->dense, "Dense mesh: also the silhouette errors against it");
-  sub->add_option("--param", o->params,
-                  "NAME=V1,V2,... (faces, cull, depth-res, depth-kind, depth-encoding, visibility, probes, spp, image-width)")
+  sub->add_option(
+         "--param", o->params,
+         "NAME=V1,V2,... (faces, cull, depth-res, depth-kind, depth-encoding, visibility, probes, spp, image-width)")
       ->required();
   sub->add_option("--out", o->out, "Folder for sweep.csv and sweep.svg")->required();
   add_verbosity_flags(sub);

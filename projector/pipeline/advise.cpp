@@ -197,7 +197,7 @@ void suggest(const MultiProbeRenderer& r, const SceneChecker& checker, const std
     const glm::dvec3 to = c - u.p;
     const double d = glm::length(to);
     if (d <= 0 || glm::dot(u.n, to) <= 0) return false;
-    return !r.scene().occluded(u.p, to / d, 1e-4f * float(1.0 + d), float(d) * (1.0f - 1e-5f));
+    return !r.scene().occluded(u.p, to / d, 1e-4f * float(d + 1e-2 * r.scene().extent()), float(d) * (1.0f - 1e-5f));
   };
   for (int s = 0; s < opt.suggestions && !left.empty(); ++s) {
     int best = -1;

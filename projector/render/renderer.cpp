@@ -460,7 +460,7 @@ bool MultiProbeRenderer::sees(Cand& c) const {
     c.has_uv = true;
     return depth_visible_uv(dm, c.uv, c.dist, c.cos_inc, setup_.bias);
   }
-  const float eps = 1e-4f * (1.0f + c.dist);
+  const float eps = 1e-4f * c.dist + 1e-6f * static_cast<float>(scene_->extent());
   return !scene_->occluded(layout_.probes[c.k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
 }
 

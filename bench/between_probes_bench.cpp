@@ -1,0 +1,215 @@
+// Projection between the probes: how much better than the naive choice a
+// per-pixel choice could be (the oracle), and how much a walk pops. One
+// line a case.
+//   build/bin/panoprep_bench_between [WIDTH=1024] [STEPS=40] [STEP_M=0.02]
+// At every walk view, for the low-poly mesh and the dense one: WS-PSNR of
+// the naive choice (the nearest probe that sees the point, bilinear), of
+// panoprep's scored best probe and blend of 3, and of two oracles with the
+// same visibility: per pixel the probe whose sample is nearest the
+// reference, and the best blend of two probes (the weight that minimises
+// the pixel's error). "closed" is the share of the naive-to-oracle gap a
+// renderer closes.
+// Popping: frames along a path across the line where the chosen probe
+// changes (between probes p0 and p1, STEPS steps of STEP_M metres); per
+// step the WS-MSE between consecutive frames of the renderer and of the
+// reference renders (the dense mesh shaded at each step), and their ratio.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bench/bench_scene.h"
+#include "meshprep/util/log.h"
+#include "projector/evaluate/image_metrics.h"
+#include "projector/raytrace/latlong.h"
+#include "projector/raytrace/ray_scene.h"
+#include "projector/render/materials.h"
+#include "projector/render/renderer.h"
+
+using namespace projector;
+
+namespace {
+
+double hit_ws_psnr(const Image& a, const Image& b) { return ws_psnr(a, b, coverage_mask(a)); }
+
+/// WS-MSE of two equirect images over their first three channels, where
+/// either has the mesh (alpha > 0).
+double ws_mse(const Image& a, const Image& b) {
+  double se = 0, w = 0;
+  for (int y = 0; y < a.height; ++y) {
+    const double wy = latlong_row_weight(y, a.height);
+    for (int x = 0; x < a.width; ++x) {
+      const float *p = a.at(x, y), *q = b.at(x, y);
+      if (!(p[3] > 0 || q[3] > 0)) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double e = std::clamp(p[c], 0.f, 1.f) - std::clamp(q[c], 0.f, 1.f);
+        se += wy * e * e;
+      }
+      w += 3 * wy;
+    }
+  }
+  return w > 0 ? se / w : 0;
+}
+
+double squared(const float* a, const float* b) {
+  double s = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double e = std::clamp(a[c], 0.f, 1.f) - std::clamp(b[c], 0.f, 1.f);
+    s += e * e;
+  }
+  return s;
+}
+
+struct Oracles {
+  Image best, blend2;
+};
+
+/// Per pixel, among the probes that see it (each probe rendered alone,
+/// with the renderer's visibility): the one nearest the reference, and the
+/// best blend of two. Pixels no probe sees keep the scored render's colour.
+Oracles oracles(const MultiProbeRenderer& r, const Layout& layout, const Camera& cam, const Image& ref,
+                const RenderResult& scored) {
+  std::vector<Image> alone;
+  std::vector<std::vector<std::int16_t>> chose;
+  for (std::size_t k = 0; k < layout.probes.size(); ++k) {
+    RenderOptions o;
+    for (std::size_t j = 0; j < layout.probes.size(); ++j)
+      if (j != k) o.leave_out.push_back(layout.probes[j].name);
+    o.filter = LookupFilter::Bilinear;
+    RenderResult res = r.render(cam, o);
+    alone.push_back(std::move(res.image));
+    chose.push_back(std::move(res.probe));
+  }
+  Oracles out{scored.image, scored.image};
+  tbb::parallel_for(0, ref.height, [&](int y) {
+    std::vector<int> seen;
+    for (int x = 0; x < ref.width; ++x) {
+      const std::size_t i = std::size_t(y) * ref.width + x;
+      seen.clear();
+      for (std::size_t k = 0; k < alone.size(); ++k)
+        if (chose[k][i] == int(k)) seen.push_back(int(k));
+      if (seen.empty()) continue;
+      const float* t = ref.at(x, y);
+      double best = 1e30, best2 = 1e30;
+      for (int k : seen) {
+        const float* a = alone[std::size_t(k)].at(x, y);
+        const double e = squared(a, t);
+        if (e < best) best = e, std::copy(a, a + 3, out.best.at(x, y));
+        if (e < best2) best2 = e, std::copy(a, a + 3, out.blend2.at(x, y));
+        for (int j : seen) {
+          if (j <= k) continue;
+          const float* b = alone[std::size_t(j)].at(x, y);
+          // The weight w of a in w a + (1 - w) b nearest t, in [0, 1].
+          double num = 0, den = 0;
+          for (int c = 0; c < 3; ++c) num += (t[c] - b[c]) * (a[c] - b[c]), den += (a[c] - b[c]) * (a[c] - b[c]);
+          const double w = den > 0 ? std::clamp(num / den, 0.0, 1.0) : 1.0;
+          float mix[3];
+          for (int c = 0; c < 3; ++c) mix[c] = float(w * a[c] + (1 - w) * b[c]);
+          const double em = squared(mix, t);
+          if (em < best2) best2 = em, std::copy(mix, mix + 3, out.blend2.at(x, y));
+        }
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  meshprep::log::set_level(meshprep::log::Level::Quiet);
+  const int width = argc > 1 ? std::atoi(argv[1]) : 1024;
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 40;
+  const double step_m = argc > 3 ? std::atof(argv[3]) : 0.02;
+  const BenchScene bs = build_bench_scene(width);
+  std::printf("setup: %zu reference images of %d x %d in %.1f s\n", bs.colors.size() + bs.view_refs.size(), width,
+              width / 2, bs.seconds);
+  RenderOptions naive, best, blend;
+  naive.nearest_probe = true;
+  naive.filter = LookupFilter::Bilinear;
+  blend.blend_k = 3;
+  struct Variant {
+    const char* label;
+    RenderOptions o;
+  };
+  const std::vector<Variant> variants = {{"naive", naive}, {"scored best probe", best}, {"scored blend of 3", blend}};
+  Camera cam;
+  cam.width = width;
+  for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
+    const char* name = m == &bs.low ? "low" : "dense";
+    RendererOptions setup;
+    setup.bake_res = std::max(2048, width);
+    const MultiProbeRenderer r(m->mesh, bs.layout, bs.colors, {}, setup);
+    // Naive, panoprep and the oracles at every walk view.
+    std::vector<double> sum(variants.size() + 2, 0.0);
+    for (std::size_t v = 0; v < bs.layout.views.size(); ++v) {
+      cam.position = bs.layout.views[v];
+      std::string line;
+      for (std::size_t i = 0; i < variants.size(); ++i) {
+        const double q = hit_ws_psnr(r.render(cam, variants[i].o).image, bs.view_refs[v]);
+        sum[i] += q / bs.layout.views.size();
+        char b[64];
+        std::snprintf(b, sizeof b, "  %s %.2f", variants[i].label, q);
+        line += b;
+      }
+      const Oracles o = oracles(r, bs.layout, cam, bs.view_refs[v], r.render(cam, best));
+      const double qb = hit_ws_psnr(o.best, bs.view_refs[v]), q2 = hit_ws_psnr(o.blend2, bs.view_refs[v]);
+      sum[variants.size()] += qb / bs.layout.views.size();
+      sum[variants.size() + 1] += q2 / bs.layout.views.size();
+      std::printf("between %-5s view %zu:%s  oracle probe %.2f  oracle blend of 2 %.2f dB\n", name, v, line.c_str(), qb,
+                  q2);
+    }
+    const double gap = sum[variants.size()] - sum[0];
+    std::printf(
+        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, oracle probe %.2f, oracle blend %.2f dB;"
+        " closed of the naive-to-oracle-probe gap: best %.0f %%, blend %.0f %%\n",
+        name, sum[0], sum[1], sum[2], sum[3], sum[4], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0,
+        gap > 0 ? 100 * (sum[2] - sum[0]) / gap : 0.0);
+  }
+  // Popping along a path across the p0 / p1 bisector (x = z), centred on walk view 1.
+  const glm::dvec3 mid = bs.layout.views[1], dir = glm::normalize(glm::dvec3(1, 0, -1));
+  const RayScene dense_scene(bs.dense.mesh);
+  const MaterialSampler mats(bs.dense.mesh);
+  std::vector<Image> refs;
+  for (int i = 0; i <= steps; ++i) {
+    cam.position = mid + dir * ((i - 0.5 * steps) * step_m);
+    refs.push_back(render_shaded(dense_scene, mats, cam, bs.shade));
+  }
+  for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
+    const char* name = m == &bs.low ? "low" : "dense";
+    RendererOptions setup;
+    setup.bake_res = std::max(2048, width);
+    const MultiProbeRenderer r(m->mesh, bs.layout, bs.colors, {}, setup);
+    for (const Variant& v : variants) {
+      std::vector<Image> frames;
+      std::vector<int> winner;
+      for (int i = 0; i <= steps; ++i) {
+        cam.position = mid + dir * ((i - 0.5 * steps) * step_m);
+        const RenderResult res = r.render(cam, v.o);
+        frames.push_back(res.image);
+        winner.push_back(
+            int(std::max_element(res.probe_pixels.begin(), res.probe_pixels.end()) - res.probe_pixels.begin()));
+      }
+      double worst = 0, mean = 0;
+      int worst_step = 0, switches = 0;
+      for (int i = 0; i < steps; ++i) {
+        const double ours = ws_mse(frames[std::size_t(i)], frames[std::size_t(i) + 1]);
+        const double ref = ws_mse(refs[std::size_t(i)], refs[std::size_t(i) + 1]);
+        const double ratio = ours / std::max(ref, 1e-12);
+        mean += ratio / steps;
+        if (ratio > worst) worst = ratio, worst_step = i;
+        switches += winner[std::size_t(i)] != winner[std::size_t(i) + 1];
+      }
+      std::printf(
+          "popping %-5s %-18s %d steps of %.0f cm: largest ratio %.2f (step %d), mean %.2f; the probe most "
+          "pixels take changes %d times\n",
+          name, v.label, steps, 100 * step_m, worst, worst_step, mean, switches);
+    }
+  }
+  return 0;
+}
