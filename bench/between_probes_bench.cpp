@@ -12,17 +12,23 @@
 // Popping: frames along a path across the line where the chosen probe
 // changes (between probes p0 and p1, STEPS steps of STEP_M metres); per
 // step the WS-MSE between consecutive frames of the renderer and of the
-// reference renders (the dense mesh shaded at each step), and their ratio.
+// reference renders (the dense mesh shaded at each step, probe images and
+// references without ambient occlusion's sampling noise), and their ratio,
+// with the share of pixels whose probe changes at each step.
+// PANOPREP_POPPING_DIR=D writes each path's per-step CSV and the two frames
+// around the step where the most pixels change probe.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "bench/bench_scene.h"
+#include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "projector/evaluate/image_metrics.h"
 #include "projector/raytrace/latlong.h"
@@ -37,14 +43,15 @@ namespace {
 double hit_ws_psnr(const Image& a, const Image& b) { return ws_psnr(a, b, coverage_mask(a)); }
 
 /// WS-MSE of two equirect images over their first three channels, where
-/// either has the mesh (alpha > 0).
-double ws_mse(const Image& a, const Image& b) {
+/// either has the mesh (alpha > 0), and `mask` is set when given.
+double ws_mse(const Image& a, const Image& b, const std::vector<char>* mask = nullptr) {
   double se = 0, w = 0;
   for (int y = 0; y < a.height; ++y) {
     const double wy = latlong_row_weight(y, a.height);
     for (int x = 0; x < a.width; ++x) {
       const float *p = a.at(x, y), *q = b.at(x, y);
       if (!(p[3] > 0 || q[3] > 0)) continue;
+      if (mask && !(*mask)[std::size_t(y) * a.width + x]) continue;
       for (int c = 0; c < 3; ++c) {
         const double e = std::clamp(p[c], 0.f, 1.f) - std::clamp(q[c], 0.f, 1.f);
         se += wy * e * e;
@@ -171,44 +178,82 @@ int main(int argc, char** argv) {
         name, sum[0], sum[1], sum[2], sum[3], sum[4], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0,
         gap > 0 ? 100 * (sum[2] - sum[0]) / gap : 0.0);
   }
-  // Popping along a path across the p0 / p1 bisector (x = z), centred on walk view 1.
+  // Popping along a path across the p0 / p1 bisector (x = z), centred on
+  // walk view 1. Probe images and references without ambient occlusion:
+  // its per-pixel sampling noise moves with the camera and would count as
+  // change in every reference frame.
   const glm::dvec3 mid = bs.layout.views[1], dir = glm::normalize(glm::dvec3(1, 0, -1));
   const RayScene dense_scene(bs.dense.mesh);
   const MaterialSampler mats(bs.dense.mesh);
+  ShadeOptions smooth = bs.shade;
+  smooth.ao_rays = 0;
+  std::vector<ProbeImage> colors;
+  for (const Probe& p : bs.layout.probes) {
+    cam.position = p.position;
+    colors.emplace_back(render_shaded(dense_scene, mats, cam, smooth));
+  }
   std::vector<Image> refs;
   for (int i = 0; i <= steps; ++i) {
     cam.position = mid + dir * ((i - 0.5 * steps) * step_m);
-    refs.push_back(render_shaded(dense_scene, mats, cam, bs.shade));
+    refs.push_back(render_shaded(dense_scene, mats, cam, smooth));
   }
   for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
     const char* name = m == &bs.low ? "low" : "dense";
     RendererOptions setup;
     setup.bake_res = std::max(2048, width);
-    const MultiProbeRenderer r(m->mesh, bs.layout, bs.colors, {}, setup);
+    const MultiProbeRenderer r(m->mesh, bs.layout, colors, {}, setup);
     for (const Variant& v : variants) {
       std::vector<Image> frames;
-      std::vector<int> winner;
+      std::vector<std::vector<std::int16_t>> chosen;
       for (int i = 0; i <= steps; ++i) {
         cam.position = mid + dir * ((i - 0.5 * steps) * step_m);
-        const RenderResult res = r.render(cam, v.o);
-        frames.push_back(res.image);
-        winner.push_back(
-            int(std::max_element(res.probe_pixels.begin(), res.probe_pixels.end()) - res.probe_pixels.begin()));
+        RenderResult res = r.render(cam, v.o);
+        frames.push_back(std::move(res.image));
+        chosen.push_back(std::move(res.probe));
       }
-      double worst = 0, mean = 0;
-      int worst_step = 0, switches = 0;
+      double worst = 0, mean = 0, most_switched = 0, ratio_at_switch = 0, worst_local = 0;
+      int worst_step = 0, switch_step = 0;
+      std::string csv = "step,renderer_ws_mse,reference_ws_mse,ratio,switched_fraction,ratio_over_switched\n";
       for (int i = 0; i < steps; ++i) {
-        const double ours = ws_mse(frames[std::size_t(i)], frames[std::size_t(i) + 1]);
-        const double ref = ws_mse(refs[std::size_t(i)], refs[std::size_t(i) + 1]);
+        const std::size_t a = std::size_t(i), b = a + 1;
+        const double ours = ws_mse(frames[a], frames[b]), ref = ws_mse(refs[a], refs[b]);
         const double ratio = ours / std::max(ref, 1e-12);
+        std::size_t hit = 0, switched = 0;
+        std::vector<char> changed(chosen[a].size(), 0);
+        for (std::size_t px = 0; px < chosen[a].size(); ++px)
+          if (chosen[a][px] >= 0 || chosen[b][px] >= 0) {
+            ++hit;
+            changed[px] = chosen[a][px] != chosen[b][px];
+            switched += changed[px];
+          }
+        const double sw = hit ? double(switched) / hit : 0.0;
+        // Over the pixels that changed probe alone: what a viewer sees pop.
+        const double local =
+            switched ? ws_mse(frames[a], frames[b], &changed) / std::max(ws_mse(refs[a], refs[b], &changed), 1e-12)
+                     : 0.0;
+        worst_local = std::max(worst_local, local);
         mean += ratio / steps;
         if (ratio > worst) worst = ratio, worst_step = i;
-        switches += winner[std::size_t(i)] != winner[std::size_t(i) + 1];
+        if (sw > most_switched) most_switched = sw, switch_step = i, ratio_at_switch = ratio;
+        char line[160];
+        std::snprintf(line, sizeof line, "%d,%.6g,%.6g,%.4f,%.5f,%.4f\n", i, ours, ref, ratio, sw, local);
+        csv += line;
       }
       std::printf(
-          "popping %-5s %-18s %d steps of %.0f cm: largest ratio %.2f (step %d), mean %.2f; the probe most "
-          "pixels take changes %d times\n",
-          name, v.label, steps, 100 * step_m, worst, worst_step, mean, switches);
+          "popping %-5s %-18s %d steps of %.0f cm: largest ratio %.2f (step %d), mean %.2f; most pixels "
+          "switching probe: %.1f %% at step %d, ratio there %.2f; over the switching pixels alone, largest %.2f\n",
+          name, v.label, steps, 100 * step_m, worst, worst_step, mean, 100 * most_switched, switch_step,
+          ratio_at_switch, worst_local);
+      if (const char* dir_out = std::getenv("PANOPREP_POPPING_DIR")) {
+        const std::string stem = std::string(dir_out) + "/" + name + "_" +
+                                 (v.o.nearest_probe ? "naive"
+                                  : v.o.blend_k > 1 ? "blend3"
+                                                    : "best");
+        std::filesystem::create_directories(dir_out);
+        meshprep::write_file_atomic(stem + ".csv", csv);
+        for (int i = switch_step; i <= switch_step + 1; ++i)
+          write_image(stem + "_step" + std::to_string(i) + ".png", rgb_only(frames[std::size_t(i)]));
+      }
     }
   }
   return 0;
