@@ -7,20 +7,10 @@ bin=$1
 src=$2
 case_name=$3
 golden="$src/tests/cli/golden"
-DIR=$(mktemp -d /tmp/panoprep-cli.XXXXXX)
-trap 'rm -rf "$DIR"' EXIT
-fail() { echo "FAIL [$case_name]: $*" >&2; exit 1; }
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # Progress shows from the start here: the cases assert its lines on small inputs.
 export PANOPREP_PROGRESS_AFTER=0
-
-# run EXPECTED_CODE ARGS...: runs panoprep, keeps stdout/stderr in $DIR.
-run() {
-  local want=$1
-  shift
-  "$bin" "$@" >"$DIR/stdout" 2>"$DIR/stderr"
-  local got=$?
-  [[ $got -eq $want ]] || fail "panoprep $* exited $got, expected $want; stderr: $(cat "$DIR/stderr")"
-}
 # same_as GOLDEN FILE: FILE (with $DIR written as \$DIR) equals the golden one.
 same_as() {
   local normalised

@@ -6,17 +6,8 @@
 set -u
 bin=$1
 case_name=$3
-DIR=$(mktemp -d /tmp/panoprep-extremes.XXXXXX)
-trap 'rm -rf "$DIR"' EXIT
-fail() { echo "FAIL [$case_name]: $*" >&2; exit 1; }
-# run EXPECTED_CODE ARGS...: runs panoprep, keeps stdout/stderr in $DIR.
-run() {
-  local want=$1
-  shift
-  "$bin" "$@" >"$DIR/stdout" 2>"$DIR/stderr"
-  local got=$?
-  [[ $got -eq $want ]] || fail "panoprep $* exited $got, expected $want; stderr: $(cat "$DIR/stderr")"
-}
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # says TEXT: stderr of the last run holds TEXT.
 says() { grep -qF -- "$1" "$DIR/stderr" || fail "stderr lacks '$1': $(cat "$DIR/stderr")"; }
 sample() { run 0 sample "$DIR/s" --detail 0.02 --reference-width 256 -q; }
