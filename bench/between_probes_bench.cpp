@@ -4,11 +4,12 @@
 //   build/bin/panoprep_bench_between [WIDTH=1024] [STEPS=40] [STEP_M=0.02]
 // At every walk view, for the low-poly mesh and the dense one: WS-PSNR of
 // the naive choice (the nearest probe that sees the point, bilinear), of
-// panoprep's scored best probe and blend of 3, and of two oracles with the
+// panoprep's scored best probe and blend of 3, and of three oracles with the
 // same visibility: per pixel the probe whose sample is nearest the
-// reference, and the best blend of two probes (the weight that minimises
-// the pixel's error). "closed" is the share of the naive-to-oracle gap a
-// renderer closes.
+// reference, the best blend of two probes (the weight that minimises the
+// pixel's error), and one probe a 16 x 16 tile (a choice too coarse to fit
+// the reference's noise). "closed" is the share of the naive-to-oracle gap
+// a renderer closes.
 // Popping: frames along a path across the line where the chosen probe
 // changes (between probes p0 and p1, STEPS steps of STEP_M metres); per
 // step the WS-MSE between consecutive frames of the renderer and of the
@@ -73,11 +74,16 @@ double squared(const float* a, const float* b) {
 
 struct Oracles {
   Image best, blend2;
+  Image
+      tile;  ///< one probe a 16 x 16 tile (where it sees; the scored render elsewhere): a choice that cannot fit noise
 };
+
+constexpr int kTile = 16;
 
 /// Per pixel, among the probes that see it (each probe rendered alone,
 /// with the renderer's visibility): the one nearest the reference, and the
-/// best blend of two. Pixels no probe sees keep the scored render's colour.
+/// best blend of two; and per 16 x 16 tile, the one probe whose samples are
+/// nearest over the tile. Pixels no probe sees keep the scored render's colour.
 Oracles oracles(const MultiProbeRenderer& r, const Layout& layout, const Camera& cam, const Image& ref,
                 const RenderResult& scored) {
   std::vector<Image> alone;
@@ -91,7 +97,7 @@ Oracles oracles(const MultiProbeRenderer& r, const Layout& layout, const Camera&
     alone.push_back(std::move(res.image));
     chose.push_back(std::move(res.probe));
   }
-  Oracles out{scored.image, scored.image};
+  Oracles out{scored.image, scored.image, scored.image};
   tbb::parallel_for(0, ref.height, [&](int y) {
     std::vector<int> seen;
     for (int x = 0; x < ref.width; ++x) {
@@ -121,6 +127,28 @@ Oracles oracles(const MultiProbeRenderer& r, const Layout& layout, const Camera&
         }
       }
     }
+  });
+  const int tx = (ref.width + kTile - 1) / kTile, ty = (ref.height + kTile - 1) / kTile;
+  tbb::parallel_for(0, tx * ty, [&](int t) {
+    const int x0 = (t % tx) * kTile, y0 = (t / tx) * kTile;
+    const int x1 = std::min(x0 + kTile, ref.width), y1 = std::min(y0 + kTile, ref.height);
+    int best_k = -1;
+    double best = 1e30;
+    for (std::size_t k = 0; k < alone.size(); ++k) {
+      double e = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const std::size_t i = std::size_t(y) * ref.width + x;
+          e += squared(chose[k][i] == int(k) ? alone[k].at(x, y) : scored.image.at(x, y), ref.at(x, y));
+        }
+      if (e < best) best = e, best_k = int(k);
+    }
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        if (chose[std::size_t(best_k)][std::size_t(y) * ref.width + x] == best_k) {
+          const float* a = alone[std::size_t(best_k)].at(x, y);
+          std::copy(a, a + 3, out.tile.at(x, y));
+        }
   });
   return out;
 }
@@ -153,7 +181,7 @@ int main(int argc, char** argv) {
     setup.bake_res = std::max(2048, width);
     const MultiProbeRenderer r(m->mesh, bs.layout, bs.colors, {}, setup);
     // Naive, panoprep and the oracles at every walk view.
-    std::vector<double> sum(variants.size() + 2, 0.0);
+    std::vector<double> sum(variants.size() + 3, 0.0);
     for (std::size_t v = 0; v < bs.layout.views.size(); ++v) {
       cam.position = bs.layout.views[v];
       std::string line;
@@ -166,17 +194,21 @@ int main(int argc, char** argv) {
       }
       const Oracles o = oracles(r, bs.layout, cam, bs.view_refs[v], r.render(cam, best));
       const double qb = hit_ws_psnr(o.best, bs.view_refs[v]), q2 = hit_ws_psnr(o.blend2, bs.view_refs[v]);
+      const double qt = hit_ws_psnr(o.tile, bs.view_refs[v]);
       sum[variants.size()] += qb / bs.layout.views.size();
       sum[variants.size() + 1] += q2 / bs.layout.views.size();
-      std::printf("between %-5s view %zu:%s  oracle probe %.2f  oracle blend of 2 %.2f dB\n", name, v, line.c_str(), qb,
-                  q2);
+      sum[variants.size() + 2] += qt / bs.layout.views.size();
+      std::printf("between %-5s view %zu:%s  oracle probe %.2f  oracle blend of 2 %.2f  oracle probe a tile %.2f dB\n",
+                  name, v, line.c_str(), qb, q2, qt);
     }
     const double gap = sum[variants.size()] - sum[0];
     std::printf(
-        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, oracle probe %.2f, oracle blend %.2f dB;"
-        " closed of the naive-to-oracle-probe gap: best %.0f %%, blend %.0f %%\n",
-        name, sum[0], sum[1], sum[2], sum[3], sum[4], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0,
-        gap > 0 ? 100 * (sum[2] - sum[0]) / gap : 0.0);
+        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, oracle probe %.2f, oracle blend %.2f, "
+        "oracle probe a tile %.2f dB; closed of the naive-to-oracle-probe gap: best %.0f %%, blend %.0f %%; of the "
+        "gap to the tile oracle: best %.0f %%\n",
+        name, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0,
+        gap > 0 ? 100 * (sum[2] - sum[0]) / gap : 0.0,
+        sum[5] > sum[0] ? 100 * (sum[1] - sum[0]) / (sum[5] - sum[0]) : 0.0);
   }
   // Popping along a path across the p0 / p1 bisector (x = z), centred on
   // walk view 1. Probe images and references without ambient occlusion:
