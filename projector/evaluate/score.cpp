@@ -18,6 +18,7 @@ namespace projector {
 std::ostream& operator<<(std::ostream& os, const ScoreOptions& o) {
   os << "ScoreOptions[" << (o.leave_one_out ? "leave one out" : "every probe");
   if (!o.images_dir.empty()) os << ", images in " << o.images_dir;
+  if (!o.image_metrics) os << ", WS-PSNR only";
   return os << ", " << o.renderer << ", " << o.render << "]";
 }
 
@@ -61,10 +62,13 @@ ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, co
     ProbeScore s;
     s.name = p.name;
     s.ws_psnr_db = ws_psnr(res.image, truth, mask);
-    s.ssim = ssim(res.image, truth, mask).mean;
     s.fallback_fraction = res.fallback_fraction;
-    const FlipResult fl = flip(truth, res.image, 0.0, mask);
-    s.flip = fl.mean;
+    FlipResult fl;
+    if (opt.image_metrics) {
+      s.ssim = ssim(res.image, truth, mask).mean;
+      fl = flip(truth, res.image, 0.0, mask);
+      s.flip = fl.mean;
+    }
     // Pooled over all probes for the mean WS-PSNR (the mean of dB values
     // would let one perfect probe hide the others).
     for (int y = 0; y < truth.height; ++y) {
@@ -83,8 +87,9 @@ ScoreReport score(const meshprep::Mesh& mesh, const std::string& layout_path, co
       write_image((std::filesystem::path(opt.images_dir) / (p.name + ".exr")).string(), res.image);
       write_image((std::filesystem::path(opt.images_dir) / (p.name + "_error.png")).string(),
                   heatmap(abs_error(res.image, truth), 0.0f, 0.25f, mask));
-      write_image((std::filesystem::path(opt.images_dir) / (p.name + "_flip.png")).string(),
-                  heatmap(fl.map, 0.0f, 1.0f, mask));
+      if (opt.image_metrics)
+        write_image((std::filesystem::path(opt.images_dir) / (p.name + "_flip.png")).string(),
+                    heatmap(fl.map, 0.0f, 1.0f, mask));
     }
     rep.probes.push_back(s);
     progress.advance();

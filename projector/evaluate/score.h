@@ -8,16 +8,19 @@
 #include <vector>
 
 #include "meshprep/mesh.h"
-#include "projector/scene/layout.h"
 #include "projector/render/renderer.h"
+#include "projector/scene/layout.h"
 
 namespace projector {
 
 struct ScoreOptions {
   bool leave_one_out = false;
-  std::string images_dir;  ///< when set: <probe>.exr (the render), <probe>_error.png and <probe>_flip.png (heatmaps)
+  std::string images_dir;    ///< when set: <probe>.exr (the render), <probe>_error.png and <probe>_flip.png (heatmaps)
   RendererOptions renderer;  ///< the one renderer every probe is rendered with
   RenderOptions render;      ///< each render's (leave_one_out adds the probe to its leave_out)
+  /// false: WS-PSNR and fallback only, SSIM and FLIP left 0 (FLIP costs
+  /// more than the render; sweep and advise need neither).
+  bool image_metrics = true;
 };
 
 struct ProbeScore {

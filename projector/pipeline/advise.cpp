@@ -231,6 +231,7 @@ ImageAdvice image_advice(const meshprep::Mesh& mesh, const Layout& layout, const
     so.leave_one_out = true;
     so.renderer.bake_res = opt.image_depth_res;
     so.renderer.color_width = w == a.width ? 0 : w;
+    so.image_metrics = false;
     a.steps.push_back({w, score(mesh, layout.probes[std::size_t(first)].color, l, so).mean.ws_psnr_db});
     if (w % 2) break;
   }

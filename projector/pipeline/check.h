@@ -57,14 +57,15 @@ struct DropCheckOptions {
   /// Each scene's advice (advise.h), in report.json and report.html; false: none.
   bool advise = true;
   /// Lighter than `advise`'s defaults: 8 viewpoints at 128 px, 24 places,
-  /// two errors, three image widths.
+  /// two errors, two image widths (the images' and half) with depth maps of 512.
   AdviseOptions advice = [] {
     AdviseOptions o;
     o.errors_deg = {0.1, 0.5};
     o.candidates = 24;
     o.coverage.coverage_viewpoints = 8;
     o.coverage.coverage_width = 128;
-    o.image_widths = 3;
+    o.image_widths = 2;
+    o.image_depth_res = 512;
     return o;
   }();
   /// Scenes checked at once; 0: as many as scene_concurrency() allows.

@@ -165,6 +165,7 @@ std::vector<SweepRow> run_sweep(const meshprep::Mesh& mesh, const meshprep::Mesh
     so.renderer.bake_encoding = s.encoding;
     so.renderer.bake_res = s.depth_res > 0 ? s.depth_res : default_depth_res(s.kind);
     so.renderer.color_width = s.image_width;
+    so.image_metrics = false;  // a row holds WS-PSNR and the fallback
     const ScoreReport r = score(m, layout_path, l, so);
     row.seconds = dec->second.seconds + t0.seconds();
     row.peak_mb = meshprep::peak_memory_mb();
