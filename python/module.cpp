@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -22,6 +23,7 @@
 #include "projector/evaluate/score.h"
 #include "projector/evaluate/silhouette.h"
 #include "projector/image/image.h"
+#include "projector/pipeline/advise.h"
 #include "projector/pipeline/bake.h"
 #include "projector/pipeline/check.h"
 #include "projector/pipeline/prepare.h"
@@ -211,6 +213,18 @@ PYBIND11_MODULE(_panoprep, m) {
           },
           py::arg("path"), "Writes the mesh (format by extension, atomically).")
       .def("copy", [](const meshprep::Mesh& mesh) { return meshprep::Mesh(mesh); })
+      .def(
+          "scaled_and_moved",
+          [](const meshprep::Mesh& mesh, double scale, const std::array<double, 3>& offset) {
+            meshprep::Mesh out = mesh;
+            if (!(scale > 0) || !std::isfinite(scale)) throw UsageError("scale must be a positive number");
+            meshprep::scale_and_move(out, scale, {offset[0], offset[1], offset[2]});
+            const std::string problem = meshprep::position_range_problem(out);
+            if (!problem.empty()) throw UsageError("once moved, " + problem);
+            return out;
+          },
+          py::arg("scale") = 1.0, py::arg("offset") = std::array<double, 3>{0, 0, 0},
+          "A copy with every position mapped by p -> scale p + offset, as `panoprep convert --scale --translate`.")
       .def("__repr__", [](const meshprep::Mesh& mesh) {
         return "<panoprep.Mesh " + std::to_string(mesh.vertex_count()) + " vertices, " +
                std::to_string(mesh.face_count()) + " faces>";
@@ -242,6 +256,14 @@ PYBIND11_MODULE(_panoprep, m) {
           "to_dict", [](const PyLayout& l) { return to_python(projector::layout_json(l.layout, "")); },
           "The layout as the file's dict (image paths relative to the cwd where inside it).")
       .def("save", [](const PyLayout& l, const std::string& path) { projector::write_layout(path, l.layout); })
+      .def(
+          "scaled_and_moved",
+          [](const PyLayout& l, double scale, const std::array<double, 3>& offset) {
+            if (!(scale > 0) || !std::isfinite(scale)) throw UsageError("scale must be a positive number");
+            return PyLayout{projector::scaled_and_moved(l.layout, scale, {offset[0], offset[1], offset[2]}), l.path};
+          },
+          py::arg("scale") = 1.0, py::arg("offset") = std::array<double, 3>{0, 0, 0},
+          "The layout moved with its scene, as `panoprep convert --layout`: depth maps dropped, images kept.")
       .def_property_readonly("probe_names",
                              [](const PyLayout& l) {
                                std::vector<std::string> n;
@@ -445,6 +467,19 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
       py::arg("progress") = py::none(),
       "Checks an art drop against its budgets, as `panoprep check`: report.json's dict (and the files in "
       "report_dir when given). Its 'status' is 'fail' when a scene failed.");
+
+  m.def(
+      "advise",
+      [](const meshprep::Mesh& mesh, const PyLayout& layout, const std::optional<meshprep::Mesh>& dense,
+         const py::object& progress) {
+        const projector::Advice a =
+            run_released(progress, [&] { return projector::advise(mesh, dense ? &*dense : nullptr, layout.layout); });
+        return to_python(projector::advice_json(a));
+      },
+      py::arg("mesh"), py::arg("layout"), py::kw_only(), py::arg("dense") = py::none(),
+      py::arg("progress") = py::none(),
+      "Settings derived per scene and probe, as `panoprep advise`: depth maps, probes, faces and image width, "
+      "the report as a dict.");
 
   m.def(
       "write_sample",

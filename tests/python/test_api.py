@@ -238,3 +238,31 @@ def test_help_reads_like_the_programs():
     doc = panoprep.decimate.__doc__
     for word in ("faces", "ratio", "max_error_deg", "layout", "cull", "progress", "Returns (mesh, report)"):
         assert word in doc, word
+
+
+def test_advise_and_moving_a_scene_are_the_programs(cli, sample, tmp_path):
+    layout = panoprep.Layout.load(sample["layout"])
+    simple = panoprep.load(sample["simple"])
+    dense = panoprep.load(sample["dense"])
+    advice = panoprep.advise(simple, layout, dense=dense)
+    code, _, err = run_cli(cli, "advise", sample["simple"], "--layout", sample["layout"], "--dense", sample["dense"],
+                           "--report", tmp_path / "a.json")
+    assert code == 0, err
+    cli_advice = json.loads((tmp_path / "a.json").read_text())
+    assert without_times(advice) == without_times(cli_advice)
+    assert advice["image"]["width"] > 0 and advice["image"]["steps"]
+    # A scene read in centimetres, moved as `convert --scale` moves it.
+    moved = dense.scaled_and_moved(100.0, (1e6, 0, 0))
+    assert moved.positions[0][0] == pytest.approx(100 * dense.positions[0][0] + 1e6)
+    big = layout.scaled_and_moved(100.0, (1e6, 0, 0))
+    assert big.views[0][0] == pytest.approx(100 * layout.views[0][0] + 1e6)
+    code, _, err = run_cli(cli, "convert", sample["dense"], tmp_path / "m.glb", "--scale", 100, "--translate",
+                           "1000000,0,0")
+    assert code == 0, err
+    written = panoprep.load(str(tmp_path / "m.glb")).positions
+    assert written.shape == moved.positions.shape
+    assert np.abs(written - moved.positions).max() < 1e-3  # float offsets about a node at 1e6 m
+    with pytest.raises(panoprep.UsageError, match="beyond"):
+        dense.scaled_and_moved(1e28)
+    with pytest.raises(panoprep.UsageError, match="positive"):
+        layout.scaled_and_moved(0.0)
