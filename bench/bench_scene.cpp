@@ -1,6 +1,7 @@
 #include "bench/bench_scene.h"
 
 #include "meshprep/util/timer.h"
+#include "projector/evaluate/image_metrics.h"
 #include "projector/raytrace/camera.h"
 #include "projector/raytrace/ray_scene.h"
 #include "projector/render/materials.h"
@@ -37,4 +38,8 @@ BenchScene build_bench_scene(int width) {
   }
   s.seconds = t0.seconds();
   return s;
+}
+
+double hit_ws_psnr(const Image& render, const Image& reference) {
+  return ws_psnr(render, reference, coverage_mask(render));
 }

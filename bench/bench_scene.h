@@ -23,3 +23,6 @@ struct BenchScene {
 
 /// Builds the scene with reference images `width` wide.
 BenchScene build_bench_scene(int width);
+
+/// WS-PSNR of a render against a reference over the pixels the render's mesh covers.
+double hit_ws_psnr(const projector::Image& render, const projector::Image& reference);

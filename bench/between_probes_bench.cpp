@@ -41,26 +41,14 @@ using namespace projector;
 
 namespace {
 
-double hit_ws_psnr(const Image& a, const Image& b) { return ws_psnr(a, b, coverage_mask(a)); }
-
-/// WS-MSE of two equirect images over their first three channels, where
-/// either has the mesh (alpha > 0), and `mask` is set when given.
+/// WS-MSE of two equirect images (colour clamped to [0, 1]) where either
+/// has the mesh (alpha > 0) and `mask` is set when given; 0 where none.
 double ws_mse(const Image& a, const Image& b, const std::vector<char>* mask = nullptr) {
-  double se = 0, w = 0;
-  for (int y = 0; y < a.height; ++y) {
-    const double wy = latlong_row_weight(y, a.height);
-    for (int x = 0; x < a.width; ++x) {
-      const float *p = a.at(x, y), *q = b.at(x, y);
-      if (!(p[3] > 0 || q[3] > 0)) continue;
-      if (mask && !(*mask)[std::size_t(y) * a.width + x]) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double e = std::clamp(p[c], 0.f, 1.f) - std::clamp(q[c], 0.f, 1.f);
-        se += wy * e * e;
-      }
-      w += 3 * wy;
-    }
-  }
-  return w > 0 ? se / w : 0;
+  std::vector<char> where(std::size_t(a.width) * a.height);
+  for (std::size_t i = 0; i < where.size(); ++i)
+    where[i] = (a.pixels[i * a.channels + 3] > 0 || b.pixels[i * b.channels + 3] > 0) && (!mask || (*mask)[i]);
+  const double db = ws_psnr(a, b, where);
+  return std::isfinite(db) ? std::pow(10.0, -db / 10.0) : 0.0;  // +inf: equal; NaN: no pixel
 }
 
 double squared(const float* a, const float* b) {

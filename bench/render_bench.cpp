@@ -28,8 +28,6 @@ using namespace projector;
 
 namespace {
 
-double hit_ws_psnr(const Image& a, const Image& b) { return projector::ws_psnr(a, b, coverage_mask(a)); }
-
 /// Bare Embree: one primary ray a pixel of the same camera, nothing else;
 /// one at a time, or a row's in packets of 16 (as the renderer traces them).
 double bare_rays_seconds(const RayScene& scene, const Camera& cam, bool packets, std::size_t* hits) {

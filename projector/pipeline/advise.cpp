@@ -59,11 +59,12 @@ std::vector<double> piece_thickness(const meshprep::Mesh& m, std::vector<std::ui
 /// [near, far] stays below `max_error`.
 DepthEncoding choose_encoding(double near, double far, double max_error) {
   DepthMap m;
-  m.far = static_cast<float>(1.01 * far);
-  m.near = static_cast<float>(std::max(0.99 * near, 1e-6 * m.far));  // as encode_decode sets them
+  const DepthRange range = encoding_range(static_cast<float>(near), static_cast<float>(far));  // as encode_decode
+  m.near = range.near, m.far = range.far;
   m.encoding = DepthEncoding::U16;
   const double u16 = encoding_relative_error(m, m.near);
-  const double f16 = far <= 65504.0 ? 4.9e-4 : std::numeric_limits<double>::infinity();
+  m.encoding = DepthEncoding::F16;
+  const double f16 = far <= kF16Max ? encoding_relative_error(m, m.near) : std::numeric_limits<double>::infinity();
   const double best = std::min(u16, f16);
   if (best > max_error) return DepthEncoding::F32;
   return u16 <= f16 ? DepthEncoding::U16 : DepthEncoding::F16;

@@ -120,18 +120,12 @@ float rgba8_decode(const std::uint8_t c[4], float far) {
   return v * far;
 }
 
-float default_far(const DepthMap& m) {
-  if (m.far > 0) return m.far;
-  const float far = m.max_finite();
-  return far > 0 ? 1.01f * far : 1.0f;
-}
-
-float default_near(const DepthMap& m, float far) {
-  if (m.near > 0) return m.near;
+/// The nearest surface the map holds (+inf when none).
+float nearest_surface(const DepthMap& m) {
   float nearest = std::numeric_limits<float>::infinity();
   for (const float d : m.distance)
     if (d > 0 && d < nearest) nearest = d;
-  return std::max(std::isfinite(nearest) ? 0.99f * nearest : 0.5f * far, 1e-6f * far);
+  return nearest;
 }
 
 }  // namespace
@@ -140,8 +134,10 @@ DepthMap encode_decode(const DepthMap& map, DepthEncoding enc) {
   DepthMap out = map;
   out.encoding = enc;
   if (enc == DepthEncoding::U16 || enc == DepthEncoding::Rgba8) {
-    out.far = default_far(map);
-    out.near = default_near(map, out.far);
+    // A range set on the map is kept (a map read back re-encodes as it was).
+    const DepthRange r = encoding_range(nearest_surface(map), map.max_finite());
+    out.far = map.far > 0 ? map.far : r.far;
+    out.near = map.near > 0 ? map.near : std::max(r.near, 1e-6f * out.far);
   }
   for (float& d : out.distance) {
     switch (enc) {
@@ -164,10 +160,16 @@ DepthMap encode_decode(const DepthMap& map, DepthEncoding enc) {
   return out;
 }
 
+DepthRange encoding_range(float nearest, float farthest) {
+  DepthRange r;
+  r.far = farthest > 0 ? 1.01f * farthest : 1.0f;
+  r.near = std::max(nearest > 0 && std::isfinite(nearest) ? 0.99f * nearest : 0.5f * r.far, 1e-6f * r.far);
+  return r;
+}
+
 std::string encoding_range_problem(const DepthMap& map, DepthEncoding encoding) {
-  constexpr float kHalfMax = 65504.0f;
   const float far = map.max_finite();
-  if (encoding == DepthEncoding::F16 && far > kHalfMax) {
+  if (encoding == DepthEncoding::F16 && far > kF16Max) {
     std::ostringstream s;
     s << "a surface " << far << " m away is beyond f16's largest value (65504 m): use f32 or u16";
     return s.str();

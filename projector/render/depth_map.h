@@ -88,6 +88,18 @@ DepthMap bake_depth(const RayScene& scene, const glm::dvec3& center, DepthKind k
 /// Unset `near` and `far` (0) for u16/rgba8 are set as DepthMap states.
 DepthMap encode_decode(const DepthMap& map, DepthEncoding encoding);
 
+/// The u16 / rgba8 range encode_decode() gives a map whose surfaces lie
+/// from `nearest` to `farthest` metres (nearest <= 0 or infinite, farthest
+/// <= 0: none): far 1.01 x farthest (1 m without surfaces), near 0.99 x
+/// nearest (half of far without one), at least 1e-6 x far.
+struct DepthRange {
+  float near = 0, far = 0;
+};
+DepthRange encoding_range(float nearest, float farthest);
+
+/// f16's largest finite value: no distance beyond it can be stored.
+constexpr float kF16Max = 65504.0f;
+
 /// Why `encoding` cannot hold `map`, or empty when it can: f16 holds no
 /// distance above 65504 m (it would come back as "no surface", letting
 /// every point behind it through). u16 and rgba8 hold any range, with the
