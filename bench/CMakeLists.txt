@@ -43,8 +43,9 @@ if(PANOPREP_TESTS)
   add_test(NAME bench.render
            COMMAND ${smoke} "^speed dense bare embree rays, packets;^speed dense multiprobe depth.*of single rays, [0-9]+ % of packets;^quality low +scored best probe +mean WS-PSNR [0-9.]+ dB"
                    $<TARGET_FILE:panoprep_bench_render> 64)
-  add_test(NAME bench.cull COMMAND ${smoke} "^sample at detail;^walk samples +32 +face-ray viewpoints 16 +ring 1 +near eyes on .*holes"
+  add_test(NAME bench.cull COMMAND ${smoke} "^sample at detail;^walk samples +32 +face-ray viewpoints 16 +ring 1 +near eyes on .*holes;groups off .*group rays"
                                    $<TARGET_FILE:panoprep_bench_cull> 0.02 2 64 64)
+  set_tests_properties(bench.cull PROPERTIES ENVIRONMENT "PANOPREP_CULL_FAR=20")
   add_test(NAME bench.visibility
            COMMAND ${smoke} "^plaza: [0-9]+ points;^plaza +res +512 f32 .*0-5 m wrong [0-9.]+ %;^plaza\\+5km +res +1024 rgba8"
                    $<TARGET_FILE:panoprep_bench_visibility> 0.02 64 1024)

@@ -6,15 +6,17 @@
 // removed, the face rays and the time. One line a case; the cases vary the
 // walk samples, the face rays' viewpoints, the ring, and whether solids' back
 // faces are spared rays (on the file as read and welded).
-//   [PANOPREP_CULL_ROCKS=N] build/bin/panoprep_bench_cull [DETAIL] [HELD_OUT] [WIDTH] [CULL_WIDTH]
+//   [PANOPREP_CULL_ROCKS=N] [PANOPREP_CULL_FAR=N] [PANOPREP_CULL_CASES=i,j] build/bin/panoprep_bench_cull [DETAIL] [HELD_OUT] [WIDTH] [CULL_WIDTH]
 // (defaults 1, 16, 2048 and culling's own 256: the held-out images are
 // finer than culling's, so small faces between its rays count).
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <numeric>
 #include <vector>
 
@@ -31,6 +33,36 @@
 #include "samples/builder.h"
 #include "samples/sample_scene.h"
 
+namespace {
+
+/// A closed UV sphere (nu x nv, normals out) of radius r at c, its height
+/// scaled to `half_height` (default r).
+meshprep::Mesh uv_sphere(const glm::dvec3& c, double r, int nu, int nv, double half_height = -1) {
+  const double hy = half_height > 0 ? half_height : r;
+  meshprep::Mesh m;
+  m.positions.push_back(c + glm::dvec3(0, hy, 0));
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = glm::pi<double>() * j / nv, ph = 2 * glm::pi<double>() * i / nu;
+      m.positions.push_back(
+          c + glm::dvec3(r * std::sin(th) * std::cos(ph), hy * std::cos(th), r * std::sin(th) * std::sin(ph)));
+    }
+  m.positions.push_back(c - glm::dvec3(0, hy, 0));
+  auto at = [&](int j, int i) { return std::uint32_t(1 + (j - 1) * nu + (i % nu)); };
+  for (int i = 0; i < nu; ++i) m.faces.emplace_back(0, at(1, i + 1), at(1, i));
+  for (int j = 1; j < nv - 1; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
+      m.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
+    }
+  const auto last = std::uint32_t(m.positions.size() - 1);
+  for (int i = 0; i < nu; ++i) m.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
+  m.face_source.assign(m.face_count(), 0);
+  return m;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   meshprep::log::set_level(meshprep::log::Level::Quiet);
@@ -44,34 +76,25 @@ int main(int argc, char** argv) {
   // PANOPREP_CULL_ROCKS=N: N closed rocks (UV spheres of 2,208 faces, 0.3-1
   // m across, sunk to half their radius) strewn over the plaza, the closed
   // props that real sets hold and the sample has few of.
-  if (const char* env = std::getenv("PANOPREP_CULL_ROCKS")) {
-    samples::Rng rng(99);
-    const int nu = 48, nv = 24;
+  samples::Rng rng(99);
+  if (const char* env = std::getenv("PANOPREP_CULL_ROCKS"))
     for (int k = 0, n = std::atoi(env); k < n; ++k) {
       const double r = rng.uniform(0.15, 0.5);
-      const glm::dvec3 c(rng.uniform(-19, 19), 0.5 * r, rng.uniform(-19, 19));
-      meshprep::Mesh rock;
-      rock.positions.push_back(c + glm::dvec3(0, r, 0));
-      for (int j = 1; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-          const double th = glm::pi<double>() * j / nv, ph = 2 * glm::pi<double>() * i / nu;
-          rock.positions.push_back(
-              c + r * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
-        }
-      rock.positions.push_back(c - glm::dvec3(0, r, 0));
-      auto at = [&](int j, int i) { return std::uint32_t(1 + (j - 1) * nu + (i % nu)); };
-      for (int i = 0; i < nu; ++i) rock.faces.emplace_back(0, at(1, i + 1), at(1, i));
-      for (int j = 1; j < nv - 1; ++j)
-        for (int i = 0; i < nu; ++i) {
-          rock.faces.emplace_back(at(j, i), at(j, i + 1), at(j + 1, i + 1));
-          rock.faces.emplace_back(at(j, i), at(j + 1, i + 1), at(j + 1, i));
-        }
-      const auto last = std::uint32_t(rock.positions.size() - 1);
-      for (int i = 0; i < nu; ++i) rock.faces.emplace_back(last, at(nv - 1, i), at(nv - 1, i + 1));
-      rock.face_source.assign(rock.face_count(), 0);
-      dense.append(rock, glm::dmat4(1.0), 0);
+      dense.append(uv_sphere({rng.uniform(-19, 19), 0.5 * r, rng.uniform(-19, 19)}, r, 48, 24), glm::dmat4(1.0), 0);
     }
-  }
+  // PANOPREP_CULL_FAR=N: a far forest of N trees (a trunk and two crowns,
+  // three closed pieces of 1,296 faces in all, 6-12 m tall) 60 to 600 m from the
+  // plaza's centre: the scene around a walk region a small part of it, where
+  // most faces are far and small as seen.
+  if (const char* env = std::getenv("PANOPREP_CULL_FAR"))
+    for (int k = 0, n = std::atoi(env); k < n; ++k) {
+      const double a = rng.uniform(0, 2 * glm::pi<double>()), d = std::sqrt(rng.uniform(60.0 * 60, 600.0 * 600));
+      const glm::dvec3 base(d * std::cos(a), 0, d * std::sin(a));
+      const double h = rng.uniform(6, 12);
+      dense.append(uv_sphere(base + glm::dvec3(0, 0.3 * h, 0), 0.3, 8, 16, 0.3 * h), glm::dmat4(1.0), 0);
+      dense.append(uv_sphere(base + glm::dvec3(0, 0.65 * h, 0), 0.25 * h, 24, 12), glm::dmat4(1.0), 0);
+      dense.append(uv_sphere(base + glm::dvec3(0, 0.9 * h, 0), 0.15 * h, 24, 12), glm::dmat4(1.0), 0);
+    }
   dense.face_source.resize(dense.face_count());
   std::iota(dense.face_source.begin(), dense.face_source.end(), 0u);  // culled faces keep their input index
   // Held-out viewpoints: from a seed culling never uses.
@@ -106,6 +129,7 @@ int main(int argc, char** argv) {
     bool near_eyes;
     bool solids = true;   ///< CullOptions::solids_hide_their_backs
     bool welded = false;  ///< culls the welded mesh (meshprep::clean), as decimate --cull does
+    bool groups = true;   ///< CullOptions::group_tests
   };
   const Case cases[] = {{0, 1, 0, false},
                         {8, 1, 0, false},
@@ -127,8 +151,20 @@ int main(int argc, char** argv) {
                         // (what decimate culls) has closed parts.
                         {8, 16, 0, true, false},
                         {8, 16, 0, true, false, true},
-                        {8, 16, 0, true, true, true}};
-  for (const Case c : cases) {
+                        {8, 16, 0, true, true, true},
+                        // Pieces and cells tested whole, or every face alone.
+                        {8, 16, 0, true, true, true, false}};
+  // PANOPREP_CULL_CASES=a,b,...: only those cases (0-based), for the slow scenes.
+  std::vector<int> only;
+  if (const char* env = std::getenv("PANOPREP_CULL_CASES"))
+    for (const char* p = env; *p;) {
+      char* end = nullptr;
+      only.push_back(int(std::strtol(p, &end, 10)));
+      p = *end ? end + 1 : end;
+    }
+  for (int ci = 0; ci < int(std::size(cases)); ++ci) {
+    if (!only.empty() && std::find(only.begin(), only.end(), ci) == only.end()) continue;
+    const Case c = cases[ci];
     projector::CullOptions opt;
     opt.walk_samples = c.walk_samples;
     opt.face_test_viewpoints = c.face_test_viewpoints;
@@ -136,6 +172,7 @@ int main(int argc, char** argv) {
     opt.near_eyes = c.near_eyes;
     opt.image_width = cull_width;
     opt.solids_hide_their_backs = c.solids;
+    opt.group_tests = c.groups;
     meshprep::Mesh m = dense;
     if (c.welded) meshprep::clean(m);
     const meshprep::Timer t0;
@@ -162,12 +199,12 @@ int main(int argc, char** argv) {
     double hole = 0;
     for (const double r : hole_rows) hole += r;
     std::printf(
-        "walk samples %3d  face-ray viewpoints %2d  ring %d  near eyes %-3s  solids %-3s  %-8s  viewpoints %3zu  "
-        "removed %8zu faces (%5.2f %%)  %9zu face rays  "
+        "walk samples %3d  face-ray viewpoints %2d  ring %d  near eyes %-3s  solids %-3s  groups %-3s  %-8s  "
+        "viewpoints %3zu  removed %8zu faces (%5.2f %%)  %9zu face rays  %8zu group rays  "
         "%6.2f s  holes %.3g of the seen solid angle (%zu pixels; %zu showed a removed face)\n",
         c.walk_samples, c.face_test_viewpoints, c.ring, c.near_eyes ? "on" : "off", c.solids ? "on" : "off",
-        c.welded ? "welded" : "as read", r.viewpoints, r.removed_faces,
-        100.0 * double(r.removed_faces) / double(dense.face_count()), r.face_rays, seconds,
+        c.groups ? "on" : "off", c.welded ? "welded" : "as read", r.viewpoints, r.removed_faces,
+        100.0 * double(r.removed_faces) / double(dense.face_count()), r.face_rays, r.group_rays, seconds,
         hole / std::max(hit_weight, 1e-300), hole_pixels.load(), removed_pixels.load());
   }
 }

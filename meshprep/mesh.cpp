@@ -1,5 +1,6 @@
 #include "meshprep/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -24,6 +25,17 @@ void scale_and_move(Mesh& mesh, double scale, const glm::dvec3& offset) {
   }
 }
 
+namespace {
+
+/// Room for `n` more without giving up geometric growth: many small appends
+/// stay linear in all.
+template <class V>
+void reserve_more(V& v, std::size_t n) {
+  if (v.size() + n > v.capacity()) v.reserve(std::max(v.size() + n, 2 * v.capacity()));
+}
+
+}  // namespace
+
 void Mesh::append(const Mesh& other, const glm::dmat4& xf, std::uint32_t source_offset) {
   const std::size_t v0 = positions.size();
   const std::size_t f0 = faces.size();
@@ -31,14 +43,14 @@ void Mesh::append(const Mesh& other, const glm::dmat4& xf, std::uint32_t source_
   const glm::dmat3 nxf = glm::transpose(glm::inverse(glm::dmat3(xf)));
   const bool flip = glm::determinant(glm::dmat3(xf)) < 0.0;
 
-  positions.reserve(v0 + other.positions.size());
+  reserve_more(positions, other.positions.size());
   for (const auto& p : other.positions) positions.push_back(glm::dvec3(xf * glm::dvec4(p, 1.0)));
 
   // An attribute present on either side is kept, with defaults on the other.
   auto merge_attr = [&](auto& mine, const auto& theirs, auto fill, auto map) {
     if (theirs.empty() && mine.empty()) return;
     if (mine.empty() && !was_empty) mine.assign(v0, fill);
-    if (mine.empty()) mine.reserve(other.positions.size());
+    reserve_more(mine, other.positions.size());
     if (theirs.empty()) {
       mine.resize(v0 + other.positions.size(), fill);
     } else {
@@ -56,7 +68,7 @@ void Mesh::append(const Mesh& other, const glm::dmat4& xf, std::uint32_t source_
   const std::uint32_t m0 = static_cast<std::uint32_t>(materials.size());
   materials.insert(materials.end(), other.materials.begin(), other.materials.end());
 
-  faces.reserve(f0 + other.faces.size());
+  reserve_more(faces, other.faces.size());
   for (const auto& f : other.faces) {
     glm::uvec3 g = f + glm::uvec3(static_cast<std::uint32_t>(v0));
     if (flip) std::swap(g.y, g.z);
@@ -70,7 +82,7 @@ void Mesh::append(const Mesh& other, const glm::dmat4& xf, std::uint32_t source_
       for (auto m : other.face_material) face_material.push_back(m == kNoMaterial ? m : m + m0);
     }
   }
-  face_source.reserve(f0 + other.faces.size());
+  reserve_more(face_source, other.faces.size());
   for (auto s : other.face_source) face_source.push_back(s + source_offset);
 }
 

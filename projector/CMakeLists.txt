@@ -25,6 +25,7 @@ add_library(projector
   raytrace/camera.cpp
   raytrace/ray_scene.cpp
   raytrace/cull.cpp
+  raytrace/cull_groups.cpp
   image/image_io.cpp
   image/resample.cpp
   image/codec/codec_loader.cpp

@@ -12,6 +12,7 @@ add_executable(panoprep_tests
   raytrace/latlong_test.cpp
   scene/layout_test.cpp
   raytrace/ray_scene_test.cpp
+  raytrace/cull_test.cpp
   samples/sample_scene_test.cpp
   meshprep/toolchain_test.cpp
   render/depth_map_test.cpp

@@ -192,6 +192,12 @@ nlohmann::json prepare_report(const Prepared& p) {
                  {"face_rays", c.face_rays},
                  {"spared_by_solids", c.spared_by_solids},
                  {"kept_by_ring", c.kept_by_ring},
+                 {"pieces_hidden", c.pieces_hidden},
+                 {"faces_in_hidden_pieces", c.faces_in_hidden_pieces},
+                 {"cells", c.cells},
+                 {"cell_faces_seen", c.cell_faces_seen},
+                 {"cell_faces_hidden", c.cell_faces_hidden},
+                 {"group_rays", c.group_rays},
                  {"seconds", c.seconds}};
   }
   return j;

@@ -3,9 +3,11 @@
 // weigh almost nothing and drop (hidden_faces): backs of buildings,
 // undersides and interiors cost nothing.
 //
-// Two passes: 360 ray images from the probes, the views and `walk_samples`
-// seeded points of the viewing region mark the faces they hit; every face
-// not marked is then tested directly, with rays to its centroid and to
+// Three passes: 360 ray images from the probes, the views and
+// `walk_samples` seeded points of the viewing region mark the faces they
+// hit; whole pieces and cells of small faces are decided by their bounds
+// (CullOptions::group_tests); every face still undecided is then tested
+// directly, with rays to its centroid and to
 // points near its corners (small faces that image rays step over are found
 // this way) from its `face_test_viewpoints` nearest viewpoints and from the
 // viewing region's places nearest it and along its normal (`near_eyes`),
@@ -58,6 +60,22 @@ struct CullOptions {
   /// hidden from it by the solid's own front: no rays from that eye.
   /// Backs and undersides of closed objects then cost no rays at all.
   bool solids_hide_their_backs = true;
+  /// Groups are tested before faces, so that culling costs what is seen,
+  /// not the scene's size. A connected piece (faces joined by shared
+  /// vertices) that subtends less than cell_angle_deg from the nearest place
+  /// of the viewing region is one cell; a larger one none of whose faces
+  /// the images hit is tested by its bounds (rays from its nearest
+  /// viewpoints and places to its box's centre, corners and faces' centres,
+  /// stopping at the box) and goes whole when they are hidden (the
+  /// furniture of a closed building). Faces of larger pieces that together
+  /// subtend less than the angle share a cell too (a grid whose spacing
+  /// grows with the distance). A cell is kept whole when the images hit one
+  /// of its faces, else (with at least min_cell_faces, or a piece) tested by
+  /// its bounds: far clutter costs a cell's rays, not a face's.
+  bool group_tests = true;
+  /// Degrees; the default is a pixel of a 360 image 2048 wide.
+  double cell_angle_deg = 360.0 / 2048;
+  int min_cell_faces = 8;
   std::uint64_t seed = 1;
 };
 
@@ -66,6 +84,11 @@ struct CullReport {
   std::size_t found_by_images = 0, found_by_face_rays = 0, kept_by_ring = 0;
   std::size_t face_rays = 0;         ///< rays of the second pass (to the faces the images missed)
   std::size_t spared_by_solids = 0;  ///< eyes a face's rays were spared: it is a back face of a solid from there
+  /// The group tests (CullOptions::group_tests): pieces hidden by their
+  /// bounds and their faces; cells, and the faces they decided seen (with
+  /// a face the images hit, or their bounds reached) and hidden; their rays.
+  std::size_t pieces_hidden = 0, faces_in_hidden_pieces = 0;
+  std::size_t cells = 0, cell_faces_seen = 0, cell_faces_hidden = 0, group_rays = 0;
   double seconds = 0;
 };
 

@@ -252,7 +252,8 @@ PY
     done
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull \
       --cull-samples 4 --report "$DIR/c.json" -q
-    grep -q '"hidden_faces"' "$DIR/c.json" && grep -q '"hidden_dropped"' "$DIR/c.json" || fail "decimate --cull report lacks the cull block"
+    grep -q '"hidden_faces"' "$DIR/c.json" && grep -q '"hidden_dropped"' "$DIR/c.json" && grep -q '"group_rays"' "$DIR/c.json" ||
+      fail "decimate --cull report lacks the cull block"
     run 0 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/c.glb" --ratio 0.02 --layout "$DIR/s/plaza.json" --cull --cull-samples 4
     grep -q '^progress: 100% (culling)$' "$DIR/stderr" || fail "culling showed no progress: $(cat "$DIR/stderr")"
     run 2 decimate "$DIR/s/plaza_dense.glb" -o "$DIR/x.glb" --ratio 0.02 --cull
