@@ -8,6 +8,8 @@ add_library(meshprep
   decimate/output.cpp
   decimate/manifold.cpp
   solids.cpp
+  retopo/shells.cpp
+  retopo/cgal_shells.cpp
   decimate/spatial_order.cpp
   decimate/viewing_region.cpp
   algo/radix_sort.cpp
@@ -28,3 +30,4 @@ target_include_directories(meshprep PUBLIC ${PROJECT_SOURCE_DIR} ${GLM_INCLUDE_D
 target_include_directories(meshprep PRIVATE ${TINYGLTF_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 target_compile_definitions(meshprep PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(meshprep PUBLIC nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
+target_link_libraries(meshprep PRIVATE CGAL::CGAL)

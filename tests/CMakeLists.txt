@@ -26,6 +26,7 @@ add_executable(panoprep_tests
   meshprep/spatial_order_test.cpp
   meshprep/manifold_test.cpp
   meshprep/solids_test.cpp
+  meshprep/shells_test.cpp
   meshprep/viewing_region_test.cpp
   pipeline/check_test.cpp
   pipeline/sweep_test.cpp

@@ -65,6 +65,7 @@ Command add_decimate_command(CLI::App& app) {
     double ratio = 0, max_error = -1;  // -1: not given
     bool cull = false, no_cull = false;
     projector::CullOptions cull_opt = projector::decimation_cull_options();
+    std::string shells = "off";
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub =
@@ -101,6 +102,11 @@ Command add_decimate_command(CLI::App& app) {
   sub->add_option("--cull-samples", o->cull_opt.walk_samples, "Viewpoints sampled in the viewing region for culling")
       ->capture_default_str()
       ->check(CLI::Range(0, 4096));
+  sub->add_option("--shells", o->shells,
+                  "Retopology shells before decimating: union (closed pieces that touch or overlap become one), "
+                  "wrap (clusters of small pieces become their alpha wrap), both, or off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"off", "union", "wrap", "both"}));
   add_verbosity_flags(sub);
   return {sub, [o]() {
             if (o->faces == 0 && o->ratio <= 0 && o->max_error < 0)
@@ -110,6 +116,12 @@ Command add_decimate_command(CLI::App& app) {
             if (!o->layout.empty()) layout = projector::read_layout(o->layout);
             projector::PrepareSetup setup;
             setup.cull_options = o->cull_opt;
+            if (o->shells != "off") {
+              meshprep::ShellOptions sh;
+              sh.unions = o->shells != "wrap";
+              sh.wraps = o->shells != "union";
+              setup.shells = sh;
+            }
             projector::PrepareOptions opt;
             opt.faces = o->faces;
             opt.ratio = o->ratio;
@@ -127,6 +139,9 @@ Command add_decimate_command(CLI::App& app) {
             if (!o->report.empty()) meshprep::write_file_atomic(o->report, projector::prepare_report(p).dump(2) + "\n");
             std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s", o->out.c_str(), p.input_faces,
                         r.output_faces, r.max_error_deg, meshprep::stop_reason_text(r).c_str(), r.seconds);
+            if (p.shells)
+              std::printf("; shells: %zu unions, %zu wraps (%zu faces for %zu)", p.shells->unions, p.shells->wraps,
+                          p.shells->faces_added, p.shells->faces_replaced);
             if (p.cull) std::printf("; culled %zu hidden faces in %.2f s", p.cull->removed_faces, p.seconds.cull);
             std::printf("\n");
             return kOk;

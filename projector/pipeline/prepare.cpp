@@ -47,6 +47,7 @@ std::ostream& operator<<(std::ostream& os, const PrepareSetup& s) {
     os << s.clean_options;
   else
     os << "not cleaned";
+  if (s.shells) os << ", " << *s.shells;
   return os << ", " << s.cull_options << "]";
 }
 
@@ -63,8 +64,8 @@ std::ostream& operator<<(std::ostream& os, const PrepareOptions& o) {
 }
 
 std::ostream& operator<<(std::ostream& os, const StageSeconds& s) {
-  return os << "read " << s.read << " s, clean " << s.clean << " s, cull " << s.cull << " s, decimate " << s.decimate
-            << " s, write " << s.write << " s";
+  return os << "read " << s.read << " s, clean " << s.clean << " s, shells " << s.shells << " s, cull " << s.cull
+            << " s, decimate " << s.decimate << " s, write " << s.write << " s";
 }
 
 std::ostream& operator<<(std::ostream& os, const Prepared& p) {
@@ -84,7 +85,12 @@ const meshprep::Mesh& Preparer::cleaned() {
       clean_report_ = meshprep::clean(mesh_, setup_.clean_options);
       show(clean_report_);
     }
-    clean_seconds_ = t.seconds();
+    clean_seconds_ = t.lap();
+    if (setup_.shells) {
+      shells_ = meshprep::make_shells(mesh_, layout_ ? to_viewing_region(*layout_) : meshprep::ViewingRegion{},
+                                      *setup_.shells);
+      show(shells_->report);
+    }
     cleaned_ = true;
   }
   if (mesh_.face_count() == 0) throw meshprep::InputError(name_, "no faces are left after cleaning");
@@ -112,6 +118,10 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
   cleaned();
   p.clean = clean_report_;
   p.seconds.clean = clean_seconds_;
+  if (shells_) {
+    p.shells = shells_->report;
+    p.seconds.shells = shells_->report.seconds;
+  }
   if (opt.culls(layout_ != nullptr)) {
     const HiddenFaces& h = hidden();
     p.decimate_options.hidden_sources = h.sources;
@@ -129,6 +139,7 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
   meshprep::Timer t;
   p.decimate = meshprep::decimate(p.mesh, p.decimate_options);
   p.seconds.decimate = t.seconds();
+  if (shells_) meshprep::compose_provenance(*shells_, p.mesh, p.decimate);
   show(p.decimate);
   p.peak_memory_mb = meshprep::peak_memory_mb();
   return p;
@@ -180,8 +191,22 @@ nlohmann::json prepare_report(const Prepared& p) {
                       {"seconds", r.seconds},
                       {"clean", clean_report_json(p.clean)}};
   const StageSeconds& s = p.seconds;
-  j["stage_seconds"] = {{"read", s.read},         {"clean", s.clean}, {"cull", s.cull},
+  j["stage_seconds"] = {{"read", s.read},         {"clean", s.clean}, {"shells", s.shells}, {"cull", s.cull},
                         {"decimate", s.decimate}, {"write", s.write}, {"total", s.total()}};
+  if (p.shells) {
+    const meshprep::ShellReport& sh = *p.shells;
+    j["shells"] = {{"input_faces", sh.input_faces},
+                   {"output_faces", sh.output_faces},
+                   {"unions", sh.unions},
+                   {"pieces_united", sh.pieces_united},
+                   {"union_refused", sh.union_refused},
+                   {"wraps", sh.wraps},
+                   {"pieces_wrapped", sh.pieces_wrapped},
+                   {"wraps_not_smaller", sh.wraps_not_smaller},
+                   {"faces_replaced", sh.faces_replaced},
+                   {"faces_added", sh.faces_added},
+                   {"seconds", sh.seconds}};
+  }
   j["peak_memory_mb"] = p.peak_memory_mb;
   if (p.cull) {
     const CullReport& c = *p.cull;

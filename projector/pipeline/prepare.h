@@ -17,6 +17,7 @@
 #include "meshprep/clean.h"
 #include "meshprep/decimate.h"
 #include "meshprep/mesh.h"
+#include "meshprep/retopo/shells.h"
 #include "projector/raytrace/cull.h"
 #include "projector/scene/layout.h"
 
@@ -27,6 +28,9 @@ namespace projector {
 struct PrepareSetup {
   bool clean = true;  ///< weld and drop degenerate and duplicate faces first (exports are unwelded at seams)
   meshprep::CleanOptions clean_options;
+  /// Retopology shells after cleaning (meshprep/retopo/shells.h), their
+  /// wrap lengths from the layout's viewing region; unset: none.
+  std::optional<meshprep::ShellOptions> shells;
   CullOptions cull_options = decimation_cull_options();
 };
 
@@ -43,7 +47,8 @@ struct PrepareOptions {
   std::optional<bool> cull;
   /// Whether a run with a layout or none culls.
   bool culls(bool has_layout) const { return cull.value_or(has_layout); }
-  /// Everything else the decimator takes (weights, provenance). Its target,
+  /// Everything else the decimator takes (weights, provenance: with
+  /// shells, in the input's sources). Its target,
   /// limit, viewing region and hidden faces are set from the above and the
   /// layout.
   meshprep::DecimateOptions decimate;
@@ -52,16 +57,17 @@ struct PrepareOptions {
 /// Wall seconds of each stage. A Preparer's shared stages (clean, cull)
 /// count in full in every run that uses them.
 struct StageSeconds {
-  double read = 0, clean = 0, cull = 0, decimate = 0, write = 0;
-  double total() const { return read + clean + cull + decimate + write; }
+  double read = 0, clean = 0, shells = 0, cull = 0, decimate = 0, write = 0;
+  double total() const { return read + clean + shells + cull + decimate + write; }
 };
 
 struct Prepared {
   meshprep::Mesh mesh;
-  std::size_t input_faces = 0;                 ///< as given, before cleaning
-  meshprep::CleanReport clean;                 ///< empty (zeros) when the setup does not clean
-  std::optional<CullReport> cull;              ///< when the run culled
-  meshprep::DecimateOptions decimate_options;  ///< as run: target, limit, viewing region, hidden faces
+  std::size_t input_faces = 0;                  ///< as given, before cleaning
+  meshprep::CleanReport clean;                  ///< empty (zeros) when the setup does not clean
+  std::optional<meshprep::ShellReport> shells;  ///< when the setup makes shells
+  std::optional<CullReport> cull;               ///< when the run culled
+  meshprep::DecimateOptions decimate_options;   ///< as run: target, limit, viewing region, hidden faces
   meshprep::DecimateResult decimate;
   StageSeconds seconds;
   double peak_memory_mb = 0;  ///< of the process, after the run
@@ -81,8 +87,9 @@ class Preparer {
   /// the Preparer.
   Preparer(meshprep::Mesh input, const Layout* layout, PrepareSetup setup = {});
 
-  /// The input as cleaned, in place (as given when the setup does not
-  /// clean). Throws meshprep::InputError(`name`) when no face is left.
+  /// The input as cleaned (and shelled, when the setup asks), in place (as
+  /// given when the setup does neither). Throws meshprep::InputError(`name`)
+  /// when no face is left.
   const meshprep::Mesh& cleaned();
   /// The cleaned input's faces no viewer sees. Throws std::invalid_argument
   /// without a layout.
@@ -114,6 +121,7 @@ class Preparer {
   std::string name_ = "input";
   meshprep::CleanReport clean_report_;
   double clean_seconds_ = 0;
+  std::optional<meshprep::ShellResult> shells_;  ///< what the shells stand for (provenance)
   std::optional<HiddenFaces> hidden_;
   CullReport cull_report_;  ///< its seconds are the cull stage's
 };

@@ -287,6 +287,32 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["output_faces"] == 12 and r["max_error_deg"] == 0, r
 PY
+    # --shells union: two cubes overlapping (one through the other's side)
+    # are one closed piece; every output face stands for some of the 12
+    # quads, and each quad is listed.
+    python3 - "$DIR/cube.obj" "$DIR/ell.obj" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+v = [[float(x) for x in l.split()[1:]] for l in lines if l.startswith("v ")]
+f = [l for l in lines if l.startswith("f ")]
+out = ["v %g %g %g" % tuple(p) for p in v] + ["v %g %g %g" % (p[0] + 0.5, p[1] + 0.25, p[2] + 0.25) for p in v]
+out += f + ["f " + " ".join(str(int(i) + 8) for i in l.split()[1:]) for l in f]
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+    run 0 decimate "$DIR/ell.obj" -o "$DIR/ell0.obj" --max-error-deg 0 --report "$DIR/ell0.json" -q
+    run 0 decimate "$DIR/ell.obj" -o "$DIR/ell1.obj" --max-error-deg 0 --shells union --report "$DIR/ell1.json" \
+      --provenance "$DIR/ell1_prov.json"
+    grep -q '; shells: 1 unions, 0 wraps (' "$DIR/stdout" || fail "no shells summary: $(cat "$DIR/stdout")"
+    python3 - "$DIR/ell0.json" "$DIR/ell1.json" "$DIR/ell1_prov.json" <<'PY' || fail "decimate --shells union: $(cat "$DIR/ell1.json")"
+import json, sys
+plain, shelled, prov = (json.load(open(p)) for p in sys.argv[1:])
+assert plain["output_faces"] == 24 and "shells" not in plain, plain
+sh = shelled["shells"]
+assert sh["unions"] == 1 and sh["pieces_united"] == 2 and sh["faces_replaced"] == 24, shelled
+assert len(prov["sources"]) == shelled["output_faces"] and all(prov["sources"]), prov
+assert sorted(set(s for l in prov["sources"] for s in l)) == list(range(12)), prov
+PY
+    run 2 decimate "$DIR/ell.obj" -o "$DIR/x.obj" --max-error-deg 0 --shells all
     python3 - "$DIR/grid.obj" <<'PY'
 import sys
 n = 6  # a 6 x 6 grid of quads, its centre vertex raised

@@ -1,0 +1,99 @@
+// Retopology shells: where edge collapse runs out (it never joins separate
+// pieces, so a scene of thousands of pieces keeps at least a few faces
+// each), clusters of pieces are replaced by one surface with the same
+// outline from the viewing region, for decimation to reduce further.
+//
+// Two kinds, each optional:
+// - Union: closed pieces (meshprep/solids.h: closed, consistently oriented,
+//   normals out) whose bounds touch or overlap are replaced by their
+//   Boolean union (CGAL's corefine_and_compute_union): one closed surface
+//   with the faces inside gone, the outline unchanged (to rounding). A
+//   piece whose union CGAL refuses (it would self-intersect or be
+//   non-manifold, e.g. boxes meeting along an edge only) stays as it was.
+//   Pieces are joined by shared vertices: boxes whose touching faces share
+//   their corners are welded into one piece by cleaning (with one face of
+//   the contact left inside), which is no solid; culling finds that face
+//   hidden.
+// - Wrap: a cluster of pieces of any kind whose bounds come within `gap`
+//   of each other (gap, alpha and offset as lengths that subtend the given
+//   angles from the nearest place of the viewing region) is replaced by
+//   CGAL's alpha wrap of it: closed, 2-manifold, outside the input by about
+//   the offset, when the wrap has fewer faces than the cluster.
+//
+// The new faces are new sources: face_source ids from first_new_source on,
+// each standing for input sources (ShellResult::stands_for): every input
+// face of a replaced cluster is listed once, by the new face nearest its
+// centroid. compose_provenance() turns decimation's lists of the shelled
+// mesh into lists of the input's sources.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "meshprep/decimate.h"
+#include "meshprep/decimate/viewing_region.h"
+#include "meshprep/mesh.h"
+
+namespace meshprep {
+
+struct ShellOptions {
+  bool unions = true;  ///< closed pieces that touch or overlap become their union
+  bool wraps = false;  ///< clusters become their alpha wrap (when it has fewer faces)
+  /// Degrees, from the nearest place of the viewing region: the wrap's
+  /// alpha (the size of the gaps and concavities it bridges) and the gap
+  /// between pieces' bounds that joins them into a cluster.
+  double wrap_angle_deg = 0.5;
+  /// Degrees: the wrap's offset (how far outside the input it runs).
+  double offset_angle_deg = 0.02;
+  /// A wrap cluster needs at least this many faces (fewer: edge collapse
+  /// does as well).
+  std::size_t min_wrap_faces = 200;
+};
+
+struct ShellReport {
+  std::size_t input_faces = 0, output_faces = 0;
+  std::size_t unions = 0;             ///< union shells made
+  std::size_t pieces_united = 0;      ///< closed pieces that went into them
+  std::size_t union_refused = 0;      ///< pieces CGAL would not unite (left as they were)
+  std::size_t wraps = 0;              ///< wrap shells made
+  std::size_t pieces_wrapped = 0;     ///< pieces that went into them
+  std::size_t wraps_not_smaller = 0;  ///< clusters whose wrap had no fewer faces (left as they were)
+  std::size_t faces_replaced = 0, faces_added = 0;
+  double seconds = 0;
+};
+
+struct ShellResult {
+  ShellReport report;
+  /// face_source ids below this are the input's; id first_new_source + k
+  /// stands for the input sources sources[start[k] .. start[k + 1]) (empty
+  /// when no input face was nearest it).
+  std::uint32_t first_new_source = 0;
+  std::vector<std::uint32_t> start{0}, sources;
+  /// The replaced input faces: centroids and sources (compose_provenance's
+  /// fallback).
+  std::vector<glm::dvec3> replaced_centroids;
+  std::vector<std::uint32_t> replaced_sources;
+  std::size_t new_sources() const { return start.size() - 1; }
+};
+
+std::ostream& operator<<(std::ostream& os, const ShellOptions& o);
+std::ostream& operator<<(std::ostream& os, const ShellReport& r);
+
+/// Replaces clusters of `mesh` (welded: pieces are joined by shared
+/// vertices) by shells as `opt` asks; `viewing` (may be empty: the region
+/// around the mesh) sets the wrap's lengths. Untouched faces keep their
+/// order and sources; the shells' faces come after them, their vertices
+/// with default attributes (normals from their faces when the mesh has
+/// normals). Deterministic: the same input gives the same mesh.
+ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt = {});
+
+/// Decimation's provenance of a shelled mesh (`r`, whose lists hold the
+/// shelled mesh's face_source ids) in the input's sources: new ids are
+/// replaced by what they stand for. An output face that then stands for
+/// nothing (only new surface no input face was nearest) lists the replaced
+/// input face nearest it, which is then in two lists; `output` is the
+/// decimated mesh (for those).
+void compose_provenance(const ShellResult& shells, const Mesh& output, DecimateResult& r);
+
+}  // namespace meshprep
