@@ -17,7 +17,8 @@
 // references without ambient occlusion's sampling noise), and their ratio,
 // with the share of pixels whose probe changes at each step.
 // PANOPREP_POPPING_DIR=D writes each path's per-step CSV and the two frames
-// around the step where the most pixels change probe.
+// around the step where the most pixels change probe (every frame with
+// PANOPREP_POPPING_FRAMES=all); bench/popping_plot.py D SVG draws the CSVs.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -271,7 +272,9 @@ int main(int argc, char** argv) {
                                                     : "best");
         std::filesystem::create_directories(dir_out);
         meshprep::write_file_atomic(stem + ".csv", csv);
-        for (int i = switch_step; i <= switch_step + 1; ++i)
+        // Every frame with PANOPREP_POPPING_FRAMES=all, else the two around the busiest step.
+        const bool all = std::getenv("PANOPREP_POPPING_FRAMES") != nullptr;
+        for (int i = all ? 0 : switch_step; i <= (all ? steps : switch_step + 1); ++i)
           write_image(stem + "_step" + std::to_string(i) + ".png", rgb_only(frames[std::size_t(i)]));
       }
     }

@@ -14,12 +14,15 @@
 // PANOPREP_EYE_SPACING and PANOPREP_THIN_SIZE override contour_eye_spacing and thin_piece_size.
 // The "(layout, cull)" rows are `decimate --cull`'s: the faces no viewer sees (found once, its seconds in each row)
 // weigh almost nothing and what stands for them only is dropped; PANOPREP_NO_CULL leaves them out.
+// PANOPREP_SCENE=MESH:LAYOUT benches that file and layout instead of the sample (e.g. bench/real_art.py's
+// garden); PANOPREP_SHELLS=union,both adds "(layout, cull, shells ...)" rows: decimate --shells (found once).
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -80,7 +83,32 @@ int main(int argc, char** argv) {
   samples::SampleOptions so;
   so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
   const int walk = argc > 2 ? std::atoi(argv[2]) : 8;
-  const samples::SampleScene scene = samples::build_sample_scene(so);
+  samples::SampleScene scene;
+  if (const char* file = std::getenv("PANOPREP_SCENE")) {
+    const std::string spec = file;
+    const std::size_t colon = spec.rfind(':');
+    scene.mesh = meshprep::read_mesh(spec.substr(0, colon));
+    scene.layout = projector::read_layout(spec.substr(colon + 1));
+  } else {
+    scene = samples::build_sample_scene(so);
+  }
+  // PANOPREP_SHELLS=union,both: Preparers with shells, one a mode.
+  std::vector<std::pair<std::string, std::unique_ptr<projector::Preparer>>> shelled;
+  if (const char* modes = std::getenv("PANOPREP_SHELLS"))
+    for (std::string rest = modes; !rest.empty();) {
+      const std::string mode = rest.substr(0, rest.find(','));
+      rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
+      projector::PrepareSetup setup;
+      meshprep::ShellOptions sh;
+      sh.unions = mode != "wrap";
+      sh.wraps = mode != "union";
+      setup.shells = sh;
+      auto p = std::make_unique<projector::Preparer>(scene.mesh, &scene.layout, setup);
+      const meshprep::Timer t;
+      p->cleaned();
+      std::printf("shells %s: %.2f s\n", mode.c_str(), t.seconds());
+      shelled.emplace_back(mode, std::move(p));
+    }
   // Every method gets the same welded input; panoprep's culling is found once.
   projector::Preparer preparer(scene.mesh, &scene.layout);
   const meshprep::Mesh& welded = preparer.cleaned();
@@ -162,6 +190,10 @@ int main(int argc, char** argv) {
         oc.cull = true;
         const auto [mc, seconds_c] = run(preparer, oc);
         score("panoprep decimate (layout, cull)", mc, seconds_c);
+        for (auto& [mode, sp] : shelled) {
+          const auto [ms, seconds_sh] = run(*sp, oc);
+          score(("panoprep decimate (layout, cull, shells " + mode + ")").c_str(), ms, seconds_sh);
+        }
       }
       for (int k = 1; k <= shuffles; ++k) {
         projector::Preparer in_order(shuffled(welded, std::uint64_t(k)), &scene.layout, as_is);

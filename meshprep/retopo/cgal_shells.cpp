@@ -47,9 +47,7 @@ Soup from_surface_mesh(const SurfaceMesh& m) {
   return s;
 }
 
-bool bounds_a_volume(const SurfaceMesh& m) {
-  return CGAL::is_closed(m) && !PMP::does_self_intersect(m) && PMP::does_bound_a_volume(m);
-}
+bool bounds_a_volume(const SurfaceMesh& m) { return CGAL::is_closed(m) && PMP::does_bound_a_volume(m); }
 
 }  // namespace
 
@@ -57,7 +55,14 @@ bool unite(const Soup& a, const Soup& b, Soup& out) {
   SurfaceMesh ma, mb, mu;
   if (!to_surface_mesh(a, ma) || !to_surface_mesh(b, mb)) return false;
   if (!bounds_a_volume(ma) || !bounds_a_volume(mb)) return false;
-  if (!PMP::corefine_and_compute_union(ma, mb, mu)) return false;
+  // Self-intersections are looked for where the two meet only (CGAL
+  // throws on one there): a whole-surface test costs more than the union.
+  try {
+    const auto np = CGAL::parameters::throw_on_self_intersection(true);
+    if (!PMP::corefine_and_compute_union(ma, mb, mu, np, np)) return false;
+  } catch (const PMP::Corefinement::Self_intersection_exception&) {
+    return false;
+  }
   out = from_surface_mesh(mu);
   return true;
 }

@@ -16,7 +16,7 @@ struct Soup {
 
 /// The Boolean union of the closed surfaces `a` and `b` into `out`. False
 /// (and `out` untouched) when either is not a closed surface bounding a
-/// volume, one intersects itself, or CGAL refuses the union (its result
+/// volume, one intersects itself where they meet, or CGAL refuses the union (its result
 /// would be non-manifold).
 bool unite(const Soup& a, const Soup& b, Soup& out);
 

@@ -204,14 +204,14 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
   auto distance = [&](const Box3& b) {
     return std::max(viewing.distance(b.center()) - 0.5 * b.diagonal(), min_distance);
   };
-  // Pieces small beside the alpha their distance gives (not the ground
-  // under everything): at most 64 alphas across.
+  // Pieces small beside the alpha their distance gives (clutter, not a
+  // statue or the ground under everything): at most 16 alphas across.
   std::vector<std::uint32_t> small;
   std::vector<double> grow;
   for (std::uint32_t p = 0; p < pieces.faces.size(); ++p) {
     if (taken[p]) continue;
     const double alpha = distance(pieces.bounds[p]) * t_alpha;
-    if (pieces.bounds[p].diagonal() > 64 * alpha) continue;
+    if (pieces.bounds[p].diagonal() > 16 * alpha) continue;
     small.push_back(p);
     grow.push_back(0.5 * alpha);
   }
@@ -225,7 +225,7 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
     }
     if (faces.size() < opt.min_wrap_faces) continue;
     const double d = distance(b);
-    if (b.diagonal() > 256 * d * t_alpha) continue;  // a cluster too large to wrap at its alpha
+    if (b.diagonal() > 64 * d * t_alpha) continue;  // a cluster too large to wrap at its alpha
     Shell sh;
     sh.origin = b.center();
     sh.surface =

@@ -14,11 +14,13 @@
 //   their corners are welded into one piece by cleaning (with one face of
 //   the contact left inside), which is no solid; culling finds that face
 //   hidden.
-// - Wrap: a cluster of pieces of any kind whose bounds come within `gap`
-//   of each other (gap, alpha and offset as lengths that subtend the given
-//   angles from the nearest place of the viewing region) is replaced by
-//   CGAL's alpha wrap of it: closed, 2-manifold, outside the input by about
-//   the offset, when the wrap has fewer faces than the cluster.
+// - Wrap: pieces of any kind at most 16 alphas across whose bounds come
+//   within half an alpha of each other form clusters (alpha and offset the
+//   lengths that subtend the given angles from the nearest place of the
+//   viewing region); a cluster of at most 64 alphas and at least
+//   min_wrap_faces is replaced by CGAL's alpha wrap of it: closed,
+//   2-manifold, outside the input by about the offset, when the wrap has
+//   fewer faces than the cluster.
 //
 // The new faces are new sources: face_source ids from first_new_source on,
 // each standing for input sources (ShellResult::stands_for): every input
