@@ -40,6 +40,7 @@
 // it stopped.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -140,7 +141,20 @@ struct DecimateOptions {
   /// that stands for one of them is kept, a margin against what the
   /// sampled viewpoints miss.
   std::vector<std::uint32_t> hidden_margin;
+  /// With hidden_sources: asked, once the target is met and before the
+  /// faces that stand for hidden faces only are dropped, which live faces
+  /// a viewer sees now (a face of hidden faces can be stretched over seen
+  /// ground at no error: coplanar collapses cost nothing). It gets the live
+  /// faces as a mesh and returns a flag a face (1: seen). Faces seen now
+  /// count toward the target, and decimation goes on to meet it again (at
+  /// most kRecheckRounds times), so the output keeps the budget and has no
+  /// hole where such a face was. Empty: no recheck
+  /// (projector::Preparer sets it to culling's test).
+  std::function<std::vector<char>(const Mesh& live)> recheck_hidden;
 };
+
+/// Rounds of DecimateOptions::recheck_hidden at most.
+constexpr int kRecheckRounds = 3;
 
 /// `opt` with every derived length (negative) set from the viewing region
 /// (opt.viewing, or the region around `bounds` when it is empty).
@@ -170,6 +184,7 @@ struct DecimateResult {
   std::size_t vertices_split = 0;  ///< non-manifold vertices split first (split_non_manifold_vertices)
   std::size_t thin_pieces = 0;     ///< pieces weighted as thin (DecimateOptions::thin_piece_size)
   std::size_t hidden_dropped = 0;  ///< output faces dropped at the end: they stood for hidden faces only
+  std::size_t hidden_reseen = 0;   ///< faces of hidden faces only that recheck_hidden found seen (kept, counted)
   /// The fraction of the input's faces that spanned blocks, and whether the
   /// mesh was put in spatial order for it (DecimateOptions::sort_above_spanning).
   double spanning_faces = 0;

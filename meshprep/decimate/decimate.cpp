@@ -63,6 +63,8 @@ std::string stop_reason_text(const DecimateResult& r) {
   if (r.stop == StopReason::NoValidCollapse && r.last_piece_kept)
     s += ", and removing the last piece would leave nothing";
   if (r.all_hidden) s += "; no face is seen from the viewing region, so none was dropped";
+  if (r.hidden_reseen > 0)
+    s += "; " + std::to_string(r.hidden_reseen) + " faces of hidden faces only were seen before the drop and kept";
   if (r.hidden_dropped > 0)
     s += ", then " + std::to_string(r.hidden_dropped) + " faces that stood for hidden faces only dropped";
   return s;

@@ -358,6 +358,9 @@ class Decimator {
   std::size_t drop_hidden();
 
   void compact(DecimateResult& r);
+  /// DecimateOptions::recheck_hidden on the live faces: those of hidden
+  /// faces only that are seen now become counted. Returns how many.
+  std::size_t recheck_hidden();
 
   /// Every input face's output face (following merges), as lists per output
   /// face of the input faces' sources.

@@ -30,19 +30,26 @@ DecimateResult Decimator::run() {
   Progress progress("decimation", opt_.target_faces > 0 && counted_ > opt_.target_faces ? counted_ - opt_.target_faces
                                                                                         : live_.size());
   bool kept_last_piece = false;
-  while (!target_met()) {
-    const PassOutcome pass = run_pass(r.passes);
-    if (pass.candidates == 0) break;
-    r.max_error_deg = std::max(r.max_error_deg, pass.max_error);
-    r.collapses += pass.collapses;
-    r.pieces_removed += pass.pieces;
-    kept_last_piece |= pass.kept_last_piece;
-    if (opt_.target_faces > 0) progress.advance(pass.counted_removed);
-    if (pass.collapses + pass.pieces == 0) {
-      if (pass.over_limit) r.stop = StopReason::ErrorLimit;
-      break;
+  for (int round = 0;; ++round) {
+    while (!target_met()) {
+      const PassOutcome pass = run_pass(r.passes);
+      if (pass.candidates == 0) break;
+      r.max_error_deg = std::max(r.max_error_deg, pass.max_error);
+      r.collapses += pass.collapses;
+      r.pieces_removed += pass.pieces;
+      kept_last_piece |= pass.kept_last_piece;
+      if (opt_.target_faces > 0) progress.advance(pass.counted_removed);
+      if (pass.collapses + pass.pieces == 0) {
+        if (pass.over_limit) r.stop = StopReason::ErrorLimit;
+        break;
+      }
+      ++r.passes;
     }
-    ++r.passes;
+    if (round >= kRecheckRounds || !opt_.recheck_hidden || !has_hidden_) break;
+    const std::size_t reseen = recheck_hidden();
+    r.hidden_reseen += reseen;
+    if (reseen == 0 || target_met()) break;
+    r.stop = StopReason::NoValidCollapse;  // decided again by the passes
   }
   finish_stop(r, kept_last_piece);
   compact(r);
@@ -59,6 +66,30 @@ void Decimator::start_passes() {
   changed_at_.assign(m_.vertex_count(), kNone);
   chain_next_.assign(m_.vertex_count(), kNone);
   chain_tail_.resize(m_.vertex_count());
+}
+
+std::size_t Decimator::recheck_hidden() {
+  Mesh live;
+  live.positions = m_.positions;
+  std::vector<std::uint32_t> unseen;  // indices into live_
+  for (std::size_t i = 0; i < live_.size(); ++i) {
+    live.faces.push_back(m_.faces[live_[i]]);
+    if (!seen_[live_[i]]) unseen.push_back(std::uint32_t(i));
+  }
+  if (unseen.empty()) return 0;
+  live.face_source.resize(live.faces.size());
+  std::iota(live.face_source.begin(), live.face_source.end(), 0u);
+  const std::vector<char> now = opt_.recheck_hidden(live);
+  PANOPREP_CHECK(now.size() == live.faces.size());
+  std::size_t reseen = 0;
+  for (const std::uint32_t i : unseen) {
+    if (!now[i]) continue;
+    const std::uint32_t f = live_[i];
+    seen_[f] = 1;
+    ++counted_, ++reseen;
+    if (!piece_seen_.empty()) ++piece_seen_[piece_of_[m_.faces[f].x]];
+  }
+  return reseen;
 }
 
 bool Decimator::target_met() const { return opt_.target_faces > 0 && counted_ <= opt_.target_faces; }

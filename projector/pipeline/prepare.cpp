@@ -10,6 +10,7 @@
 #include "meshprep/util/file.h"
 #include "meshprep/util/log.h"
 #include "meshprep/util/memory.h"
+#include "meshprep/util/progress.h"
 #include "meshprep/util/timer.h"
 #include "projector/scene/viewing_region.h"
 
@@ -126,6 +127,14 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
     const HiddenFaces& h = hidden();
     p.decimate_options.hidden_sources = h.sources;
     p.decimate_options.hidden_margin = h.margin;
+    // Before the faces of hidden faces only go: which of them a viewer sees
+    // now (stretched over seen ground by free coplanar collapses).
+    const Layout* layout = layout_;
+    const CullOptions cull = setup_.cull_options;
+    p.decimate_options.recheck_hidden = [layout, cull](const meshprep::Mesh& live) {
+      const meshprep::NestedProgress quiet;
+      return seen_faces(live, *layout, cull);
+    };
     p.cull = cull_report_;
     p.seconds.cull = cull_report_.seconds;
   }
@@ -185,6 +194,7 @@ nlohmann::json prepare_report(const Prepared& p) {
                       {"non_manifold_vertices_split", r.vertices_split},
                       {"thin_pieces", r.thin_pieces},
                       {"hidden_dropped", r.hidden_dropped},
+                      {"hidden_reseen", r.hidden_reseen},
                       {"spanning_faces", r.spanning_faces},
                       {"sorted_spatially", r.sorted_spatially},
                       {"stop_reason", meshprep::stop_reason_text(r)},

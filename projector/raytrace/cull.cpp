@@ -238,6 +238,13 @@ CullReport cull_invisible(meshprep::Mesh& m, const Layout& layout, const CullOpt
   return rep;
 }
 
+std::vector<char> seen_faces(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt) {
+  std::vector<char> keep;
+  find_invisible(m, layout, opt, keep);
+  for (char& k : keep) k = k != 0;
+  return keep;
+}
+
 HiddenFaces hidden_faces(const meshprep::Mesh& m, const Layout& layout, const CullOptions& opt, CullReport* report) {
   std::vector<char> keep;
   const CullReport rep = find_invisible(m, layout, opt, keep);

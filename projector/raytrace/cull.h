@@ -123,4 +123,9 @@ inline CullOptions decimation_cull_options() {
 HiddenFaces hidden_faces(const meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {},
                          CullReport* report = nullptr);
 
+/// Per face of `mesh`, 1 when a viewer sees it (or it is in the ring):
+/// the same test, by face. Decimation's recheck of the faces that stand
+/// for hidden faces only (meshprep::DecimateOptions::recheck_hidden).
+std::vector<char> seen_faces(const meshprep::Mesh& mesh, const Layout& layout, const CullOptions& opt = {});
+
 }  // namespace projector

@@ -8,9 +8,11 @@
 #include "meshprep/decimate.h"
 #include "meshprep/error.h"
 #include "meshprep/io/mesh_io.h"
+#include "projector/evaluate/silhouette.h"
 #include "projector/pipeline/prepare.h"
 #include "projector/raytrace/cull.h"
 #include "projector/scene/viewing_region.h"
+#include "samples/sample_scene.h"
 #include "tests/test_util.h"
 
 using namespace projector;
@@ -61,6 +63,7 @@ TEST(Prepare, ARunIsTheStagesRunByHand) {
   d.viewing = to_viewing_region(layout);
   d.hidden_sources = h.sources;
   d.hidden_margin = h.margin;
+  d.recheck_hidden = [&](const meshprep::Mesh& live) { return seen_faces(live, layout, decimation_cull_options()); };
   const meshprep::DecimateResult r = meshprep::decimate(by_hand, d);
 
   PrepareOptions o;
@@ -76,6 +79,35 @@ TEST(Prepare, ARunIsTheStagesRunByHand) {
   EXPECT_EQ(p.cull->removed_faces, h.sources.size());
   EXPECT_EQ(p.decimate_options.target_faces, 100u);
   EXPECT_GE(p.seconds.total(), p.seconds.decimate);
+}
+
+TEST(Prepare, AFaceOfHiddenFacesStretchedOverSeenGroundIsKeptWithinTheBudget) {
+  // The sample at detail 0.02 to 1,400 faces with its layout: coplanar
+  // collapses (free) stretch a face standing for hidden faces only (under
+  // a block) over seen ground; dropped as hidden, it left a hole (0.18 %
+  // coverage error, 0.95 deg chamfer). Rechecked before the drop, it is
+  // seen, counted and kept, and the output still meets the target.
+  samples::SampleOptions so;
+  so.detail = 0.02;
+  samples::SampleScene scene = samples::build_sample_scene(so);
+  const testutil::ScratchDir dir;  // as the command reads it: the file's float positions
+  meshprep::write_mesh(scene.mesh, dir.path("dense.glb"));
+  scene.mesh = meshprep::read_mesh(dir.path("dense.glb"));
+  PrepareOptions o;
+  o.faces = 1400;
+  const Prepared p = prepare(scene.mesh, &scene.layout, o);
+  EXPECT_LE(p.mesh.face_count(), 1400u);
+  EXPECT_GT(p.decimate.hidden_reseen, 0u) << meshprep::stop_reason_text(p.decimate);
+  EXPECT_NE(meshprep::stop_reason_text(p.decimate).find("seen before the drop and kept"), std::string::npos);
+  const projector::SilhouetteReport s = projector::silhouette(scene.mesh, p.mesh, scene.layout, {});
+  EXPECT_EQ(s.mean.coverage_error, 0.0) << s.mean.contour_chamfer_deg;
+  // Without the recheck, the hole (what the test guards against).
+  meshprep::Mesh m = scene.mesh;
+  meshprep::clean(m);
+  meshprep::DecimateOptions d = p.decimate_options;
+  d.recheck_hidden = nullptr;
+  meshprep::decimate(m, d);
+  EXPECT_GT(projector::silhouette(scene.mesh, m, scene.layout, {}).mean.coverage_error, 1e-4);
 }
 
 TEST(Prepare, APreparerCleansAndCullsOnceForManyRuns) {
