@@ -1,26 +1,58 @@
 #include "bench/bench_scene.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "meshprep/io/mesh_io.h"
 #include "meshprep/util/timer.h"
 #include "projector/evaluate/image_metrics.h"
+#include "projector/pipeline/prepare.h"
 #include "projector/raytrace/camera.h"
 #include "projector/raytrace/ray_scene.h"
 #include "projector/render/materials.h"
 
 using namespace projector;
 
+namespace {
+
+/// PANOPREP_BENCH_SCENE=MESH:LAYOUT[:FACES]: that file, its layout as given,
+/// and for the low-poly mesh the file decimated with the layout to FACES
+/// (default 0.5 % of its faces).
+bool file_scene(BenchScene& s) {
+  const char* env = std::getenv("PANOPREP_BENCH_SCENE");
+  if (!env) return false;
+  std::string spec = env;
+  std::size_t faces = 0;
+  const std::size_t first = spec.find(':'), second = spec.find(':', first + 1);
+  if (second != std::string::npos) faces = std::stoul(spec.substr(second + 1)), spec.resize(second);
+  s.dense.mesh = meshprep::read_mesh(spec.substr(0, first));
+  s.dense.layout = read_layout(spec.substr(first + 1));
+  s.layout = s.dense.layout;
+  PrepareOptions o;
+  o.faces = faces > 0 ? faces : std::max<std::size_t>(4, s.dense.mesh.face_count() / 200);
+  s.low.mesh = prepare(s.dense.mesh, &s.layout, o).mesh;
+  s.low.layout = s.layout;
+  return true;
+}
+
+}  // namespace
+
 BenchScene build_bench_scene(int width) {
   const meshprep::Timer t0;
   BenchScene s;
-  s.dense = samples::build_sample_scene();
-  samples::SampleOptions lo;
-  lo.detail = 0.02;
-  s.low = samples::build_sample_scene(lo);
-  s.layout = s.dense.layout;
-  for (const glm::dvec3 extra : {glm::dvec3(5, 1.7, -5), glm::dvec3(-5, 1.7, 10)}) {
-    Probe p;
-    p.name = "p" + std::to_string(s.layout.probes.size());
-    p.position = extra;
-    s.layout.probes.push_back(p);
+  if (!file_scene(s)) {
+    s.dense = samples::build_sample_scene();
+    samples::SampleOptions lo;
+    lo.detail = 0.02;
+    s.low = samples::build_sample_scene(lo);
+    s.layout = s.dense.layout;
+    for (const glm::dvec3 extra : {glm::dvec3(5, 1.7, -5), glm::dvec3(-5, 1.7, 10)}) {
+      Probe p;
+      p.name = "p" + std::to_string(s.layout.probes.size());
+      p.position = extra;
+      s.layout.probes.push_back(p);
+    }
   }
   const RayScene scene(s.dense.mesh);
   const MaterialSampler mats(s.dense.mesh);

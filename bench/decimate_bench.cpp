@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   projector::Preparer no_layout(welded, nullptr, as_is);
   for (const double fraction : fractions) {
     const std::size_t target = static_cast<std::size_t>(fraction * nf);
-    std::printf("--- target %.1f %% = %zu faces\n", 100 * fraction, target);
+    std::printf("--- target %.3g %% = %zu faces\n", 100 * fraction, target);
     percent = 100 * fraction;
     {
       projector::PrepareOptions o;

@@ -19,6 +19,7 @@ downloaded:
   wrap`);
 - 8 closed blocks 34 m out and an 80 x 80 m ground of 3,200 faces.
 
+Each part has a colour, varied a vertex, for the projection benchmarks.
 The same seed gives the same file: 2.0 M faces, 537 pieces once welded, 391
 of them closed.
 """
@@ -102,44 +103,49 @@ def ground(size, n):
 
 def compose(seed):
     rng = np.random.default_rng(seed)
+    paint = np.random.default_rng(seed + 1000)  # colours: the geometry's draws stay as they are
     models = load_models(STATUES + PROPS)
-    parts = [ground(80.0, 40)]
+    parts = [ground(80.0, 40) + ((0.45, 0.42, 0.36),)]
     for ring, radius in enumerate((14.0, 22.0)):
         for k in range(12):
             a = 2 * math.pi * (k + 0.5 * ring) / 12
             centre = np.array([radius * math.cos(a), 0, radius * math.sin(a)])
             w, h = rng.uniform(0.9, 1.4), rng.uniform(0.6, 1.1)
-            parts.append(box(centre - [w / 2, 0, w / 2], centre + [w / 2, h, w / 2]))
+            parts.append(box(centre - [w / 2, 0, w / 2], centre + [w / 2, h, w / 2]) + ((0.62, 0.6, 0.55),))
             v, f = normalised(models[STATUES[(k + 5 * ring) % len(STATUES)]], rng.uniform(1.5, 2.5))
             v = rotated_y(v, rng.uniform(0, 2 * math.pi)) + centre + [0, h - 0.02, 0]
-            parts.append((v, f))
+            parts.append((v, f, tuple(paint.uniform(0.3, 0.8, 3))))
     for k in range(12):
         a, r = rng.uniform(0, 2 * math.pi), rng.uniform(6.0, 18.0)
         centre = np.array([r * math.cos(a), 0, r * math.sin(a)])
         for _ in range(40):
             v, f = normalised(models[PROPS[rng.integers(len(PROPS))]], rng.uniform(0.15, 0.4))
             off = rng.normal(0, 0.35, 3) * [1, 0, 1] + [0, rng.uniform(0, 0.25), 0]
-            parts.append((rotated_y(v, rng.uniform(0, 2 * math.pi)) + centre + off, f))
+            parts.append((rotated_y(v, rng.uniform(0, 2 * math.pi)) + centre + off, f, tuple(paint.uniform(0.1, 0.9, 3))))
     for k in range(8):
         a = 2 * math.pi * (k + 0.5) / 8
         centre = np.array([34 * math.cos(a), 0, 34 * math.sin(a)])
         v, f = box([-4, 0, -3], [4, rng.uniform(5, 9), 3])
-        parts.append((rotated_y(v, -a) + centre, f))
-    verts, faces, base = [], [], 0
-    for v, f in parts:
+        parts.append((rotated_y(v, -a) + centre, f, (0.7, 0.66, 0.6)))
+    verts, faces, colours, base = [], [], [], 0
+    for v, f, rgb in parts:
         verts.append(v)
         faces.append(f + base)
+        # A part's colour, varied a vertex (+-20 %): detail for the probes to project.
+        colours.append(np.clip(np.array(rgb) * paint.uniform(0.8, 1.2, (len(v), 1)), 0, 1))
         base += len(v)
-    return np.concatenate(verts), np.concatenate(faces)
+    return np.concatenate(verts), np.concatenate(faces), np.concatenate(colours)
 
 
-def write_ply(path, v, f):
+def write_ply(path, v, f, c):
     tmp = path + ".tmp"
     with open(tmp, "wb") as out:
         out.write(("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
-                   "property float z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n" %
-                   (len(v), len(f))).encode())
-        out.write(v.astype("<f4").tobytes())
+                   "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                   "element face %d\nproperty list uchar int vertex_indices\nend_header\n" % (len(v), len(f))).encode())
+        rows = np.empty(len(v), dtype=[("p", "<f4", 3), ("c", "u1", 3)])
+        rows["p"], rows["c"] = v, np.round(c * 255)
+        out.write(rows.tobytes())
         rows = np.empty(len(f), dtype=[("n", "u1"), ("i", "<i4", 3)])
         rows["n"], rows["i"] = 3, f
         out.write(rows.tobytes())
@@ -161,8 +167,8 @@ def main():
         sys.exit("real_art.py: %s is missing (apt-get install libcgal-demo)" % DATA)
     out = sys.argv[1]
     os.makedirs(out, exist_ok=True)
-    v, f = compose(int(sys.argv[2]) if len(sys.argv) > 2 else 1)
-    write_ply(os.path.join(out, "garden.ply"), v, f)
+    v, f, c = compose(int(sys.argv[2]) if len(sys.argv) > 2 else 1)
+    write_ply(os.path.join(out, "garden.ply"), v, f, c)
     with open(os.path.join(out, "garden.json"), "w") as j:
         json.dump(layout(), j, indent=1)
     print("%s: %d vertices, %d faces" % (os.path.join(out, "garden.ply"), len(v), len(f)))
