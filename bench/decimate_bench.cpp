@@ -15,7 +15,8 @@
 // The "(layout, cull)" rows are `decimate --cull`'s: the faces no viewer sees (found once, its seconds in each row)
 // weigh almost nothing and what stands for them only is dropped; PANOPREP_NO_CULL leaves them out.
 // PANOPREP_SCENE=MESH:LAYOUT benches that file and layout instead of the sample (e.g. bench/real_art.py's
-// garden); PANOPREP_SHELLS=union,both adds "(layout, cull, shells ...)" rows: decimate --shells (found once).
+// garden); PANOPREP_SHELLS=union,both adds "(layout, cull, shells ...)" rows: decimate --shells (made, judged at the
+// row's budget and culled in each row, their seconds in it).
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -104,9 +105,6 @@ int main(int argc, char** argv) {
       sh.wraps = mode != "union";
       setup.shells = sh;
       auto p = std::make_unique<projector::Preparer>(scene.mesh, &scene.layout, setup);
-      const meshprep::Timer t;
-      p->cleaned();
-      std::printf("shells %s: %.2f s\n", mode.c_str(), t.seconds());
       shelled.emplace_back(mode, std::move(p));
     }
   // Every method gets the same welded input; panoprep's culling is found once.
@@ -159,7 +157,7 @@ int main(int argc, char** argv) {
   // Rows of panoprep: the decimation's seconds (and culling's, found once, in each row that uses it).
   auto run = [](projector::Preparer& p, const projector::PrepareOptions& o) {
     projector::Prepared r = p.run(o);
-    return std::make_pair(std::move(r.mesh), r.seconds.decimate + r.seconds.cull);
+    return std::make_pair(std::move(r.mesh), r.seconds.shells + r.seconds.decimate + r.seconds.cull);
   };
   if (cull) {
     const projector::CullReport& cr = (preparer.hidden(), preparer.cull_report());

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <ostream>
 #include <unordered_map>
@@ -25,8 +27,9 @@ std::ostream& operator<<(std::ostream& os, const ShellOptions& o) {
 std::ostream& operator<<(std::ostream& os, const ShellReport& r) {
   return os << "ShellReport[" << r.input_faces << " -> " << r.output_faces << " faces; " << r.unions << " unions of "
             << r.pieces_united << " pieces (" << r.union_refused << " refused), " << r.wraps << " wraps of "
-            << r.pieces_wrapped << " pieces (" << r.wraps_not_smaller << " not smaller); " << r.faces_replaced
-            << " faces replaced by " << r.faces_added << "; " << r.seconds << " s]";
+            << r.pieces_wrapped << " pieces (" << r.wraps_not_smaller << " not smaller); " << r.shells_not_better
+            << " not better at the budget; " << r.faces_replaced << " faces replaced by " << r.faces_added << "; "
+            << r.seconds << " s]";
 }
 
 namespace {
@@ -149,6 +152,7 @@ struct Shell {
   std::vector<std::uint32_t> replaced;
   cgal::Soup surface;
   glm::dvec3 origin{0.0};
+  bool wrap = false;
 };
 
 /// Union shells of the closed pieces whose bounds touch or overlap.
@@ -235,10 +239,81 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
       continue;
     }
     sh.replaced = std::move(faces);
+    sh.wrap = true;
     ++rep.wraps, rep.pieces_wrapped += group.size();
     shells.push_back(std::move(sh));
   }
   return shells;
+}
+
+/// The faces of `m` listed, as a mesh of their own.
+Mesh submesh(const Mesh& m, const std::vector<std::uint32_t>& faces) {
+  Mesh out;
+  std::unordered_map<std::uint32_t, std::uint32_t> index;
+  for (const std::uint32_t f : faces) {
+    glm::uvec3 t;
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, fresh] = index.emplace(m.faces[f][k], std::uint32_t(out.positions.size()));
+      if (fresh) out.positions.push_back(m.positions[m.faces[f][k]]);
+      t[k] = it->second;
+    }
+    out.faces.push_back(t);
+  }
+  out.face_source.resize(out.faces.size());
+  std::iota(out.face_source.begin(), out.face_source.end(), 0u);
+  return out;
+}
+
+Mesh surface_mesh(const Shell& sh) {
+  Mesh out;
+  for (const glm::dvec3& p : sh.surface.positions) out.positions.push_back(p + sh.origin);
+  out.faces = sh.surface.faces;
+  out.face_source.resize(out.faces.size());
+  std::iota(out.face_source.begin(), out.face_source.end(), 0u);
+  return out;
+}
+
+/// Keeps the shells that decimate better at the budget than what they
+/// replace: each cluster's share is the output faces its faces go to when
+/// the whole mesh is decimated as `budget` asks; the shell and the cluster
+/// are each decimated alone to that share, and the shell stays when its
+/// largest error (plus its offset, for a wrap) is the smaller.
+void keep_better(const Mesh& m, std::vector<Shell>& shells, const DecimateOptions& budget, double wrap_offset_deg,
+                 ShellReport& rep) {
+  if (budget.target_faces == 0 || shells.empty()) return;
+  DecimateOptions o = budget;
+  o.provenance = true;
+  o.hidden_sources.clear(), o.hidden_margin.clear();
+  o.recheck_hidden = nullptr;
+  Mesh whole = m;
+  std::iota(whole.face_source.begin(), whole.face_source.end(), 0u);
+  const DecimateResult r = decimate(whole, o);
+  std::vector<std::uint32_t> cluster_of(m.face_count(), ~0u);
+  for (std::uint32_t i = 0; i < shells.size(); ++i)
+    for (const std::uint32_t f : shells[i].replaced) cluster_of[f] = i;
+  std::vector<std::size_t> share(shells.size(), 0);
+  std::vector<std::uint32_t> counted(shells.size(), ~0u);  // the output face a cluster was last counted for
+  for (std::uint32_t j = 0; j + 1 < r.sources_start.size(); ++j)
+    for (std::uint32_t k = r.sources_start[j]; k < r.sources_start[j + 1]; ++k) {
+      const std::uint32_t c = cluster_of[r.sources[k]];
+      if (c != ~0u && counted[c] != j) counted[c] = j, ++share[c];
+    }
+  o.provenance = false;
+  std::vector<Shell> kept;
+  for (std::uint32_t i = 0; i < shells.size(); ++i) {
+    o.target_faces = std::max<std::size_t>(share[i], 4);
+    Mesh original = submesh(m, shells[i].replaced), shell = surface_mesh(shells[i]);
+    const double e_original = original.face_count() <= o.target_faces ? 0.0 : decimate(original, o).max_error_deg;
+    const double e_shell = decimate(shell, o).max_error_deg + (shells[i].wrap ? wrap_offset_deg : 0.0);
+    if (std::getenv("PANOPREP_SHELL_TRACE"))
+      std::fprintf(stderr, "shell %u: share %zu, original %zu faces %.3f deg, shell %zu faces %.3f deg\n", i,
+                   o.target_faces, original.face_count(), e_original, shell.face_count(), e_shell);
+    if (e_shell < e_original)
+      kept.push_back(std::move(shells[i]));
+    else
+      ++rep.shells_not_better;
+  }
+  shells = std::move(kept);
 }
 
 /// The mesh with the shells' replaced faces gone and their surfaces added
@@ -297,7 +372,8 @@ void replace(Mesh& m, std::vector<Shell>& shells, ShellResult& res) {
 
 }  // namespace
 
-ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt) {
+ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt,
+                        const DecimateOptions* budget) {
   const Timer t0;
   ShellResult res;
   res.report.input_faces = mesh.face_count();
@@ -318,6 +394,7 @@ ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOpt
         wrap_shells(mesh, pieces, taken, region, kMinViewDistancePerExtent * extent, opt, res.report);
     for (Shell& w : wraps) shells.push_back(std::move(w));
   }
+  if (budget) keep_better(mesh, shells, *budget, opt.offset_angle_deg, res.report);
   if (!shells.empty()) replace(mesh, shells, res);
   res.report.output_faces = mesh.face_count();
   res.report.seconds = t0.seconds();

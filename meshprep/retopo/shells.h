@@ -61,6 +61,7 @@ struct ShellReport {
   std::size_t wraps = 0;              ///< wrap shells made
   std::size_t pieces_wrapped = 0;     ///< pieces that went into them
   std::size_t wraps_not_smaller = 0;  ///< clusters whose wrap had no fewer faces (left as they were)
+  std::size_t shells_not_better = 0;  ///< shells made but left out: they decimate worse at the budget
   std::size_t faces_replaced = 0, faces_added = 0;
   double seconds = 0;
 };
@@ -84,11 +85,19 @@ std::ostream& operator<<(std::ostream& os, const ShellReport& r);
 
 /// Replaces clusters of `mesh` (welded: pieces are joined by shared
 /// vertices) by shells as `opt` asks; `viewing` (may be empty: the region
-/// around the mesh) sets the wrap's lengths. Untouched faces keep their
-/// order and sources; the shells' faces come after them, their vertices
-/// with default attributes (normals from their faces when the mesh has
-/// normals). Deterministic: the same input gives the same mesh.
-ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt = {});
+/// around the mesh) sets the wrap's lengths. With a `budget` (decimation's
+/// options with a face target), a shell is kept only where it decimates
+/// better than what it replaces: the cluster's share of the budget is the
+/// output faces its faces go to when the whole mesh is decimated as asked,
+/// and the shell and the cluster, each decimated alone to that share, are
+/// judged by the decimator's own error as seen (its largest, in degrees;
+/// a wrap's offset added); the report counts the others
+/// (shells_not_better). Untouched faces keep their order and sources; the
+/// shells' faces come after them, their vertices with default attributes
+/// (normals from their faces when the mesh has normals). Deterministic:
+/// the same input gives the same mesh.
+ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt = {},
+                        const DecimateOptions* budget = nullptr);
 
 /// Decimation's provenance of a shelled mesh (`r`, whose lists hold the
 /// shelled mesh's face_source ids) in the input's sources: new ids are

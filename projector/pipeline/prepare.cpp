@@ -86,12 +86,7 @@ const meshprep::Mesh& Preparer::cleaned() {
       clean_report_ = meshprep::clean(mesh_, setup_.clean_options);
       show(clean_report_);
     }
-    clean_seconds_ = t.lap();
-    if (setup_.shells) {
-      shells_ = meshprep::make_shells(mesh_, layout_ ? to_viewing_region(*layout_) : meshprep::ViewingRegion{},
-                                      *setup_.shells);
-      show(shells_->report);
-    }
+    clean_seconds_ = t.seconds();
     cleaned_ = true;
   }
   if (mesh_.face_count() == 0) throw meshprep::InputError(name_, "no faces are left after cleaning");
@@ -119,12 +114,23 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
   cleaned();
   p.clean = clean_report_;
   p.seconds.clean = clean_seconds_;
-  if (shells_) {
-    p.shells = shells_->report;
-    p.seconds.shells = shells_->report.seconds;
+  // With shells, each run makes its own (they are kept where they decimate
+  // better at this run's budget) and culls what they leave.
+  std::optional<meshprep::ShellResult> shells;
+  if (setup_.shells) {
+    p.mesh = in_place ? std::move(mesh_) : mesh_;
+    spent_ = spent_ || in_place;
+    const meshprep::DecimateOptions& budget = p.decimate_options;
+    shells = meshprep::make_shells(p.mesh, budget.viewing, *setup_.shells, budget.target_faces > 0 ? &budget : nullptr);
+    show(shells->report);
+    p.shells = shells->report;
+    p.seconds.shells = shells->report.seconds;
   }
   if (opt.culls(layout_ != nullptr)) {
-    const HiddenFaces& h = hidden();
+    CullReport shelled_report;
+    const HiddenFaces shelled_hidden =
+        shells ? hidden_faces(p.mesh, *layout_, setup_.cull_options, &shelled_report) : HiddenFaces{};
+    const HiddenFaces& h = shells ? shelled_hidden : hidden();
     p.decimate_options.hidden_sources = h.sources;
     p.decimate_options.hidden_margin = h.margin;
     // Before the faces of hidden faces only go: which of them a viewer sees
@@ -135,20 +141,22 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
       const meshprep::NestedProgress quiet;
       return seen_faces(live, *layout, cull);
     };
-    p.cull = cull_report_;
-    p.seconds.cull = cull_report_.seconds;
+    p.cull = shells ? shelled_report : cull_report_;
+    p.seconds.cull = p.cull->seconds;
   }
-  if (in_place) {
-    p.mesh = std::move(mesh_);
-    spent_ = true;
-  } else {
-    p.mesh = mesh_;
+  if (!shells) {
+    if (in_place) {
+      p.mesh = std::move(mesh_);
+      spent_ = true;
+    } else {
+      p.mesh = mesh_;
+    }
   }
   show(p.decimate_options);
   meshprep::Timer t;
   p.decimate = meshprep::decimate(p.mesh, p.decimate_options);
   p.seconds.decimate = t.seconds();
-  if (shells_) meshprep::compose_provenance(*shells_, p.mesh, p.decimate);
+  if (shells) meshprep::compose_provenance(*shells, p.mesh, p.decimate);
   show(p.decimate);
   p.peak_memory_mb = meshprep::peak_memory_mb();
   return p;
@@ -213,6 +221,7 @@ nlohmann::json prepare_report(const Prepared& p) {
                    {"wraps", sh.wraps},
                    {"pieces_wrapped", sh.pieces_wrapped},
                    {"wraps_not_smaller", sh.wraps_not_smaller},
+                   {"shells_not_better", sh.shells_not_better},
                    {"faces_replaced", sh.faces_replaced},
                    {"faces_added", sh.faces_added},
                    {"seconds", sh.seconds}};

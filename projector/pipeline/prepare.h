@@ -29,7 +29,9 @@ struct PrepareSetup {
   bool clean = true;  ///< weld and drop degenerate and duplicate faces first (exports are unwelded at seams)
   meshprep::CleanOptions clean_options;
   /// Retopology shells after cleaning (meshprep/retopo/shells.h), their
-  /// wrap lengths from the layout's viewing region; unset: none.
+  /// wrap lengths from the layout's viewing region, made each run and kept
+  /// where they decimate better at its budget (culling then runs on what
+  /// they leave, each run); unset: none.
   std::optional<meshprep::ShellOptions> shells;
   CullOptions cull_options = decimation_cull_options();
 };
@@ -87,9 +89,8 @@ class Preparer {
   /// the Preparer.
   Preparer(meshprep::Mesh input, const Layout* layout, PrepareSetup setup = {});
 
-  /// The input as cleaned (and shelled, when the setup asks), in place (as
-  /// given when the setup does neither). Throws meshprep::InputError(`name`)
-  /// when no face is left.
+  /// The input as cleaned, in place (as given when the setup does not
+  /// clean). Throws meshprep::InputError(`name`) when no face is left.
   const meshprep::Mesh& cleaned();
   /// The cleaned input's faces no viewer sees. Throws std::invalid_argument
   /// without a layout.
@@ -121,7 +122,6 @@ class Preparer {
   std::string name_ = "input";
   meshprep::CleanReport clean_report_;
   double clean_seconds_ = 0;
-  std::optional<meshprep::ShellResult> shells_;  ///< what the shells stand for (provenance)
   std::optional<HiddenFaces> hidden_;
   CullReport cull_report_;  ///< its seconds are the cull stage's
 };

@@ -309,6 +309,7 @@ plain, shelled, prov = (json.load(open(p)) for p in sys.argv[1:])
 assert plain["output_faces"] == 24 and "shells" not in plain, plain
 sh = shelled["shells"]
 assert sh["unions"] == 1 and sh["pieces_united"] == 2 and sh["faces_replaced"] == 24, shelled
+assert sh["shells_not_better"] == 0, shelled  # no face target: every shell made is kept
 assert len(prov["sources"]) == shelled["output_faces"] and all(prov["sources"]), prov
 assert sorted(set(s for l in prov["sources"] for s in l)) == list(range(12)), prov
 PY

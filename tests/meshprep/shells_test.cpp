@@ -126,6 +126,35 @@ TEST(Shells, OverlappingBoxesLoseWhatIsInsideEachOther) {
     EXPECT_TRUE(m.face_source[f] >= 24 && (m.face_source[f] < 36 || m.face_source[f] >= s.first_new_source));
 }
 
+TEST(Shells, AtABudgetAShellIsKeptOnlyWhereItDecimatesBetter) {
+  // With room for every face, the L's cubes need no reduction (no error)
+  // and their union could only add error: it is left out. Two cubes one
+  // inside the other but for a tenth, at 12 faces: kept apart, one must go
+  // or both fold; their union is a box of 12 faces once flattened, and
+  // its shell is kept.
+  const meshprep::ViewingRegion view = points({{4, 3, 5}, {-3, 2, -4}});
+  meshprep::DecimateOptions budget;
+  budget.viewing = view;
+  budget.target_faces = 1000;
+  Mesh ample = cubes({{0, 0, 0}, {1, 0, 0}, {0, 0, 1}});
+  const Mesh before = ample;
+  const meshprep::ShellResult a = meshprep::make_shells(ample, view, {}, &budget);
+  EXPECT_EQ(a.report.unions, 1u) << a.report;
+  EXPECT_EQ(a.report.shells_not_better, 1u) << a.report;
+  EXPECT_EQ(ample.faces, before.faces);
+  budget.target_faces = 12;
+  Mesh tight = cubes({{0, 0, 0}, {0.1, 0, 0}});
+  const meshprep::ShellResult t = meshprep::make_shells(tight, view, {}, &budget);
+  EXPECT_EQ(t.report.shells_not_better, 0u) << t.report;
+  EXPECT_EQ(t.report.faces_replaced, 24u) << t.report;
+  EXPECT_EQ(pieces(tight), 1u);
+  EXPECT_NEAR(signed_volume(tight), 1.1, 1e-9);
+  meshprep::clean(tight);
+  const meshprep::DecimateResult r = meshprep::decimate(tight, budget);
+  EXPECT_EQ(r.output_faces, 12u);
+  EXPECT_LT(r.max_error_deg, 1e-3);
+}
+
 TEST(Shells, BoxesMeetingAlongAnEdgeOnlyAreLeftAsTheyWere) {
   // Their union would be non-manifold along the shared edge: CGAL refuses
   // it, and the two pieces stay.
