@@ -303,16 +303,24 @@ PYBIND11_MODULE(_panoprep, m) {
       "decimate",
       [](const meshprep::Mesh& mesh, std::size_t faces, double ratio, double max_error_deg,
          const std::optional<PyLayout>& layout, std::optional<bool> cull, int cull_samples, int cull_ring,
-         bool provenance, const py::object& progress) {
+         const std::string& shells, bool provenance, const py::object& progress) {
         if (faces == 0 && ratio <= 0 && max_error_deg < 0) throw UsageError("give faces=N, ratio=R or max_error_deg=E");
         if (faces > 0 && ratio > 0) throw UsageError("faces and ratio exclude each other");
         if (max_error_deg > 180) throw UsageError("max_error_deg must be at most 180");
         if (cull.value_or(false) && !layout) throw UsageError("cull needs a layout");
         if (cull_samples < 0 || cull_samples > 4096) throw UsageError("cull_samples must be in [0, 4096]");
         if (cull_ring < 0 || cull_ring > 16) throw UsageError("cull_ring must be in [0, 16]");
+        if (shells != "off" && shells != "union" && shells != "wrap" && shells != "both")
+          throw UsageError("shells must be 'off', 'union', 'wrap' or 'both', not '" + shells + "'");
         projector::PrepareSetup setup;
         setup.cull_options.walk_samples = cull_samples;
         setup.cull_options.ring = cull_ring;
+        if (shells != "off") {
+          meshprep::ShellOptions sh;
+          sh.unions = shells != "wrap";
+          sh.wraps = shells != "union";
+          setup.shells = sh;
+        }
         projector::PrepareOptions o;
         o.faces = faces;
         o.ratio = ratio;
@@ -327,13 +335,15 @@ PYBIND11_MODULE(_panoprep, m) {
       },
       py::arg("mesh"), py::kw_only(), py::arg("faces") = 0, py::arg("ratio") = 0.0, py::arg("max_error_deg") = -1.0,
       py::arg("layout") = py::none(), py::arg("cull") = py::none(), py::arg("cull_samples") = 8,
-      py::arg("cull_ring") = 0, py::arg("provenance") = false, py::arg("progress") = py::none(),
+      py::arg("cull_ring") = 0, py::arg("shells") = "off", py::arg("provenance") = false,
+      py::arg("progress") = py::none(),
       R"(Silhouette-preserving reduction, as `panoprep decimate` (docs/decimation.md).
 
 faces: at most this many faces; ratio: keep this fraction (0, 1]; max_error_deg: no collapse above this
 angle (0: lossless). layout: its probes, views and walk volumes are where a viewer can be. cull: faces no
 viewer sees weigh almost nothing and what stands for them only is dropped; None (the default): whenever
-a layout is given, as the command. provenance:
+a layout is given, as the command. shells: 'union', 'wrap', 'both' or 'off' (the default), as
+`decimate --shells`. provenance:
 the report gets "provenance" (for each output face, the input faces it stands for). progress: called
 as progress(label, percent). Returns (mesh, report), the report as `decimate --report` writes it.)");
 

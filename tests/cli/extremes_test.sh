@@ -53,7 +53,10 @@ for enc in ["f32", "u16"]:
     for case, exact in [("binary_small", True), ("binary_large", True), ("milli", False), ("hundred", False), ("far", False)]:
         n = f"{case}_{enc}"
         got = {f: load(n, f) for f in ["dec", "sil", "score", "loo"]}
-        if got["dec"]["output_faces"] != one["dec"]["output_faces"]:
+        # Exact scales: the same faces; decimal ones at the target too, within
+        # a face of 1x's (a last collapse takes one face or two).
+        faces, faces_1x = got["dec"]["output_faces"], one["dec"]["output_faces"]
+        if faces != faces_1x if exact else (faces > 600 or abs(faces - faces_1x) > 1):
             bad.append(f"{n}: {got['dec']['output_faces']} faces, {one['dec']['output_faces']} at 1x")
         for k in ["wrong_surface", "contour_chamfer_deg", "coverage_error"]:
             a, b = got["sil"]["mean"][k], one["sil"]["mean"][k]

@@ -117,6 +117,21 @@ def test_decimate_is_the_programs(cli, sample, tmp_path):
     assert report["output_faces"] <= 600 and "cull" in report
 
 
+def test_decimate_with_shells_is_the_programs(cli, sample, tmp_path):
+    layout = panoprep.Layout.load(sample["layout"])
+    dense = panoprep.load(sample["dense"])
+    out, report = panoprep.decimate(dense, faces=600, layout=layout, shells="both")
+    out.save(str(tmp_path / "py.glb"))
+    code, _, err = run_cli(cli, "decimate", sample["dense"], "-o", tmp_path / "cli.glb", "--faces", 600,
+                           "--layout", sample["layout"], "--shells", "both", "--report", tmp_path / "cli.json")
+    assert code == 0, err
+    assert (tmp_path / "py.glb").read_bytes() == (tmp_path / "cli.glb").read_bytes()
+    assert without_times(report) == without_times(json.loads((tmp_path / "cli.json").read_text()))
+    assert "shells" in report and "shells" not in panoprep.decimate(dense, faces=600, layout=layout)[1]
+    with pytest.raises(panoprep.UsageError, match="shells must be"):
+        panoprep.decimate(dense, faces=600, shells="all")
+
+
 def test_clean_is_the_programs(cli, sample, tmp_path):
     cleaned, report = panoprep.clean(panoprep.load(sample["dense"]))
     code, _, err = run_cli(cli, "clean", sample["dense"], "-o", tmp_path / "c.ply", "--report", tmp_path / "c.json")
