@@ -16,9 +16,11 @@ add_executable(panoprep_bench_between between_probes_bench.cpp)
 target_link_libraries(panoprep_bench_between PRIVATE panoprep_bench_scene TBB::tbb)
 
 # Decimation against meshoptimizer and CGAL's Lindstrom-Turk (in its own TU), scored by the silhouette metrics.
-add_executable(panoprep_bench_decimate decimate_bench.cpp cgal_peer.cpp)
+add_executable(panoprep_bench_decimate decimate_bench.cpp cgal_peer.cpp openmesh_peer.cpp)
+target_include_directories(panoprep_bench_decimate PRIVATE ${OPENMESH_INCLUDE_DIR})
+target_compile_definitions(panoprep_bench_decimate PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer
-                                                      CGAL::CGAL)
+                                                      CGAL::CGAL ${OPENMESH_CORE_LIBRARY} ${OPENMESH_TOOLS_LIBRARY})
 
 # Whole-process `panoprep decimate` against load + meshopt_simplify + write.
 add_executable(panoprep_bench_pipeline pipeline_bench.cpp)
@@ -36,7 +38,7 @@ target_link_libraries(panoprep_bench_visibility PRIVATE projector panoprep_sampl
 if(PANOPREP_TESTS)
   set(smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh)
   add_test(NAME bench.decimate
-           COMMAND ${smoke} "^culling: [0-9]+ of [0-9]+ faces hidden;^--- target 0\\.2 %;^panoprep decimate \\(layout\\) +faces +[0-9]+ .*chamfer [0-9.]+ deg;^panoprep decimate \\(layout, cull\\) +faces +[0-9]+ ;^meshopt_simplify +faces +[0-9]+;^CGAL Lindstrom-Turk +faces +[0-9]+"
+           COMMAND ${smoke} "^culling: [0-9]+ of [0-9]+ faces hidden;^--- target 0\\.2 %;^panoprep decimate \\(layout\\) +faces +[0-9]+ .*chamfer [0-9.]+ deg;^panoprep decimate \\(layout, cull\\) +faces +[0-9]+ ;^meshopt_simplify +faces +[0-9]+;^CGAL Lindstrom-Turk +faces +[0-9]+;^OpenMesh quadric +faces +[0-9]+"
                    $<TARGET_FILE:panoprep_bench_decimate> 0.02 2)
   add_test(NAME bench.pipeline COMMAND ${smoke} "^  1\\.0 % = [0-9]+ faces: panoprep .*ratio [0-9.]+;^  0\\.2 % = "
                                        $<TARGET_FILE:panoprep_bench_pipeline> 0.02)

@@ -1,5 +1,5 @@
 // Decimation on the sample plaza, side by side with meshoptimizer's
-// simplifiers at the same face count, scored by the silhouette metrics from
+// simplifiers and OpenMesh's quadric decimater at the same face count, scored by the silhouette metrics from
 // the walk views and sampled walk positions (between probes), not only from
 // the probes. One line a case. CGAL's Lindstrom-Turk runs too unless
 // PANOPREP_NO_CGAL is set (it is the slow one). PANOPREP_CONTOUR_WEIGHT
@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "bench/cgal_peer.h"
+#include "bench/openmesh_peer.h"
 #include "meshprep/algo/random.h"
 #include "meshprep/decimate/spatial_order.h"
 #include "meshprep/io/mesh_io.h"
@@ -229,6 +230,11 @@ int main(int argc, char** argv) {
       const double s = t.seconds();
       out.resize(n);
       score("meshopt_simplifySloppy", with_indices(welded, out), s);
+    }
+    {
+      const bench::PeerResult r = bench::openmesh_quadric(welded, target);
+      score("OpenMesh quadric", r.mesh, r.seconds);
+      std::printf("  (OpenMesh: %s)\n", r.note.c_str());
     }
     if (!std::getenv("PANOPREP_NO_CGAL")) {
       const bench::PeerResult r = bench::cgal_lindstrom_turk(welded, target);

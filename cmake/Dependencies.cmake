@@ -54,6 +54,7 @@ panoprep_require(CGAL_FOUND "CGAL" libcgal-dev)
 
 find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh)
 find_library(OPENMESH_CORE_LIBRARY OpenMeshCore)
+find_library(OPENMESH_TOOLS_LIBRARY OpenMeshTools)
 panoprep_require(OPENMESH_CORE_LIBRARY "OpenMesh" libopenmesh-dev)
 
 find_package(meshoptimizer CONFIG QUIET)
