@@ -1,6 +1,7 @@
 #include "bench/openmesh_peer.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
@@ -26,12 +27,15 @@ PeerResult openmesh_quadric(const meshprep::Mesh& welded, std::size_t target_fac
   for (const auto& p : welded.positions) v.push_back(m.add_vertex(TriMesh::Point(p.x, p.y, p.z)));
   std::size_t refused = 0;
   {
-    // OpenMesh prints a line for each face it cannot add (complex edges).
+    // OpenMesh prints a line for each face it cannot add (complex edges):
+    // counted in the note instead.
+    omerr().disable();
     std::vector<TriMesh::VertexHandle> face(3);
     for (const auto& f : welded.faces) {
       face = {v[f.x], v[f.y], v[f.z]};
       refused += !m.add_face(face).is_valid();
     }
+    omerr().enable();
   }
   r.note = refused ? std::to_string(refused) + " faces refused by the half-edge structure" : "every face added";
   const meshprep::Timer t;
