@@ -101,10 +101,7 @@ int main(int argc, char** argv) {
       const std::string mode = rest.substr(0, rest.find(','));
       rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
       projector::PrepareSetup setup;
-      meshprep::ShellOptions sh;
-      sh.unions = mode != "wrap";
-      sh.wraps = mode != "union";
-      setup.shells = sh;
+      setup.shells = meshprep::shell_options_for(mode);
       auto p = std::make_unique<projector::Preparer>(scene.mesh, &scene.layout, setup);
       shelled.emplace_back(mode, std::move(p));
     }

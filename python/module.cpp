@@ -310,17 +310,14 @@ PYBIND11_MODULE(_panoprep, m) {
         if (cull.value_or(false) && !layout) throw UsageError("cull needs a layout");
         if (cull_samples < 0 || cull_samples > 4096) throw UsageError("cull_samples must be in [0, 4096]");
         if (cull_ring < 0 || cull_ring > 16) throw UsageError("cull_ring must be in [0, 16]");
-        if (shells != "off" && shells != "union" && shells != "wrap" && shells != "both")
-          throw UsageError("shells must be 'off', 'union', 'wrap' or 'both', not '" + shells + "'");
         projector::PrepareSetup setup;
+        try {
+          setup.shells = meshprep::shell_options_for(shells);
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(e.what());
+        }
         setup.cull_options.walk_samples = cull_samples;
         setup.cull_options.ring = cull_ring;
-        if (shells != "off") {
-          meshprep::ShellOptions sh;
-          sh.unions = shells != "wrap";
-          sh.wraps = shells != "union";
-          setup.shells = sh;
-        }
         projector::PrepareOptions o;
         o.faces = faces;
         o.ratio = ratio;

@@ -116,12 +116,7 @@ Command add_decimate_command(CLI::App& app) {
             if (!o->layout.empty()) layout = projector::read_layout(o->layout);
             projector::PrepareSetup setup;
             setup.cull_options = o->cull_opt;
-            if (o->shells != "off") {
-              meshprep::ShellOptions sh;
-              sh.unions = o->shells != "wrap";
-              sh.wraps = o->shells != "union";
-              setup.shells = sh;
-            }
+            setup.shells = meshprep::shell_options_for(o->shells);  // the name is checked above
             projector::PrepareOptions opt;
             opt.faces = o->faces;
             opt.ratio = o->ratio;

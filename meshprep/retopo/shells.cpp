@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <ostream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "meshprep/algo/disjoint_sets.h"
@@ -15,6 +16,16 @@
 #include "meshprep/util/timer.h"
 
 namespace meshprep {
+
+std::optional<ShellOptions> shell_options_for(const std::string& mode) {
+  if (mode == "off") return std::nullopt;
+  if (mode != "union" && mode != "wrap" && mode != "both")
+    throw std::invalid_argument("shells must be 'off', 'union', 'wrap' or 'both', not '" + mode + "'");
+  ShellOptions o;
+  o.unions = mode != "wrap";
+  o.wraps = mode != "union";
+  return o;
+}
 
 std::ostream& operator<<(std::ostream& os, const ShellOptions& o) {
   os << "ShellOptions[" << (o.unions ? "unions" : "no unions");

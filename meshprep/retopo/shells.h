@@ -31,6 +31,8 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "meshprep/decimate.h"
@@ -79,6 +81,11 @@ struct ShellResult {
   std::vector<std::uint32_t> replaced_sources;
   std::size_t new_sources() const { return start.size() - 1; }
 };
+
+/// The options of a mode as `decimate --shells` names it: "union", "wrap"
+/// or "both" (the defaults otherwise); "off": none. Throws
+/// std::invalid_argument for any other name.
+std::optional<ShellOptions> shell_options_for(const std::string& mode);
 
 std::ostream& operator<<(std::ostream& os, const ShellOptions& o);
 std::ostream& operator<<(std::ostream& os, const ShellReport& r);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
+#include <tuple>
 
 #include <glm/gtc/constants.hpp>
 
@@ -153,6 +155,18 @@ TEST(Shells, AtABudgetAShellIsKeptOnlyWhereItDecimatesBetter) {
   const meshprep::DecimateResult r = meshprep::decimate(tight, budget);
   EXPECT_EQ(r.output_faces, 12u);
   EXPECT_LT(r.max_error_deg, 1e-3);
+}
+
+TEST(Shells, ModesAreNamedAsTheCommandNamesThem) {
+  EXPECT_FALSE(meshprep::shell_options_for("off").has_value());
+  for (const auto& [mode, unions, wraps] :
+       {std::tuple<const char*, bool, bool>{"union", true, false}, {"wrap", false, true}, {"both", true, true}}) {
+    const auto o = meshprep::shell_options_for(mode);
+    ASSERT_TRUE(o.has_value()) << mode;
+    EXPECT_EQ(o->unions, unions) << mode;
+    EXPECT_EQ(o->wraps, wraps) << mode;
+  }
+  EXPECT_THROW(meshprep::shell_options_for("all"), std::invalid_argument);
 }
 
 TEST(Shells, BoxesMeetingAlongAnEdgeOnlyAreLeftAsTheyWere) {
