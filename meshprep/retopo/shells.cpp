@@ -142,21 +142,8 @@ std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<std::uint3
   return groups;
 }
 
-/// A piece's faces as a soup about `origin`.
-cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin) {
-  cgal::Soup s;
-  std::unordered_map<std::uint32_t, std::uint32_t> index;
-  for (const std::uint32_t f : faces) {
-    glm::uvec3 t;
-    for (int k = 0; k < 3; ++k) {
-      const auto [it, fresh] = index.emplace(m.faces[f][k], std::uint32_t(s.positions.size()));
-      if (fresh) s.positions.push_back(m.positions[m.faces[f][k]] - origin);
-      t[k] = it->second;
-    }
-    s.faces.push_back(t);
-  }
-  return s;
-}
+/// A piece's faces as a soup about `origin` (submesh's vertices, moved).
+cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin);
 
 /// A shell made: the input faces it replaces and its surface (about origin).
 struct Shell {
@@ -273,6 +260,15 @@ Mesh submesh(const Mesh& m, const std::vector<std::uint32_t>& faces) {
   out.face_source.resize(out.faces.size());
   std::iota(out.face_source.begin(), out.face_source.end(), 0u);
   return out;
+}
+
+cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin) {
+  Mesh part = submesh(m, faces);
+  cgal::Soup s;
+  s.positions.reserve(part.positions.size());
+  for (const glm::dvec3& p : part.positions) s.positions.push_back(p - origin);
+  s.faces = std::move(part.faces);
+  return s;
 }
 
 Mesh surface_mesh(const Shell& sh) {
