@@ -4,12 +4,17 @@
 //   build/bin/panoprep_bench_between [WIDTH=1024] [STEPS=40] [STEP_M=0.02]
 // At every walk view, for the low-poly mesh and the dense one: WS-PSNR of
 // the naive choice (the nearest probe that sees the point, bilinear), of
-// panoprep's scored best probe and blend of 3, and of three oracles with the
-// same visibility: per pixel the probe whose sample is nearest the
+// panoprep's scored best probe, plain blend of 3 (unstructured-lumigraph
+// weights) and agreeing blend of 3 (the weights by agreement too,
+// blend_weights.h's defaults), and of three oracles with the same
+// visibility: per pixel the probe whose sample is nearest the
 // reference, the best blend of two probes (the weight that minimises the
 // pixel's error), and one probe a 16 x 16 tile (a choice too coarse to fit
 // the reference's noise). "closed" is the share of the naive-to-oracle gap
-// a renderer closes.
+// a renderer closes. Then the same variants scored leave-one-out at the
+// probes (as advise and score measure), to see whether that ranks them as
+// the walk views do. PANOPREP_BLEND_SWEEP=1 adds the agreement's tolerance
+// and detail factor around the defaults.
 // Popping: frames along a path across the line where the chosen probe
 // changes (between probes p0 and p1, STEPS steps of STEP_M metres); per
 // step the WS-MSE between consecutive frames of the renderer and of the
@@ -153,15 +158,29 @@ int main(int argc, char** argv) {
   const BenchScene bs = build_bench_scene(width);
   std::printf("setup: %zu reference images of %d x %d in %.1f s\n", bs.colors.size() + bs.view_refs.size(), width,
               width / 2, bs.seconds);
-  RenderOptions naive, best, blend;
+  RenderOptions naive, best, blend, agreeing;
   naive.nearest_probe = true;
   naive.filter = LookupFilter::Bilinear;
   blend.blend_k = 3;
+  blend.agreement.agree = 0;
+  agreeing.blend_k = 3;
   struct Variant {
-    const char* label;
+    std::string label;
     RenderOptions o;
   };
-  const std::vector<Variant> variants = {{"naive", naive}, {"scored best probe", best}, {"scored blend of 3", blend}};
+  std::vector<Variant> variants = {
+      {"naive", naive}, {"scored best probe", best}, {"scored blend of 3", blend}, {"agreeing blend of 3", agreeing}};
+  // PANOPREP_BLEND_SWEEP=1: the agreement's tolerance and detail factor around the defaults.
+  if (std::getenv("PANOPREP_BLEND_SWEEP"))
+    for (float agree : {0.05f, 0.1f, 0.2f})
+      for (float detail : {0.0f, 1.0f, 2.0f, 3.0f, 4.0f}) {
+        RenderOptions o = agreeing;
+        o.agreement = {agree, detail};
+        char label[64];
+        std::snprintf(label, sizeof label, "agree %.2f detail %.0f", agree, detail);
+        variants.push_back({label, o});
+      }
+  const std::size_t kShown = 4;  // naive, best, blend, agreeing: the columns of the mean line
   Camera cam;
   cam.width = width;
   for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
@@ -171,6 +190,7 @@ int main(int argc, char** argv) {
     const MultiProbeRenderer r(m->mesh, bs.layout, bs.colors, {}, setup);
     // Naive, panoprep and the oracles at every walk view.
     std::vector<double> sum(variants.size() + 3, 0.0);
+    const std::size_t no = variants.size();  // the oracles' sums follow the variants'
     for (std::size_t v = 0; v < bs.layout.views.size(); ++v) {
       cam.position = bs.layout.views[v];
       std::string line;
@@ -178,26 +198,47 @@ int main(int argc, char** argv) {
         const double q = hit_ws_psnr(r.render(cam, variants[i].o).image, bs.view_refs[v]);
         sum[i] += q / bs.layout.views.size();
         char b[64];
-        std::snprintf(b, sizeof b, "  %s %.2f", variants[i].label, q);
+        std::snprintf(b, sizeof b, "  %s %.2f", variants[i].label.c_str(), q);
         line += b;
       }
       const Oracles o = oracles(r, bs.layout, cam, bs.view_refs[v], r.render(cam, best));
       const double qb = hit_ws_psnr(o.best, bs.view_refs[v]), q2 = hit_ws_psnr(o.blend2, bs.view_refs[v]);
       const double qt = hit_ws_psnr(o.tile, bs.view_refs[v]);
-      sum[variants.size()] += qb / bs.layout.views.size();
-      sum[variants.size() + 1] += q2 / bs.layout.views.size();
-      sum[variants.size() + 2] += qt / bs.layout.views.size();
+      sum[no] += qb / bs.layout.views.size();
+      sum[no + 1] += q2 / bs.layout.views.size();
+      sum[no + 2] += qt / bs.layout.views.size();
       std::printf("between %-5s view %zu:%s  oracle probe %.2f  oracle blend of 2 %.2f  oracle probe a tile %.2f dB\n",
                   name, v, line.c_str(), qb, q2, qt);
     }
-    const double gap = sum[variants.size()] - sum[0];
+    const double gap = sum[no] - sum[0];
     std::printf(
-        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, oracle probe %.2f, oracle blend %.2f, "
-        "oracle probe a tile %.2f dB; closed of the naive-to-oracle-probe gap: best %.0f %%, blend %.0f %%; of the "
-        "gap to the tile oracle: best %.0f %%\n",
-        name, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0,
-        gap > 0 ? 100 * (sum[2] - sum[0]) / gap : 0.0,
-        sum[5] > sum[0] ? 100 * (sum[1] - sum[0]) / (sum[5] - sum[0]) : 0.0);
+        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, agreeing blend of 3 %.2f, oracle probe "
+        "%.2f, oracle blend %.2f, oracle probe a tile %.2f dB; over naive: best %+.2f, blend %+.2f, agreeing %+.2f "
+        "dB; closed of the naive-to-oracle-probe gap: best %.0f %%, agreeing %.0f %%; of the gap to the tile "
+        "oracle: best %.0f %%, agreeing %.0f %%\n",
+        name, sum[0], sum[1], sum[2], sum[3], sum[no], sum[no + 1], sum[no + 2], sum[1] - sum[0], sum[2] - sum[0],
+        sum[3] - sum[0], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0, gap > 0 ? 100 * (sum[3] - sum[0]) / gap : 0.0,
+        sum[no + 2] > sum[0] ? 100 * (sum[1] - sum[0]) / (sum[no + 2] - sum[0]) : 0.0,
+        sum[no + 2] > sum[0] ? 100 * (sum[3] - sum[0]) / (sum[no + 2] - sum[0]) : 0.0);
+    for (std::size_t i = kShown; i < no; ++i)
+      std::printf("between %-5s mean %s: %.2f dB (%+.2f over naive)\n", name, variants[i].label.c_str(), sum[i],
+                  sum[i] - sum[0]);
+    // Leave-one-out at the probes (what advise and score measure) for each
+    // variant: whether it ranks them as the walk views do.
+    std::string loo_line;
+    for (std::size_t i = 0; i < kShown; ++i) {
+      double loo = 0;
+      for (std::size_t k = 0; k < bs.layout.probes.size(); ++k) {
+        RenderOptions o = variants[i].o;
+        o.leave_out = {bs.layout.probes[k].name};
+        cam.position = bs.layout.probes[k].position;
+        loo += hit_ws_psnr(r.render(cam, o).image, bs.probe_truth[k]) / bs.layout.probes.size();
+      }
+      char b[96];
+      std::snprintf(b, sizeof b, "%s %s %.2f", i ? "," : "", variants[i].label.c_str(), loo);
+      loo_line += b;
+    }
+    std::printf("leave-one-out %-5s mean over the probes:%s dB\n", name, loo_line.c_str());
   }
   // Popping along a path across the p0 / p1 bisector (x = z), centred on
   // walk view 1. Probe images and references without ambient occlusion:
@@ -223,7 +264,8 @@ int main(int argc, char** argv) {
     RendererOptions setup;
     setup.bake_res = std::max(2048, width);
     const MultiProbeRenderer r(m->mesh, bs.layout, colors, {}, setup);
-    for (const Variant& v : variants) {
+    for (std::size_t vi = 0; vi < kShown; ++vi) {
+      const Variant& v = variants[vi];
       std::vector<Image> frames;
       std::vector<std::vector<std::int16_t>> chosen;
       for (int i = 0; i <= steps; ++i) {
@@ -261,15 +303,16 @@ int main(int argc, char** argv) {
         csv += line;
       }
       std::printf(
-          "popping %-5s %-18s %d steps of %.0f cm: largest ratio %.2f (step %d), mean %.2f; most pixels "
+          "popping %-5s %-19s %d steps of %.0f cm: largest ratio %.2f (step %d), mean %.2f; most pixels "
           "switching probe: %.1f %% at step %d, ratio there %.2f; over the switching pixels alone, largest %.2f\n",
-          name, v.label, steps, 100 * step_m, worst, worst_step, mean, 100 * most_switched, switch_step,
+          name, v.label.c_str(), steps, 100 * step_m, worst, worst_step, mean, 100 * most_switched, switch_step,
           ratio_at_switch, worst_local);
       if (const char* dir_out = std::getenv("PANOPREP_POPPING_DIR")) {
         const std::string stem = std::string(dir_out) + "/" + name + "_" +
-                                 (v.o.nearest_probe ? "naive"
-                                  : v.o.blend_k > 1 ? "blend3"
-                                                    : "best");
+                                 (v.o.nearest_probe         ? "naive"
+                                  : v.o.blend_k <= 1        ? "best"
+                                  : v.o.agreement.agree > 0 ? "agree3"
+                                                            : "blend3");
         std::filesystem::create_directories(dir_out);
         meshprep::write_file_atomic(stem + ".csv", csv);
         // Every frame with PANOPREP_POPPING_FRAMES=all, else the two around the busiest step.

@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     RenderOptions naive = opt, best = opt, blend = opt;
     naive.nearest_probe = true;
     blend.blend_k = 3;
+    blend.agreement.agree = 0;  // the plain weights; the agreeing blend is measured in panoprep_bench_between
     RenderOptions bilinear = best;
     naive.filter = bilinear.filter = LookupFilter::Bilinear;
     std::vector<Variant> variants = {{"naive nearest visible probe", naive},

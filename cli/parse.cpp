@@ -33,4 +33,16 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
+void add_agreement_options(CLI::App* sub, projector::BlendAgreement& a) {
+  sub->add_option("--blend-agree", a.agree,
+                  "With --blend K > 1: the colour distance (linear, 0-1) at which a probe disagreeing with the best "
+                  "loses weight (0: plain unstructured-lumigraph weights)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--blend-detail", a.detail,
+                  "With --blend-agree: how much the images' local detail widens that distance")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+}
+
 }  // namespace panoprep::cli

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "meshprep/util/enum_names.h"
+#include "projector/render/blend_weights.h"
 
 namespace panoprep::cli {
 
@@ -29,5 +30,9 @@ CLI::Option* add_choice(CLI::App* sub, const std::string& flag, E& value, const 
       ->default_str(meshprep::enum_name(table, value))
       ->check(CLI::IsMember(meshprep::enum_names(table)));
 }
+
+/// --blend-agree and --blend-detail: a blend's weights by how its
+/// candidates agree (projector/render/blend_weights.h), into `a`.
+void add_agreement_options(CLI::App* sub, projector::BlendAgreement& a);
 
 }  // namespace panoprep::cli

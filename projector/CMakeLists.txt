@@ -33,6 +33,7 @@ add_library(projector
   render/depth_map.cpp
   render/probe_image.cpp
   render/probe_score.cpp
+  render/blend_weights.cpp
   render/renderer.cpp
   render/materials.cpp
   render/reference.cpp

@@ -148,6 +148,12 @@ E choice(const meshprep::EnumTable<E, N>& table, const std::string& value, const
   return meshprep::enum_parse_or_throw(table, value, what);  // std::invalid_argument: UsageError
 }
 
+projector::BlendAgreement agreement_of(double agree, double detail) {
+  if (!(agree >= 0 && agree <= 10)) throw UsageError("blend_agree must be in [0, 10]");
+  if (!(detail >= 0 && detail <= 100)) throw UsageError("blend_detail must be in [0, 100]");
+  return {float(agree), float(detail)};
+}
+
 /// A Layout and where it came from (a file, or "<dict>"), for errors.
 struct PyLayout {
   projector::Layout layout;
@@ -367,8 +373,8 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
       "render",
       [](const meshprep::Mesh& mesh, const PyLayout& layout, std::optional<std::array<double, 3>> at,
          std::optional<std::string> probe, int width, const std::string& camera, int height, double fov, double yaw,
-         double pitch, const std::string& mode, const std::string& visibility, int spp, int blend,
-         const std::string& filter, std::vector<std::string> exclude, int depth_res) {
+         double pitch, const std::string& mode, const std::string& visibility, int spp, int blend, double blend_agree,
+         double blend_detail, const std::string& filter, std::vector<std::string> exclude, int depth_res) {
         if (at.has_value() == probe.has_value()) throw UsageError("give at=(x, y, z) or probe=NAME");
         projector::Camera cam;
         if (probe) {
@@ -396,6 +402,7 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
         if (spp < 1 || spp > 8) throw UsageError("spp must be in [1, 8]");
         if (blend < 1 || blend > 7) throw UsageError("blend must be in [1, 7]");
         r.spp = spp, r.blend_k = blend;
+        r.agreement = agreement_of(blend_agree, blend_detail);
         const projector::RenderResult res = run_released(py::none(), [&] {
           const projector::MultiProbeRenderer renderer(mesh, layout.layout, setup);
           return renderer.render(cam, r);
@@ -410,7 +417,8 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
       py::arg("mesh"), py::arg("layout"), py::kw_only(), py::arg("at") = py::none(), py::arg("probe") = py::none(),
       py::arg("width") = 2048, py::arg("camera") = "equirect", py::arg("height") = 0, py::arg("fov") = 90.0,
       py::arg("yaw") = 0.0, py::arg("pitch") = 0.0, py::arg("mode") = "shaded", py::arg("visibility") = "depth",
-      py::arg("spp") = 1, py::arg("blend") = 1, py::arg("filter") = "footprint",
+      py::arg("spp") = 1, py::arg("blend") = 1, py::arg("blend_agree") = projector::BlendAgreement{}.agree,
+      py::arg("blend_detail") = projector::BlendAgreement{}.detail, py::arg("filter") = "footprint",
       py::arg("exclude") = std::vector<std::string>{}, py::arg("depth_res") = 2048,
       "The multiprobe projection of the mesh from one viewpoint, as `panoprep render`: a float32 (H, W, 3) array "
       "of linear colour (equirect: H = W / 2, row 0 at the top).");
@@ -445,19 +453,22 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
   m.def(
       "score",
       [](const meshprep::Mesh& mesh, const PyLayout& layout, bool leave_one_out, const std::string& visibility,
-         int blend, const std::string& images, const py::object& progress) {
+         int blend, double blend_agree, double blend_detail, const std::string& images, const py::object& progress) {
         projector::ScoreOptions o;
         o.leave_one_out = leave_one_out;
         o.renderer.visibility = choice(projector::kVisibilityNames, visibility, "visibility");
         if (blend < 1 || blend > 7) throw UsageError("blend must be in [1, 7]");
         o.render.blend_k = blend;
+        o.render.agreement = agreement_of(blend_agree, blend_detail);
         o.images_dir = images;
         const projector::ScoreReport r =
             run_released(progress, [&] { return projector::score(mesh, layout.path, layout.layout, o); });
         return to_python(projector::score_report_json(r, "", leave_one_out));
       },
       py::arg("mesh"), py::arg("layout"), py::kw_only(), py::arg("leave_one_out") = false,
-      py::arg("visibility") = "depth", py::arg("blend") = 1, py::arg("images") = "", py::arg("progress") = py::none(),
+      py::arg("visibility") = "depth", py::arg("blend") = 1, py::arg("blend_agree") = projector::BlendAgreement{}.agree,
+      py::arg("blend_detail") = projector::BlendAgreement{}.detail, py::arg("images") = "",
+      py::arg("progress") = py::none(),
       "Renders at each probe and compares with its colour image, as `panoprep score`: the report as a dict.");
 
   m.def(

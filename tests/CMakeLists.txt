@@ -17,6 +17,7 @@ add_executable(panoprep_tests
   meshprep/toolchain_test.cpp
   render/depth_map_test.cpp
   render/scale_free_test.cpp
+  render/blend_weights_test.cpp
   render/renderer_test.cpp
   render/probe_image_test.cpp
   evaluate/metrics_test.cpp

@@ -50,6 +50,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--blend", o->r.blend_k, "Blend the best K probes (1: the best alone)")
       ->capture_default_str()
       ->check(CLI::Range(1, 7));
+  add_agreement_options(sub, o->r.agreement);
   add_choice(sub, "--filter", o->r.filter,
              "Probe image lookups (footprint: bicubic or mip-mapped to the pixel's footprint)",
              projector::kLookupFilterNames);

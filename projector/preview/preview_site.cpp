@@ -81,7 +81,8 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
               {"closer", opt.score.closer},
               {"angle", opt.score.angle},
               {"incidence", opt.score.incidence},
-              {"outside_volume", opt.score.outside_volume}}}};
+              {"outside_volume", opt.score.outside_volume}}},
+            {"agreement", {{"agree", opt.agreement.agree}, {"detail", opt.agreement.detail}}}};
   meshprep::write_mesh(mesh, (out / "mesh.glb").string());
   if (!opt.dense.empty()) {
     meshprep::write_mesh(meshprep::read_mesh(opt.dense), (out / "dense.glb").string());

@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "projector/render/blend_weights.h"
 #include "projector/render/depth_map.h"
 #include "projector/render/probe_score.h"
 
@@ -17,8 +18,9 @@ struct PreviewOptions {
   /// Depth maps a probe lacks are baked from the mesh as `panoprep render`
   /// bakes them (RendererOptions' defaults): lat-long f32 of this width.
   int depth_res = 2048;
-  DepthBias bias;      ///< the depth test's tolerance, as the renderer's
-  ScoreWeights score;  ///< the probe score's weights, as the renderer's
+  DepthBias bias;            ///< the depth test's tolerance, as the renderer's
+  ScoreWeights score;        ///< the probe score's weights, as the renderer's
+  BlendAgreement agreement;  ///< a blend's weights by agreement (blend=K), as the renderer's
 };
 
 /// What write_preview wrote.

@@ -55,7 +55,13 @@ std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
      << (o.nearest_probe ? "nearest visible probe"
          : o.blend_k > 1 ? "blend of the best "
                          : "the best probe");
-  if (!o.nearest_probe && o.blend_k > 1) os << o.blend_k;
+  if (!o.nearest_probe && o.blend_k > 1) {
+    os << o.blend_k;
+    if (o.agreement.agree > 0)
+      os << " (agreement " << o.agreement.agree << ", detail x " << o.agreement.detail << ")";
+    else
+      os << " (no agreement)";
+  }
   os << ", " << to_string(o.filter) << " lookups, score weights (angle " << o.score.angle << ", resolution "
      << o.score.resolution << ", closer " << o.score.closer << ", incidence " << o.score.incidence
      << ", outside volume " << o.score.outside_volume << ")";
@@ -467,19 +473,23 @@ bool MultiProbeRenderer::sees(Cand& c) const {
 glm::vec3 MultiProbeRenderer::blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const {
   const int k = std::min(opt.blend_k, ch.nbest);
   if (k <= 1) return lookup_color(b, i, ch.best[0], opt);
-  // Soft weights falling with the log-cost above the best, cut to zero at
-  // the next-best candidate (the unstructured-lumigraph threshold).
-  const Cand* best = ch.best;
-  const float thresh = ch.nbest > k ? best[k].cost : best[k - 1].cost + 1.0f;
-  float wsum = 0.0f;
-  glm::vec3 acc(0.0f);
+  const bool agreement = opt.agreement.agree > 0;
+  BlendCandidate cands[Choice::kMaxBest];
   for (int j = 0; j < k; ++j) {
-    const float span = std::max(thresh - best[0].cost, 1e-4f);
-    const float wj = std::max(1.0f - (best[j].cost - best[0].cost) / span, 0.0f) + (j == 0 ? 1e-3f : 0.0f);
-    acc += wj * lookup_color(b, i, best[j], opt);
-    wsum += wj;
+    const Cand& c = ch.best[j];
+    cands[j].cost = c.cost;
+    cands[j].color = lookup_color(b, i, c, opt);
+    if (agreement && opt.agreement.detail > 0) {
+      const ProbeImage& im = colors_[c.k];
+      const float lod = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], c.dist, c.cos_inc,
+                                      c.dir.x * c.dir.x + c.dir.z * c.dir.z, float(im.height()));
+      const glm::vec3 coarse = im.sample_uv_lod(c.has_uv ? c.uv : fast_latlong_uv(c.dir), std::max(lod, 0.0f) + 2.0f);
+      const glm::vec3 d = glm::clamp(cands[j].color, 0.0f, 1.0f) - glm::clamp(coarse, 0.0f, 1.0f);
+      cands[j].detail = glm::dot(d, d);
+    }
   }
-  return wsum > 0 ? acc / wsum : lookup_color(b, i, best[0], opt);
+  const float threshold = ch.nbest > k ? ch.best[k].cost : ch.best[k - 1].cost + 1.0f;
+  return blend_colors(cands, k, threshold, opt.agreement);
 }
 
 void MultiProbeRenderer::fall_back(const Hit& h, const glm::dvec3& p, Sample& s) const {

@@ -11,7 +11,9 @@
 //   the point (1 without volumes; `outside_volume` when it has some but none
 //   contains it).
 //   Blending weights fall linearly with the cost above the best, reaching
-//   zero at the next-best candidate (the unstructured-lumigraph threshold).
+//   zero at the next-best candidate (the unstructured-lumigraph threshold),
+//   and with a candidate's colour disagreeing with the best's where the
+//   images are smooth (blend_weights.h).
 //
 // Build once, render many views: the Embree scene, probe images and depth
 // maps are made in the constructor. render() is thread-safe and its output
@@ -29,6 +31,7 @@
 #include "projector/image/image.h"
 #include "projector/raytrace/camera.h"
 #include "projector/raytrace/ray_scene.h"
+#include "projector/render/blend_weights.h"
 #include "projector/render/depth_map.h"
 #include "projector/render/probe_image.h"
 #include "projector/render/probe_score.h"
@@ -84,8 +87,9 @@ struct RendererOptions {
 /// What each render may change.
 struct RenderOptions {
   ViewMode mode = ViewMode::Shaded;
-  int spp = 1;      ///< samples per pixel along each axis (spp x spp, stratified)
-  int blend_k = 1;  ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
+  int spp = 1;               ///< samples per pixel along each axis (spp x spp, stratified)
+  int blend_k = 1;           ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
+  BlendAgreement agreement;  ///< a blend's weights by how its candidates agree (blend_weights.h)
   LookupFilter filter = LookupFilter::Footprint;  ///< lookups in the chosen probes' images (probe_image.h)
   bool nearest_probe = false;  ///< the naive choice: the nearest visible probe, no score (for comparisons)
   ScoreWeights score;

@@ -179,10 +179,15 @@ def test_render_and_bake(sample, tmp_path):
     img = panoprep.render(simple, baked, at=layout.views[0], width=128)
     assert img.dtype == np.float32 and img.shape == (64, 128, 3)
     assert np.isfinite(img).all() and img.max() > 0
+    # A blend of three with and without agreement: both finite, and not the same image.
+    agreeing = panoprep.render(simple, baked, at=layout.views[0], width=128, blend=3)
+    plain = panoprep.render(simple, baked, at=layout.views[0], width=128, blend=3, blend_agree=0)
+    assert np.isfinite(agreeing).all() and not np.array_equal(agreeing, plain)
     index = panoprep.render(simple, baked, probe=layout.probe_names[0], width=128, mode="probe-index")
     assert not np.array_equal(index, img)
     for kwargs, message in [({}, "at="), ({"at": (0, 1, 0), "mode": "fancy"}, "mode: 'fancy'"),
-                            ({"probe": "nobody"}, "no probe is named"), ({"at": (0, 1, 0), "width": 127}, "even")]:
+                            ({"probe": "nobody"}, "no probe is named"), ({"at": (0, 1, 0), "width": 127}, "even"),
+                            ({"at": (0, 1, 0), "blend": 2, "blend_agree": -1}, "blend_agree")]:
         with pytest.raises(panoprep.UsageError, match=message):
             panoprep.render(simple, baked, **kwargs)
     with pytest.raises(panoprep.UsageError, match="faces=N"):

@@ -366,3 +366,46 @@ TEST(FallbackAuthoring, UnseenFacesGetTheDenseColourSeenOnesTheirProbe) {
   // Its -X side faces away from the probe and down at the other: unseen, flat.
   EXPECT_EQ(r.mesh.colors[r.mesh.faces[32 + 8].x].a, 1.0f);
 }
+
+TEST(Renderer, AnAgreeingBlendDropsTheGhostOfAProbeThatSeesSomethingElse) {
+  // Probe A (near the camera) and probe B both see the divided plaza's left
+  // half; B's image holds a dark band (a thing the mesh lacks, in front of
+  // the surface) across its whole lower half. A plain blend of two mixes
+  // the band in; an agreeing blend gives A's colour wherever A is the best.
+  const meshprep::Mesh m = divided_plaza();
+  const Layout l = testutil::layout_of({{-2.5, 1.7, -1.5}, {-6, 1.7, 3}});
+  Image ghost = flat_image(128, {0.5f, 0.5f, 0.5f});
+  for (int y = ghost.height / 2; y < ghost.height; ++y)
+    for (int x = 0; x < ghost.width; ++x) std::fill(ghost.at(x, y), ghost.at(x, y) + 3, 0.05f);
+  const std::vector<ProbeImage> colors = {ProbeImage(flat_image(128, {0.5f, 0.5f, 0.5f})), ProbeImage(ghost)};
+  RendererOptions setup;
+  setup.bake_res = 512;
+  const MultiProbeRenderer r(m, l, colors, {}, setup);
+  Camera cam;
+  cam.position = {-2, 1.6, -1};
+  cam.width = 128;
+  RenderOptions plain, agreeing;
+  plain.blend_k = agreeing.blend_k = 2;
+  plain.agreement.agree = 0;
+  const RenderResult a = r.render(cam, plain), b = r.render(cam, agreeing);
+  // Where the plain blend is darkened by a third or more, B's lookup is deep
+  // in the band; along the band's edge B's lookups hold detail, which
+  // widens the tolerance, so there the band counts in part.
+  int a_won = 0, ghosted = 0, kept = 0, dropped = 0;
+  double dark_plain = 0, dark_agreeing = 0;
+  for (std::size_t i = 0; i < b.probe.size(); ++i) {
+    if (b.probe[i] != 0 || b.fallback[i] != Fallback::None) continue;
+    ++a_won;
+    kept += std::abs(a.image.pixels[i * 4] - 0.5f) < 1e-3f;
+    if (a.image.pixels[i * 4] > 0.35f) continue;
+    ++ghosted;
+    dropped += std::abs(b.image.pixels[i * 4] - 0.5f) < 1e-3f;
+    dark_plain += 0.5f - a.image.pixels[i * 4];
+    dark_agreeing += 0.5f - b.image.pixels[i * 4];
+  }
+  EXPECT_GT(a_won, 1000);
+  EXPECT_GT(ghosted, a_won / 10) << "the plain blend shows B's band where A is best";
+  EXPECT_GE(dropped, 0.75 * ghosted);
+  EXPECT_LT(dark_agreeing, 0.1 * dark_plain);
+  EXPECT_GT(kept, 100) << "where B sees the surface the plain blend is A's colour too";
+}

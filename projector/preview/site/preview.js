@@ -238,6 +238,8 @@ class Preview {
     gl.uniform3fv(u.uEye, eye);
     gl.uniform1i(u.uMode, this.mode);
     gl.uniform1i(u.uBlend, this.blend);
+    const a = s.agreement || {agree: 0, detail: 0};
+    gl.uniform2f(u.uAgreement, a.agree, a.detail);
     gl.uniform1i(u.uSelectedProbe, this.selected);
     gl.activeTexture(gl.TEXTURE0);
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, this.depthTex);

@@ -71,6 +71,7 @@ uniform float uPixelAngle;  // pinhole: a pixel's angle (radians); <= 0: equirec
 uniform float uEquirectWidth;
 uniform int uMode;  // 0 shaded, 1 probe-index, 2 visible-count, 3 incidence, 4 uv, 5 fallback, 6 probe coverage
 uniform int uBlend;  // 1: the best probe; k > 1 (<= MAX_BLEND): a soft blend of the best k
+uniform vec2 uAgreement;  // a blend's weights by how its candidates agree: (agree, detail), blend_weights.h
 uniform int uSelectedProbe;  // probe coverage mode
 
 in vec3 vPos;
@@ -187,12 +188,24 @@ float influenceCost(int k, vec3 p) {
 
 // The probe's colour at the footprint-matched level of detail: log2 of the
 // footprint's side in texels (renderer.cpp footprint_lod()).
-vec3 probeLookup(int k, vec3 d, float dist, float cosInc, float t, float cosView, float pixelAngle) {
-  vec2 uv = latlongUv(d);
+float probeLod(vec3 d, float dist, float cosInc, float t, float cosView, float pixelAngle) {
   float cos2Lat = max(d.x * d.x + d.z * d.z, 1.0 / (uColorHeight * uColorHeight));
   float ratio = pixelAngle * t * sqrt(max(cosInc, 0.05) / cosView) / dist * (uColorHeight / PI);
-  float lod = log2(ratio) - 0.25 * log2(cos2Lat);
-  return textureLod(uColor, vec3(uv, float(k)), max(lod, 0.0)).rgb;
+  return max(log2(ratio) - 0.25 * log2(cos2Lat), 0.0);
+}
+
+vec3 probeLookup(int k, vec3 d, float dist, float cosInc, float t, float cosView, float pixelAngle) {
+  return textureLod(uColor, vec3(latlongUv(d), float(k)), probeLod(d, dist, cosInc, t, cosView, pixelAngle)).rgb;
+}
+
+// The lookup's colour and its local detail: |colour - the lookup two levels
+// coarser|^2, colours clamped to [0, 1] (blend_weights.h).
+vec4 probeLookupDetail(int k, vec3 d, float dist, float cosInc, float t, float cosView, float pixelAngle) {
+  vec3 uvw = vec3(latlongUv(d), float(k));
+  float lod = probeLod(d, dist, cosInc, t, cosView, pixelAngle);
+  vec3 c = textureLod(uColor, uvw, lod).rgb;
+  vec3 e = clamp(c, 0.0, 1.0) - clamp(textureLod(uColor, uvw, lod + 2.0).rgb, 0.0, 1.0);
+  return vec4(c, dot(e, e));
 }
 
 void main() {
@@ -258,14 +271,23 @@ void main() {
       color = probeLookup(best, bestDir, cDist[0], bestCos, t, cosView, pixelAngle);
     } else {
       // Soft weights falling with the log-cost above the best, cut to zero at
-      // the next-best candidate (the unstructured-lumigraph threshold).
+      // the next-best candidate (the unstructured-lumigraph threshold), and
+      // with a candidate's disagreement with the best (blend_weights.h).
       float thresh = nbest > kb ? cCost[kb] : cCost[kb - 1] + 1.0;
       float span = max(thresh - cCost[0], 1e-4), wsum = 0.0;
       vec3 acc = vec3(0.0);
+      vec4 first = vec4(0.0);
       for (int j = 0; j < MAX_BLEND; ++j) {
         if (j >= kb) break;
         float w = max(1.0 - (cCost[j] - cCost[0]) / span, 0.0) + (j == 0 ? 1e-3 : 0.0);
-        acc += w * probeLookup(cProbe[j], cDir[j], cDist[j], cCos[j], t, cosView, pixelAngle);
+        vec4 c = probeLookupDetail(cProbe[j], cDir[j], cDist[j], cCos[j], t, cosView, pixelAngle);
+        if (j == 0) first = c;
+        if (j > 0 && uAgreement.x > 0.0) {
+          vec3 e = clamp(c.rgb, 0.0, 1.0) - clamp(first.rgb, 0.0, 1.0);
+          float tol2 = uAgreement.x * uAgreement.x + uAgreement.y * uAgreement.y * (first.a + c.a);
+          w *= exp(-dot(e, e) / tol2);
+        }
+        acc += w * c.rgb;
         wsum += w;
       }
       color = acc / wsum;
