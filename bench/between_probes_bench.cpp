@@ -167,9 +167,13 @@ int main(int argc, char** argv) {
   struct Variant {
     std::string label;
     RenderOptions o;
+    bool scene_depth = false;  ///< with the probes' scene depth maps (of the dense mesh)
   };
-  std::vector<Variant> variants = {
-      {"naive", naive}, {"scored best probe", best}, {"scored blend of 3", blend}, {"agreeing blend of 3", agreeing}};
+  std::vector<Variant> variants = {{"naive", naive},
+                                   {"scored best probe", best},
+                                   {"scored blend of 3", blend},
+                                   {"agreeing blend of 3", agreeing},
+                                   {"agreeing, scene depth", agreeing, true}};
   // PANOPREP_BLEND_SWEEP=1: the agreement's tolerance and detail factor around the defaults.
   if (std::getenv("PANOPREP_BLEND_SWEEP"))
     for (float agree : {0.05f, 0.1f, 0.2f})
@@ -180,14 +184,23 @@ int main(int argc, char** argv) {
         std::snprintf(label, sizeof label, "agree %.2f detail %.0f", agree, detail);
         variants.push_back({label, o});
       }
-  const std::size_t kShown = 4;  // naive, best, blend, agreeing: the columns of the mean line
+  const std::size_t kShown = 5;  // the columns of the mean line
   Camera cam;
   cam.width = width;
+  RendererOptions setup;
+  setup.bake_res = std::max(2048, width);
+  // The offline render's own depth: the dense mesh's, at the depth maps' width.
+  std::vector<DepthMap> scene_depths;
+  {
+    const RayScene dense_scene(bs.dense.mesh);
+    for (const Probe& p : bs.layout.probes)
+      scene_depths.push_back(bake_depth(dense_scene, p.position, DepthKind::LatLong, setup.bake_res));
+  }
   for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
     const char* name = m == &bs.low ? "low" : "dense";
-    RendererOptions setup;
-    setup.bake_res = std::max(2048, width);
-    const MultiProbeRenderer r(m->mesh, bs.layout, bs.colors, {}, setup);
+    const MultiProbeRenderer plain_r(m->mesh, bs.layout, bs.colors, {}, setup);
+    const MultiProbeRenderer depth_r(m->mesh, bs.layout, bs.colors, {}, setup, scene_depths);
+    auto renderer = [&](const Variant& v) -> const MultiProbeRenderer& { return v.scene_depth ? depth_r : plain_r; };
     // Naive, panoprep and the oracles at every walk view.
     std::vector<double> sum(variants.size() + 3, 0.0);
     const std::size_t no = variants.size();  // the oracles' sums follow the variants'
@@ -195,13 +208,13 @@ int main(int argc, char** argv) {
       cam.position = bs.layout.views[v];
       std::string line;
       for (std::size_t i = 0; i < variants.size(); ++i) {
-        const double q = hit_ws_psnr(r.render(cam, variants[i].o).image, bs.view_refs[v]);
+        const double q = hit_ws_psnr(renderer(variants[i]).render(cam, variants[i].o).image, bs.view_refs[v]);
         sum[i] += q / bs.layout.views.size();
         char b[64];
         std::snprintf(b, sizeof b, "  %s %.2f", variants[i].label.c_str(), q);
         line += b;
       }
-      const Oracles o = oracles(r, bs.layout, cam, bs.view_refs[v], r.render(cam, best));
+      const Oracles o = oracles(plain_r, bs.layout, cam, bs.view_refs[v], plain_r.render(cam, best));
       const double qb = hit_ws_psnr(o.best, bs.view_refs[v]), q2 = hit_ws_psnr(o.blend2, bs.view_refs[v]);
       const double qt = hit_ws_psnr(o.tile, bs.view_refs[v]);
       sum[no] += qb / bs.layout.views.size();
@@ -212,14 +225,13 @@ int main(int argc, char** argv) {
     }
     const double gap = sum[no] - sum[0];
     std::printf(
-        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, agreeing blend of 3 %.2f, oracle probe "
-        "%.2f, oracle blend %.2f, oracle probe a tile %.2f dB; over naive: best %+.2f, blend %+.2f, agreeing %+.2f "
-        "dB; closed of the naive-to-oracle-probe gap: best %.0f %%, agreeing %.0f %%; of the gap to the tile "
-        "oracle: best %.0f %%, agreeing %.0f %%\n",
-        name, sum[0], sum[1], sum[2], sum[3], sum[no], sum[no + 1], sum[no + 2], sum[1] - sum[0], sum[2] - sum[0],
-        sum[3] - sum[0], gap > 0 ? 100 * (sum[1] - sum[0]) / gap : 0.0, gap > 0 ? 100 * (sum[3] - sum[0]) / gap : 0.0,
-        sum[no + 2] > sum[0] ? 100 * (sum[1] - sum[0]) / (sum[no + 2] - sum[0]) : 0.0,
-        sum[no + 2] > sum[0] ? 100 * (sum[3] - sum[0]) / (sum[no + 2] - sum[0]) : 0.0);
+        "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, agreeing blend of 3 %.2f, agreeing with "
+        "scene depth %.2f, oracle probe %.2f, oracle blend %.2f, oracle probe a tile %.2f dB; over naive: best "
+        "%+.2f, blend %+.2f, agreeing %+.2f, with scene depth %+.2f dB; of the gap to the tile oracle: best %.0f %%, "
+        "agreeing %.0f %%, with scene depth %.0f %%\n",
+        name, sum[0], sum[1], sum[2], sum[3], sum[4], sum[no], sum[no + 1], sum[no + 2], sum[1] - sum[0],
+        sum[2] - sum[0], sum[3] - sum[0], sum[4] - sum[0], 100 * (sum[1] - sum[0]) / (sum[no + 2] - sum[0]),
+        100 * (sum[3] - sum[0]) / (sum[no + 2] - sum[0]), 100 * (sum[4] - sum[0]) / (sum[no + 2] - sum[0]));
     for (std::size_t i = kShown; i < no; ++i)
       std::printf("between %-5s mean %s: %.2f dB (%+.2f over naive)\n", name, variants[i].label.c_str(), sum[i],
                   sum[i] - sum[0]);
@@ -232,7 +244,7 @@ int main(int argc, char** argv) {
         RenderOptions o = variants[i].o;
         o.leave_out = {bs.layout.probes[k].name};
         cam.position = bs.layout.probes[k].position;
-        loo += hit_ws_psnr(r.render(cam, o).image, bs.probe_truth[k]) / bs.layout.probes.size();
+        loo += hit_ws_psnr(renderer(variants[i]).render(cam, o).image, bs.probe_truth[k]) / bs.layout.probes.size();
       }
       char b[96];
       std::snprintf(b, sizeof b, "%s %s %.2f", i ? "," : "", variants[i].label.c_str(), loo);
@@ -261,16 +273,15 @@ int main(int argc, char** argv) {
   }
   for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
     const char* name = m == &bs.low ? "low" : "dense";
-    RendererOptions setup;
-    setup.bake_res = std::max(2048, width);
-    const MultiProbeRenderer r(m->mesh, bs.layout, colors, {}, setup);
+    const MultiProbeRenderer plain_r(m->mesh, bs.layout, colors, {}, setup);
+    const MultiProbeRenderer depth_r(m->mesh, bs.layout, colors, {}, setup, scene_depths);
     for (std::size_t vi = 0; vi < kShown; ++vi) {
       const Variant& v = variants[vi];
       std::vector<Image> frames;
       std::vector<std::vector<std::int16_t>> chosen;
       for (int i = 0; i <= steps; ++i) {
         cam.position = mid + dir * ((i - 0.5 * steps) * step_m);
-        RenderResult res = r.render(cam, v.o);
+        RenderResult res = (v.scene_depth ? depth_r : plain_r).render(cam, v.o);
         frames.push_back(std::move(res.image));
         chosen.push_back(std::move(res.probe));
       }
@@ -311,6 +322,7 @@ int main(int argc, char** argv) {
         const std::string stem = std::string(dir_out) + "/" + name + "_" +
                                  (v.o.nearest_probe         ? "naive"
                                   : v.o.blend_k <= 1        ? "best"
+                                  : v.scene_depth           ? "agree3depth"
                                   : v.o.agreement.agree > 0 ? "agree3"
                                                             : "blend3");
         std::filesystem::create_directories(dir_out);

@@ -353,8 +353,9 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
   m.def(
       "bake_depth",
       [](const meshprep::Mesh& mesh, const PyLayout& layout, const std::string& out_dir, const std::string& kind,
-         int res, const std::string& encoding, const py::object& progress) {
+         int res, const std::string& encoding, bool scene_depth, const py::object& progress) {
         projector::BakeDepthOptions o;
+        o.scene_depth = scene_depth;
         o.kind = choice(projector::kDepthKindNames, kind, "kind");
         o.encoding = choice(projector::kDepthEncodingNames, encoding, "encoding");
         o.res = res > 0 ? res : projector::default_depth_res(o.kind);
@@ -365,9 +366,10 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
         return PyLayout{std::move(baked), out_dir + "/layout.json"};
       },
       py::arg("mesh"), py::arg("layout"), py::arg("out_dir"), py::kw_only(), py::arg("kind") = "latlong",
-      py::arg("res") = 0, py::arg("encoding") = "f32", py::arg("progress") = py::none(),
-      "One depth map a probe into out_dir, as `panoprep bake-depth`; returns the layout pointing at them "
-      "(also written as out_dir/layout.json).");
+      py::arg("res") = 0, py::arg("encoding") = "f32", py::arg("scene_depth") = false, py::arg("progress") = py::none(),
+      "One depth map a probe into out_dir, as `panoprep bake-depth` (with scene_depth=True, as its --scene-depth: "
+      "the maps of the scene the colour images show); returns the layout pointing at them (also written as "
+      "out_dir/layout.json).");
 
   m.def(
       "render",

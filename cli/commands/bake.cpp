@@ -23,6 +23,9 @@ Command add_bake_depth_command(CLI::App& app) {
       ->check(CLI::Range(8, 32768));
   add_choice(sub, "--kind", o->bake.kind, "Map kind", projector::kDepthKindNames);
   add_choice(sub, "--encoding", o->bake.encoding, "Encoding", projector::kDepthEncodingNames);
+  sub->add_flag("--scene-depth", o->bake.scene_depth,
+                "MESH is the scene the colour images show (the dense mesh): the layout's scene_depth points at "
+                "the maps, its depth maps are kept");
   add_verbosity_flags(sub);
   return {sub, [o]() {
             projector::BakeDepthOptions opt = o->bake;
@@ -36,7 +39,8 @@ Command add_bake_depth_command(CLI::App& app) {
             } catch (const std::invalid_argument& e) {  // the encoding cannot hold the scene
               throw UsageError(e.what());
             }
-            std::printf("%zu depth maps and layout.json in %s\n", layout.probes.size(), o->out_dir.c_str());
+            std::printf("%zu %s maps and layout.json in %s\n", layout.probes.size(),
+                        opt.scene_depth ? "scene depth" : "depth", o->out_dir.c_str());
             return kOk;
           }};
 }

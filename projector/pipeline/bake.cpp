@@ -30,7 +30,7 @@ Layout bake_depth_maps(const meshprep::Mesh& mesh, const Layout& layout, const s
     Probe& p = out.probes[i];
     const std::string path = (fs::path(out_dir) / (p.name + depth_file_extension(opt.encoding))).string();
     write_depth_map(path, maps[i], opt.encoding);
-    p.depth = fs::absolute(path).string();
+    (opt.scene_depth ? p.scene_depth : p.depth) = fs::absolute(path).string();
   }
   write_layout((fs::path(out_dir) / "layout.json").string(), out);
   return out;

@@ -16,10 +16,14 @@ struct BakeDepthOptions {
   DepthKind kind = DepthKind::LatLong;
   int res = 2048;  ///< lat-long width (height res/2), or cube face size
   DepthEncoding encoding = DepthEncoding::F32;
+  /// The maps are of the scene the colour images show (e.g. the dense
+  /// mesh): the layout's "scene_depth" points at them, "depth" is kept.
+  bool scene_depth = false;
 };
 
 /// `out_dir`/<probe>.exr (or .png for u16/rgba8) for every probe, and
-/// `out_dir`/layout.json with each probe's "depth" pointing at its map.
+/// `out_dir`/layout.json with each probe's "depth" (or "scene_depth")
+/// pointing at its map.
 /// Throws std::invalid_argument naming the probe and the distance when the
 /// encoding cannot hold a map (encoding_range_problem()); then nothing is
 /// written.

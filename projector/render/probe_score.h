@@ -26,6 +26,13 @@ struct ScoreWeights {
   double closer = 0.25;     ///< per e-fold of footprint ratio, for a sharper one (a gain)
   double incidence = 0.0;   ///< for a grazing probe (cos = 0); the footprint already counts incidence
   double outside_volume = 0.25;
+  /// For a probe whose image shows another surface at the point: its scene
+  /// depth (Probe::scene_depth) differs from the point's distance by more
+  /// than `other_surface_tolerance` of it (a thing the mesh lacks stands in
+  /// front, or the mesh stands in front of the surface). Only where a probe
+  /// has a scene depth map.
+  double other_surface = 1.0;
+  double other_surface_tolerance = 0.1;
 };
 
 /// Probe positions (relative to the scene's origin, in float) and constants,

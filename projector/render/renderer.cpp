@@ -64,7 +64,8 @@ std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
   }
   os << ", " << to_string(o.filter) << " lookups, score weights (angle " << o.score.angle << ", resolution "
      << o.score.resolution << ", closer " << o.score.closer << ", incidence " << o.score.incidence
-     << ", outside volume " << o.score.outside_volume << ")";
+     << ", outside volume " << o.score.outside_volume << ", other surface " << o.score.other_surface << " beyond "
+     << o.score.other_surface_tolerance << ")";
   if (!o.leave_out.empty()) {
     os << ", leaving out";
     for (const std::string& e : o.leave_out) os << " " << e;
@@ -123,6 +124,7 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
   scene_ = std::make_unique<RayScene>(mesh_);
   colors_.resize(layout_.probes.size());
   depths_.resize(layout_.probes.size());
+  scene_depths_.resize(layout_.probes.size());
   for (std::size_t i = 0; i < layout_.probes.size(); ++i) {
     const Probe& p = layout_.probes[i];
     if (std::find(opt.exclude.begin(), opt.exclude.end(), p.name) != opt.exclude.end()) continue;
@@ -130,6 +132,7 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
       colors_[i] = ProbeImage(color_at_width(read_image(p.color), opt.color_width, p.color));
     else
       meshprep::log::warn("probe " + p.name + " has no colour image: it cannot colour anything");
+    if (!p.scene_depth.empty()) scene_depths_[i] = read_depth_map(p.scene_depth);
     if (opt.visibility == Visibility::Depth) {
       if (!p.depth.empty()) {
         depths_[i] = read_depth_map(p.depth);
@@ -147,12 +150,19 @@ MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout&
 }
 
 MultiProbeRenderer::MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, std::vector<ProbeImage> colors,
-                                       std::vector<DepthMap> depths, const RendererOptions& opt)
-    : mesh_(mesh), layout_(layout), setup_(opt), colors_(std::move(colors)), depths_(std::move(depths)) {
+                                       std::vector<DepthMap> depths, const RendererOptions& opt,
+                                       std::vector<DepthMap> scene_depths)
+    : mesh_(mesh),
+      layout_(layout),
+      setup_(opt),
+      colors_(std::move(colors)),
+      depths_(std::move(depths)),
+      scene_depths_(std::move(scene_depths)) {
   const meshprep::Timer t0;
   scene_ = std::make_unique<RayScene>(mesh_);
   colors_.resize(layout_.probes.size());
   depths_.resize(layout_.probes.size());
+  scene_depths_.resize(layout_.probes.size());
   if (opt.visibility == Visibility::Depth)
     for (std::size_t i = 0; i < layout_.probes.size(); ++i)
       if (depths_[i].distance.empty())
@@ -181,6 +191,8 @@ void MultiProbeRenderer::init() {
     any_volumes_ = any_volumes_ || has_volumes_.back();
     probe_height_.push_back(float(std::max(colors_[k].height(), 1)));
   }
+  any_scene_depth_ =
+      std::any_of(scene_depths_.begin(), scene_depths_.end(), [](const DepthMap& d) { return !d.distance.empty(); });
 }
 
 std::vector<char> MultiProbeRenderer::active_probes(const RenderOptions& opt) const {
@@ -199,6 +211,7 @@ std::size_t MultiProbeRenderer::probe_memory_bytes() const {
   std::size_t b = 0;
   for (const auto& c : colors_) b += c.bytes();
   for (const auto& d : depths_) b += d.distance.size() * sizeof(float);
+  for (const auto& d : scene_depths_) b += d.distance.size() * sizeof(float);
   return b;
 }
 
@@ -263,7 +276,8 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
                ProbeScores{sc, sc + plane, sc + 2 * plane, sc + 3 * plane, sc + 4 * plane, sc + 5 * plane},
                Batch::kMax);
   const bool fast = opt.mode == ViewMode::Shaded && opt.blend_k <= 1 && !opt.nearest_probe &&
-                    setup_.visibility == Visibility::Depth && !any_volumes_;
+                    setup_.visibility == Visibility::Depth && !any_volumes_ &&
+                    !(any_scene_depth_ && opt.score.other_surface != 0);
   if (!fast) {
     for (int i = 0; i < b.n; ++i) b.out[i] = finish(b, i, opt, active, usable);
     return;
@@ -432,7 +446,10 @@ MultiProbeRenderer::Choice MultiProbeRenderer::choose_visible(const Batch& b, in
   constexpr int S = Batch::kMax;
   const float* dist_a = b.scores.get() + i;
   const float *cos_a = dist_a + plane, *dx_a = cos_a + 2 * plane, *dy_a = dx_a + plane, *dz_a = dy_a + plane;
-  const bool count_all = opt.mode == ViewMode::VisibleCount;
+  // A probe's image that shows another surface costs more once it is found
+  // visible, which may reorder the candidates: then every probe is tested.
+  const bool reorder = any_scene_depth_ && opt.score.other_surface != 0 && !opt.nearest_probe;
+  const bool count_all = opt.mode == ViewMode::VisibleCount || reorder;
   const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, Choice::kMaxBest) : 1;  // + 1: the ULR threshold
   Choice ch;
   // By selection (usually the first or second is visible, so a full sort
@@ -453,9 +470,29 @@ MultiProbeRenderer::Choice MultiProbeRenderer::choose_visible(const Batch& b, in
     c.has_uv = false;
     if (!sees(c)) continue;
     ++ch.visible;
-    if (ch.nbest < want && std::isfinite(c.cost)) ch.best[ch.nbest++] = c;
+    if (!reorder) {
+      if (ch.nbest < want && std::isfinite(c.cost)) ch.best[ch.nbest++] = c;
+      continue;
+    }
+    if (shows_other_surface(c, opt)) c.cost += static_cast<float>(opt.score.other_surface);
+    if (!std::isfinite(c.cost)) continue;
+    // Insertion in order of cost (ties: the earlier, i.e. the lower key), at most `want`.
+    int at = ch.nbest;
+    while (at > 0 && ch.best[at - 1].cost > c.cost) --at;
+    if (at >= want) continue;
+    for (int j = std::min(ch.nbest, want - 1); j > at; --j) ch.best[j] = ch.best[j - 1];
+    ch.best[at] = c;
+    ch.nbest = std::min(ch.nbest + 1, want);
   }
   return ch;
+}
+
+bool MultiProbeRenderer::shows_other_surface(const Cand& c, const RenderOptions& opt) const {
+  const DepthMap& sd = scene_depths_[c.k];
+  if (sd.distance.empty()) return false;
+  const float ratio = sd.lookup(c.dir) / c.dist;  // +inf: the image shows no surface there
+  const float tol = static_cast<float>(opt.score.other_surface_tolerance);
+  return !(ratio >= 1.0f - tol && ratio <= 1.0f + tol);
 }
 
 bool MultiProbeRenderer::sees(Cand& c) const {

@@ -9,7 +9,9 @@
 // Score (probe_score.h): a log-cost per visible probe, lowest wins, minus
 //   ln(influence): the largest weight of the probe's volumes that contain
 //   the point (1 without volumes; `outside_volume` when it has some but none
-//   contains it).
+//   contains it), plus `other_surface` where the probe's scene depth map
+//   (Probe::scene_depth, the offline render's own depth) says its image
+//   shows another surface than the mesh's point.
 //   Blending weights fall linearly with the cost above the best, reaching
 //   zero at the next-best candidate (the unstructured-lumigraph threshold),
 //   and with a candidate's colour disagreeing with the best's where the
@@ -124,8 +126,11 @@ class MultiProbeRenderer {
   MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, const RendererOptions& opt = {});
   /// With probe images and depth maps given directly (for tests and the
   /// benchmark); maps may be empty when visibility is ray.
+  /// `scene_depths` (per probe, may be empty or shorter) stand for the
+  /// layout's scene depth maps.
   MultiProbeRenderer(const meshprep::Mesh& mesh, const Layout& layout, std::vector<ProbeImage> colors,
-                     std::vector<DepthMap> depths, const RendererOptions& opt = {});
+                     std::vector<DepthMap> depths, const RendererOptions& opt = {},
+                     std::vector<DepthMap> scene_depths = {});
   ~MultiProbeRenderer();
 
   /// One image from `cam`, with the constructor's visibility and probes.
@@ -163,6 +168,8 @@ class MultiProbeRenderer {
   Choice choose_visible(const Batch& b, int i, const RenderOptions& opt, std::uint64_t* keys) const;
   /// Whether probe c.k sees its point (sets c.uv for lat-long maps).
   bool sees(Cand& c) const;
+  /// Whether probe c.k's image shows another surface than its point (by its scene depth map).
+  bool shows_other_surface(const Cand& c, const RenderOptions& opt) const;
   /// The best probe's colour, or the soft blend of the best k.
   glm::vec3 blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const;
   /// No probe sees the point: the global probe, the vertex-alpha probe, the
@@ -180,6 +187,8 @@ class MultiProbeRenderer {
   std::unique_ptr<RayScene> scene_;
   std::vector<ProbeImage> colors_;
   std::vector<DepthMap> depths_;
+  std::vector<DepthMap> scene_depths_;  ///< per probe (empty: none)
+  bool any_scene_depth_ = false;
   int global_probe_ = -1;
   ProbeSoA probes_;                ///< positions relative to the scene origin
   std::vector<char> has_volumes_;  ///< per probe

@@ -73,7 +73,7 @@ Layout parse_layout(const nlohmann::json& j, const std::string& path) {
   for (std::size_t i = 0; i < j["probes"].size(); ++i) {
     const json& pj = j["probes"][i];
     const std::string where = "probes[" + std::to_string(i) + "]";
-    p.only_keys(pj, where, {"name", "position", "weight", "color", "depth", "volumes"});
+    p.only_keys(pj, where, {"name", "position", "weight", "color", "depth", "scene_depth", "volumes"});
     if (!pj.contains("name")) p.fail(where, "has no name");
     if (!pj.contains("position")) p.fail(where, "has no position");
     Probe pr;
@@ -84,6 +84,7 @@ Layout parse_layout(const nlohmann::json& j, const std::string& path) {
     if (pj.contains("weight")) pr.weight = p.number(pj["weight"], where + ".weight");
     if (pj.contains("color")) pr.color = p.resolve(p.string(pj["color"], where + ".color"));
     if (pj.contains("depth")) pr.depth = p.resolve(p.string(pj["depth"], where + ".depth"));
+    if (pj.contains("scene_depth")) pr.scene_depth = p.resolve(p.string(pj["scene_depth"], where + ".scene_depth"));
     if (pj.contains("volumes")) {
       if (!pj["volumes"].is_array()) p.fail(where + ".volumes", "must be an array");
       for (std::size_t k = 0; k < pj["volumes"].size(); ++k)
@@ -121,6 +122,7 @@ Layout scaled_and_moved(const Layout& layout, double scale, const glm::dvec3& of
   for (Probe& p : l.probes) {
     p.position = map(p.position);
     p.depth.clear();
+    p.scene_depth.clear();
     for (Volume& v : p.volumes) v = map_volume(v);
   }
   for (glm::dvec3& v : l.views) v = map(v);
@@ -146,6 +148,7 @@ nlohmann::json layout_json(const Layout& l, const std::string& base_dir) {
     json pj = {{"name", pr.name}, {"position", v3(pr.position)}, {"weight", pr.weight}};
     if (!pr.color.empty()) pj["color"] = rel(pr.color);
     if (!pr.depth.empty()) pj["depth"] = rel(pr.depth);
+    if (!pr.scene_depth.empty()) pj["scene_depth"] = rel(pr.scene_depth);
     if (!pr.volumes.empty()) {
       pj["volumes"] = json::array();
       for (const Volume& v : pr.volumes)

@@ -28,6 +28,10 @@ struct Probe {
   double weight = 1.0;  ///< default 1
   std::string color;    ///< 360 colour image, absolute or relative to the cwd (resolved at load); empty = none
   std::string depth;    ///< depth map, likewise; empty = none
+  /// The depth of the scene the colour image was rendered from (the
+  /// offline render's own), likewise; empty = none. Where it disagrees with
+  /// the mesh's point, the image shows another surface there (renderer.h).
+  std::string scene_depth;
   std::vector<Volume> volumes;
 };
 

@@ -112,6 +112,13 @@ case "$case_name" in
     done
     [[ -s "$DIR/depth_u16/p0.png" && -s "$DIR/depth_f16/p0.exr" ]] || fail "bake-depth outputs missing"
     run 0 bake-depth "$DIR/s/plaza_low.glb" --layout "$DIR/ref/layout.json" --out-dir "$DIR/cube" --kind cubemap --res 16 -q
+    # The dense scene's depth as the images' scene depth: "scene_depth" beside the low-poly "depth", and render uses both.
+    run 0 bake-depth "$DIR/s/plaza_dense.glb" --layout "$DIR/depth_f32/layout.json" --out-dir "$DIR/scene" --res 64 \
+      --scene-depth -q
+    grep -q '"scene_depth": "p0.exr"' "$DIR/scene/layout.json" || fail "bake-depth --scene-depth: $(cat "$DIR/scene/layout.json")"
+    grep -q '"depth": "../depth_f32/p0.exr"' "$DIR/scene/layout.json" || fail "bake-depth --scene-depth lost depth"
+    run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/scene/layout.json" --at -6,1.6,7.4 -o "$DIR/scene.exr" \
+      --width 64 --blend 3 -q
     # A mountain face 70 km away: f16 cannot hold it (exit 2, the probe and
     # the distance named, nothing written); u16 can.
     printf 'v 70000 -70000 -70000\nv 70000 70000 -70000\nv 70000 70000 70000\nv 70000 -70000 70000\nf 1 2 3\nf 1 3 4\n' \

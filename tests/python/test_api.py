@@ -176,6 +176,11 @@ def test_render_and_bake(sample, tmp_path):
     simple = panoprep.load(sample["simple"])
     baked = panoprep.bake_depth(simple, layout, str(tmp_path / "depth"), res=256, encoding="f16")
     assert (tmp_path / "depth" / "layout.json").exists()
+    dense = panoprep.load(sample["dense"])
+    informed = panoprep.bake_depth(dense, baked, str(tmp_path / "scene"), res=256, scene_depth=True)
+    probe = informed.to_dict()["probes"][0]
+    assert probe["scene_depth"].endswith("p0.exr") and probe["depth"].endswith("p0.exr") and probe["depth"] != probe["scene_depth"]
+    assert np.isfinite(panoprep.render(simple, informed, at=layout.views[0], width=64, blend=3)).all()
     img = panoprep.render(simple, baked, at=layout.views[0], width=128)
     assert img.dtype == np.float32 and img.shape == (64, 128, 3)
     assert np.isfinite(img).all() and img.max() > 0

@@ -257,7 +257,8 @@ TEST(Renderer, ExcludedProbesAreNotUsed) {
         std::ostringstream w;
         const ScoreWeights d;
         w << d.angle << ", resolution " << d.resolution << ", closer " << d.closer << ", incidence " << d.incidence
-          << ", outside volume " << d.outside_volume;
+          << ", outside volume " << d.outside_volume << ", other surface " << d.other_surface << " beyond "
+          << d.other_surface_tolerance;
         return w.str();
       }() + "), leaving out p1]");
   const std::string hit = std::to_string(res.hit_pixels) + " of " + std::to_string(res.pixels) + " pixels hit";
@@ -408,4 +409,62 @@ TEST(Renderer, AnAgreeingBlendDropsTheGhostOfAProbeThatSeesSomethingElse) {
   EXPECT_GE(dropped, 0.75 * ghosted);
   EXPECT_LT(dark_agreeing, 0.1 * dark_plain);
   EXPECT_GT(kept, 100) << "where B sees the surface the plain blend is A's colour too";
+}
+
+TEST(Renderer, AProbeWhoseSceneDepthShowsAnotherSurfaceGivesWayToOneThatSeesThePoint) {
+  // The low-poly mesh is the ground; the dense scene has a low wall too,
+  // which hides a patch of ground from probe A (its image shows the wall
+  // there) but not from probe B. With the dense scene's depth as A's and
+  // B's scene depth, that patch takes B; elsewhere the choice is unchanged.
+  meshprep::Mesh ground = testutil::make_grid(20, 20.0);
+  for (auto& p : ground.positions) p -= glm::dvec3(10.0, 0.0, 10.0);
+  meshprep::Mesh dense = ground;
+  dense.append(testutil::make_cube(glm::dvec3(0.0), 1.0),
+               glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-2.05, 0.0, -1.0)), glm::dvec3(0.1, 1.2, 2.0)),
+               1000);
+  const Layout l = testutil::layout_of({{-3, 1.7, 0}, {3, 1.7, 0}});
+  const std::vector<ProbeImage> colors = {ProbeImage(flat_image(128, {1, 0, 0})),
+                                          ProbeImage(flat_image(128, {0, 0, 1}))};
+  const RayScene dense_scene(dense);
+  std::vector<DepthMap> scene_depths;
+  for (const Probe& p : l.probes) scene_depths.push_back(bake_depth(dense_scene, p.position, DepthKind::LatLong, 1024));
+  RendererOptions setup;
+  setup.bake_res = 1024;
+  const MultiProbeRenderer plain(ground, l, colors, {}, setup), informed(ground, l, colors, {}, setup, scene_depths);
+  Camera cam;
+  cam.position = {-1, 1.6, 3};
+  cam.width = 256;
+  RenderOptions strict;
+  strict.score.other_surface = 1e3;  // any probe that sees the point beats one that shows the wall
+  const RenderResult a = plain.render(cam), b = informed.render(cam, strict), c = informed.render(cam);
+  auto hidden_from = [&](const glm::dvec3& probe, const glm::dvec3& p) {
+    const glm::dvec3 d = p - probe;
+    return dense_scene.occluded(probe, glm::normalize(d), 0.0f, float(glm::length(d)) - 1e-3f);
+  };
+  int behind_wall = 0, took_a_unaware = 0, took_b = 0, took_b_by_default = 0, elsewhere = 0, unchanged = 0;
+  for (int y = 0; y < cam.image_height(); ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const std::size_t i = std::size_t(y) * cam.width + x;
+      glm::dvec3 o, d;
+      cam.ray(x + 0.5, y + 0.5, o, d);
+      const Hit h = plain.scene().intersect(o, d);
+      if (!h.hit()) continue;
+      const glm::dvec3 p = o + d * double(h.t);
+      const bool from_a = hidden_from(l.probes[0].position, p), from_b = hidden_from(l.probes[1].position, p);
+      if (from_a && !from_b) {
+        ++behind_wall;
+        took_a_unaware += a.probe[i] == 0;
+        took_b += b.probe[i] == 1;
+        took_b_by_default += c.probe[i] == 1;
+      } else if (!from_a && !from_b) {
+        ++elsewhere;
+        unchanged += b.probe[i] == a.probe[i];
+      }
+    }
+  EXPECT_GT(behind_wall, 200);
+  EXPECT_GT(took_a_unaware, behind_wall / 2) << "without scene depth A (nearer) takes the patch it cannot see";
+  EXPECT_GE(took_b, behind_wall - behind_wall / 50)
+      << "at most 2 % along the wall's shadow edge, where texels straddle it";
+  EXPECT_GT(took_b_by_default, behind_wall / 2) << "the default cost (1) is enough where A and B are alike";
+  EXPECT_GE(unchanged, elsewhere - elsewhere / 50);
 }

@@ -63,6 +63,7 @@ TEST(Layout, WriteThenReadIsTheSame) {
   p.name = "x";
   p.position = {1.25, 1.7, -3};
   p.color = dir.path("img/x.exr");
+  p.scene_depth = dir.path("scene/x.exr");
   l.probes.push_back(p);
   l.views = {{1, 2, 3}};
   l.fallback_color = glm::dvec3(0.25);
@@ -70,8 +71,13 @@ TEST(Layout, WriteThenReadIsTheSame) {
   const Layout r = read_layout(dir.path("out.json"));
   EXPECT_EQ(r.probes[0].position, p.position);
   EXPECT_EQ(r.probes[0].color, p.color);
+  EXPECT_EQ(r.probes[0].scene_depth, p.scene_depth);
+  EXPECT_TRUE(r.probes[0].depth.empty());
   EXPECT_EQ(*r.fallback_color, glm::dvec3(0.25));
   EXPECT_NE(testutil::read_text(dir.path("out.json")).find("\"img/x.exr\""), std::string::npos);
+  EXPECT_NE(testutil::read_text(dir.path("out.json")).find("\"scene_depth\": \"scene/x.exr\""), std::string::npos);
+  // Scaled, a layout's depth maps no longer hold: both kinds are dropped.
+  EXPECT_TRUE(scaled_and_moved(r, 2.0, glm::dvec3(0)).probes[0].scene_depth.empty());
 }
 
 class LayoutError : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
