@@ -5,9 +5,12 @@ target_link_libraries(panoprep_bench_io PRIVATE meshprep panoprep_samples benchm
 # GCC 12 false positive inside OpenMesh headers.
 target_compile_options(panoprep_bench_io PRIVATE -Wno-maybe-uninitialized)
 
+# PANOPREP_BENCH_SCENE: a file scene in the sample's place.
+add_library(panoprep_bench_file_scene STATIC file_scene.cpp)
+target_link_libraries(panoprep_bench_file_scene PUBLIC projector panoprep_samples)
 # A harness that prints one line a case (speed and quality in one run).
 add_library(panoprep_bench_scene STATIC bench_scene.cpp)
-target_link_libraries(panoprep_bench_scene PUBLIC projector panoprep_samples)
+target_link_libraries(panoprep_bench_scene PUBLIC projector panoprep_samples panoprep_bench_file_scene)
 add_executable(panoprep_bench_render render_bench.cpp)
 target_link_libraries(panoprep_bench_render PRIVATE panoprep_bench_scene)
 
@@ -19,7 +22,8 @@ target_link_libraries(panoprep_bench_between PRIVATE panoprep_bench_scene TBB::t
 add_executable(panoprep_bench_decimate decimate_bench.cpp cgal_peer.cpp openmesh_peer.cpp)
 target_include_directories(panoprep_bench_decimate PRIVATE ${OPENMESH_INCLUDE_DIR})
 target_compile_definitions(panoprep_bench_decimate PRIVATE _USE_MATH_DEFINES)
-target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panoprep_samples meshoptimizer::meshoptimizer
+target_link_libraries(panoprep_bench_decimate PRIVATE meshprep projector panoprep_samples panoprep_bench_file_scene
+                                                      meshoptimizer::meshoptimizer
                                                       CGAL::CGAL ${OPENMESH_CORE_LIBRARY} ${OPENMESH_TOOLS_LIBRARY})
 
 # Whole-process `panoprep decimate` against load + meshopt_simplify + write.

@@ -1,5 +1,7 @@
 #include "bench/bench_scene.h"
 
+#include "bench/file_scene.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <string>
@@ -16,21 +18,16 @@ using namespace projector;
 
 namespace {
 
-/// PANOPREP_BENCH_SCENE=MESH:LAYOUT[:FACES]: that file, its layout as given,
-/// and for the low-poly mesh the file decimated with the layout to FACES
-/// (default 0.5 % of its faces).
+/// The file scene (file_scene.h), its layout as given, and for the low-poly
+/// mesh the file decimated with the layout to FACES (default 0.5 % of its
+/// faces).
 bool file_scene(BenchScene& s) {
-  const char* env = std::getenv("PANOPREP_BENCH_SCENE");
-  if (!env) return false;
-  std::string spec = env;
-  std::size_t faces = 0;
-  const std::size_t first = spec.find(':'), second = spec.find(':', first + 1);
-  if (second != std::string::npos) faces = std::stoul(spec.substr(second + 1)), spec.resize(second);
-  s.dense.mesh = meshprep::read_mesh(spec.substr(0, first));
-  s.dense.layout = read_layout(spec.substr(first + 1));
+  const std::optional<FileSceneSpec> spec = file_scene_spec();
+  if (!spec) return false;
+  s.dense = read_file_scene(*spec);
   s.layout = s.dense.layout;
   PrepareOptions o;
-  o.faces = faces > 0 ? faces : std::max<std::size_t>(4, s.dense.mesh.face_count() / 200);
+  o.faces = spec->faces > 0 ? spec->faces : std::max<std::size_t>(4, s.dense.mesh.face_count() / 200);
   s.low.mesh = prepare(s.dense.mesh, &s.layout, o).mesh;
   s.low.layout = s.layout;
   return true;

@@ -3,8 +3,8 @@
 // (nine), and reference renders of the dense mesh (supersampled 2 x 2, as
 // bake-reference renders) at every probe and walk view.
 // PANOPREP_BENCH_SCENE=MESH:LAYOUT[:FACES] puts a file scene in its place
-// (e.g. bench/real_art.py's garden), its low-poly mesh the file decimated
-// with its layout to FACES (default 0.5 %).
+// (bench/file_scene.h), its low-poly mesh the file decimated with its
+// layout to FACES (default 0.5 %).
 #pragma once
 
 #include <vector>

@@ -223,7 +223,6 @@ int main(int argc, char** argv) {
       std::printf("between %-5s view %zu:%s  oracle probe %.2f  oracle blend of 2 %.2f  oracle probe a tile %.2f dB\n",
                   name, v, line.c_str(), qb, q2, qt);
     }
-    const double gap = sum[no] - sum[0];
     std::printf(
         "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, agreeing blend of 3 %.2f, agreeing with "
         "scene depth %.2f, oracle probe %.2f, oracle blend %.2f, oracle probe a tile %.2f dB; over naive: best "

@@ -14,9 +14,9 @@
 // PANOPREP_EYE_SPACING and PANOPREP_THIN_SIZE override contour_eye_spacing and thin_piece_size.
 // The "(layout, cull)" rows are `decimate --cull`'s: the faces no viewer sees (found once, its seconds in each row)
 // weigh almost nothing and what stands for them only is dropped; PANOPREP_NO_CULL leaves them out.
-// PANOPREP_SCENE=MESH:LAYOUT benches that file and layout instead of the sample (e.g. bench/real_art.py's
-// garden); PANOPREP_SHELLS=union,both adds "(layout, cull, shells ...)" rows: decimate --shells (made, judged at the
-// row's budget and culled in each row, their seconds in it).
+// PANOPREP_BENCH_SCENE=MESH:LAYOUT (bench/file_scene.h) benches that file and layout instead of the sample (e.g.
+// bench/real_art.py's garden); PANOPREP_SHELLS=union,both adds "(layout, cull, shells ...)" rows: decimate --shells
+// (made, judged at the row's budget and culled in each row, their seconds in it).
 //   build/bin/panoprep_bench_decimate [DETAIL=1] [WALK_SAMPLES=8]
 #include <meshoptimizer.h>
 
@@ -24,10 +24,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bench/cgal_peer.h"
+#include "bench/file_scene.h"
 #include "bench/openmesh_peer.h"
 #include "meshprep/algo/random.h"
 #include "meshprep/decimate/spatial_order.h"
@@ -86,11 +88,8 @@ int main(int argc, char** argv) {
   so.detail = argc > 1 ? std::atof(argv[1]) : 1.0;
   const int walk = argc > 2 ? std::atoi(argv[2]) : 8;
   samples::SampleScene scene;
-  if (const char* file = std::getenv("PANOPREP_SCENE")) {
-    const std::string spec = file;
-    const std::size_t colon = spec.rfind(':');
-    scene.mesh = meshprep::read_mesh(spec.substr(0, colon));
-    scene.layout = projector::read_layout(spec.substr(colon + 1));
+  if (const std::optional<FileSceneSpec> file = file_scene_spec()) {
+    scene = read_file_scene(*file);
   } else {
     scene = samples::build_sample_scene(so);
   }
