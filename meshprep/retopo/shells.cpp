@@ -13,6 +13,7 @@
 #include "meshprep/retopo/cgal_shells.h"
 #include "meshprep/solids.h"
 #include "meshprep/stats.h"
+#include "meshprep/util/log.h"
 #include "meshprep/util/timer.h"
 
 namespace meshprep {
@@ -312,9 +313,12 @@ void keep_better(const Mesh& m, std::vector<Shell>& shells, const DecimateOption
     Mesh original = submesh(m, shells[i].replaced), shell = surface_mesh(shells[i]);
     const double e_original = original.face_count() <= o.target_faces ? 0.0 : decimate(original, o).max_error_deg;
     const double e_shell = decimate(shell, o).max_error_deg + (shells[i].wrap ? wrap_offset_deg : 0.0);
-    if (std::getenv("PANOPREP_SHELL_TRACE"))
-      std::fprintf(stderr, "shell %u: share %zu, original %zu faces %.3f deg, shell %zu faces %.3f deg\n", i,
-                   o.target_faces, original.face_count(), e_original, shell.face_count(), e_shell);
+    if (log::level() >= log::Level::Verbose) {
+      char line[160];
+      std::snprintf(line, sizeof line, "shell %u: share %zu, original %zu faces %.3f deg, shell %zu faces %.3f deg", i,
+                    o.target_faces, original.face_count(), e_original, shell.face_count(), e_shell);
+      log::debug(line);
+    }
     if (e_shell < e_original)
       kept.push_back(std::move(shells[i]));
     else
