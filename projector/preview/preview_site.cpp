@@ -1,5 +1,6 @@
 #include "projector/preview/preview_site.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -43,6 +44,18 @@ void relative_error(const DepthMap& m, json& probe) {
 DepthMap probe_depth(const Probe& p, const RayScene& scene, int res) {
   if (!p.depth.empty()) return read_depth_map(p.depth);
   return encode_decode(bake_depth(scene, p.position, DepthKind::LatLong, res), DepthEncoding::F32);
+}
+
+/// The probe's scene depth map looked up at each texel of `grid` (the
+/// depth maps' kind and size, as the page holds them), -1 where it has none.
+std::vector<float> scene_depth_on_grid(const Probe& p, const DepthMap& grid) {
+  std::vector<float> out(grid.distance.size(), -1.0f);
+  if (p.scene_depth.empty()) return out;
+  const DepthMap scene_depth = read_depth_map(p.scene_depth);
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x)
+      out[std::size_t(y) * grid.width + x] = scene_depth.lookup(glm::vec3(glm::normalize(grid.texel_direction(x, y))));
+  return out;
 }
 
 std::string float_bytes(const std::vector<float>& v) {
@@ -94,6 +107,9 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
   const DepthMap* first_depth = nullptr;
   std::vector<DepthMap> depths;
   depths.reserve(layout.probes.size());
+  const bool any_scene_depth =
+      std::any_of(layout.probes.begin(), layout.probes.end(), [](const Probe& p) { return !p.scene_depth.empty(); });
+  if (any_scene_depth) fs::create_directories(out / "scene_depth");
   for (std::size_t i = 0; i < layout.probes.size(); ++i) {
     const Probe& p = layout.probes[i];
     if (p.color.empty()) throw meshprep::InputError(layout_path, "probe " + p.name + " has no colour image to preview");
@@ -112,6 +128,11 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
       throw meshprep::InputError(p.depth.empty() ? layout_path : p.depth,
                                  "probe " + p.name + "'s depth map differs in kind or size from the first probe's");
     meshprep::write_file_atomic((out / depth).string(), float_bytes(d.distance));
+    const std::string scene_depth = "scene_depth/" + std::to_string(i) + ".f32";
+    if (any_scene_depth) {
+      meshprep::write_file_atomic((out / scene_depth).string(), float_bytes(scene_depth_on_grid(p, d)));
+      site.depth_bytes += d.distance.size() * sizeof(float);
+    }
     json volumes = json::array();
     for (const Volume& v : p.volumes)
       volumes.push_back({{"min", vec(v.min)}, {"max", vec(v.max)}, {"weight", v.weight}});
@@ -122,6 +143,7 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
                {"color", color},
                {"depth", depth},
                {"encoding", to_string(d.encoding)}};
+    if (any_scene_depth) pj["scene_depth"] = scene_depth;
     relative_error(d, pj);
     probes.push_back(pj);
   }
@@ -132,6 +154,8 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
   j["depth"] = {
       {"kind", site.depth_kind}, {"width", site.depth_width}, {"height", site.depth_height}, {"res", first_depth->res}};
   j["color"] = {{"width", site.color_width}, {"height", site.color_height}};
+  j["scene_depth"] = any_scene_depth;
+  j["other_surface"] = {{"cost", opt.score.other_surface}, {"tolerance", opt.score.other_surface_tolerance}};
   j["global_probe"] = layout.global_probe.empty() ? -1 : layout.find(layout.global_probe);
   j["fallback_color"] = layout.fallback_color ? vec(*layout.fallback_color) : json(nullptr);
   json views = json::array(), walk = json::array();
@@ -141,7 +165,7 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
   j["walk_volumes"] = walk;
   // RGBA8 with a full mip chain (4/3), R32F without.
   site.color_bytes = std::size_t(site.color_width) * site.color_height * 4 * 4 / 3 * site.probes;
-  site.depth_bytes = std::size_t(site.depth_width) * site.depth_height * 4 * site.probes;
+  site.depth_bytes += std::size_t(site.depth_width) * site.depth_height * 4 * site.probes;
   j["texture_bytes"] = {{"color", site.color_bytes}, {"depth", site.depth_bytes}};
 
   for (const SiteFile& f : site_files()) {

@@ -510,6 +510,39 @@ $(cat "$DIR/capture.txt")"
         fail "cube-map $enc depth maps: $(cat "$DIR/capture.txt")"
       cat "$DIR/capture.txt"
     done
+    # Scene depth: a veil (a closed 20 cm box) round p0 added to the images'
+    # scene, so that p0's image shows another surface everywhere; the preview
+    # gives way to the other probes as the CPU renderer does (a fifth of the
+    # pixels change probe: the page without scene depth fails the same case).
+    run 0 convert "$DIR/s/plaza_dense.glb" "$DIR/dense.obj" -q
+    python3 - "$DIR" <<'PY' || fail "the veiled scene"
+import json, sys
+d = sys.argv[1]
+p, h = json.load(open(d + "/s/plaza.json"))["probes"][0]["position"], 0.1
+lines = open(d + "/dense.obj").read().splitlines()
+last = max(i for i, s in enumerate(lines) if s.startswith("v "))
+n = sum(1 for s in lines if s.startswith("v "))
+box = ["v %r %r %r" % (p[0] + a * h, p[1] + b * h, p[2] + c * h) for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)]
+faces = [(1, 2, 4), (1, 4, 3), (5, 7, 8), (5, 8, 6), (1, 5, 6), (1, 6, 2), (3, 4, 8), (3, 8, 7), (1, 3, 7), (1, 7, 5),
+         (2, 6, 8), (2, 8, 4)]
+out = lines[:last + 1] + box + lines[last + 1:] + ["f %d %d %d" % (a + n, b + n, c + n) for a, b, c in faces]
+open(d + "/veiled.obj", "w").write("\n".join(out) + "\n")
+PY
+    run 0 bake-depth "$DIR/veiled.obj" --layout "$DIR/s/plaza.json" --out-dir "$DIR/veil" --res 1024 --scene-depth -q
+    run 0 preview "$DIR/s/plaza_low.glb" --layout "$DIR/veil/layout.json" -o "$DIR/site_veil" --depth-res 1024
+    run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/veil/layout.json" --at 4,1.6,4 --mode probe-index --width 512 \
+      --depth-res 1024 -o "$DIR/ref/veil_index.png" -q
+    run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/veil/layout.json" --at 4,1.6,4 --blend 2 --width 512 \
+      --depth-res 1024 -o "$DIR/ref/veil_blend2.png" -q
+    echo '[{"query": "at=4,1.6,4&mode=probe-index&capture=equirect&width=512", "reference": "veil_index.png",
+            "min_agree": 0.99},
+           {"query": "at=4,1.6,4&capture=equirect&width=512&blend=2", "reference": "veil_blend2.png",
+            "min_ws_psnr_db": 30}]' >"$DIR/ref/veil.json"
+    node "$src/tests/tools/preview_capture.js" "$DIR/site_veil" "$DIR/ref/veil.json" >"$DIR/capture.txt" 2>&1 ||
+      fail "scene depth in the preview: $(cat "$DIR/capture.txt")"
+    cat "$DIR/capture.txt"
+    node "$src/tests/tools/preview_capture.js" "$DIR/site" "$DIR/ref/veil.json" >"$DIR/capture.txt" 2>&1
+    [[ $? -eq 1 ]] || fail "the page without scene depth passed the veiled case: $(cat "$DIR/capture.txt")"
     # A worse renderer fails: the preview with the probes' images swapped.
     cp -r "$DIR/site" "$DIR/swapped"
     cp "$DIR/site/probes/1.png" "$DIR/swapped/probes/0.png"

@@ -199,6 +199,18 @@ class Preview {
                                                gl.FLOAT, d));
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    // The images' scene depth (one texel of -1 stands for none when no probe has any).
+    const scenes = depths.scenes;
+    this.sceneTex = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, this.sceneTex);
+    const sw = scenes ? s.depth.width : 1, sh = scenes ? s.depth.height : 1;
+    gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.R32F, sw, sh, scenes ? np : 1);
+    if (scenes)
+      scenes.forEach((d, k) => gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, k, sw, sh, 1, gl.RED, gl.FLOAT, d));
+    else
+      gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, 0, 1, 1, 1, gl.RED, gl.FLOAT, new Float32Array([-1]));
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
   }
 
   // The uniforms every view shares (probes, scores, bias, textures).
@@ -247,6 +259,12 @@ class Preview {
     gl.activeTexture(gl.TEXTURE1);
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, this.colorTex);
     gl.uniform1i(u.uColor, 1);
+    gl.activeTexture(gl.TEXTURE2);
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, this.sceneTex);
+    gl.uniform1i(u.uSceneDepth, 2);
+    const other = s.other_surface || {cost: 0, tolerance: 0};
+    gl.uniform1i(u.uHasSceneDepth, s.scene_depth ? 1 : 0);
+    gl.uniform2f(u.uOtherSurface, other.cost, other.tolerance);
   }
 
   // One view into the bound framebuffer: the sky, then the mesh.
@@ -349,6 +367,10 @@ async function load(base) {
     img.src = base + p.color;
   })));
   const depths = await Promise.all(site.probes.map(async (p) => new Float32Array(await fetchOk(base + p.depth))));
+  // Scene depth (the images' own; -1 where a probe has none), on the depth maps' grid.
+  const scenes = site.scene_depth ?
+      await Promise.all(site.probes.map(async (p) => new Float32Array(await fetchOk(base + p.scene_depth)))) : null;
+  depths.scenes = scenes;
   return {site, sources, meshes, colors, depths};
 }
 

@@ -58,6 +58,12 @@ uniform float uRelErrorOverD[MAX_PROBES];
 uniform int uDepthKind;        // 0 lat-long, 1 cube map
 uniform int uDepthWidth, uDepthHeight, uDepthRes;  // texel grid; res = lat-long width or cube face size
 uniform sampler2DArray uDepth;
+// The images' own depth (Probe::scene_depth) on the same grid, -1 where a
+// probe has none; a probe whose image shows another surface there costs
+// uOtherSurface.x more (beyond the relative tolerance uOtherSurface.y).
+uniform sampler2DArray uSceneDepth;
+uniform bool uHasSceneDepth;
+uniform vec2 uOtherSurface;
 uniform mediump sampler2DArray uColor;
 uniform float uColorHeight;  // H of the probes' W x H images
 uniform float uExactAngle;   // half a texel: a probe looking along the viewer's ray sees what it sees
@@ -158,6 +164,28 @@ float depthMax2x2(int k, vec3 d, out float angle) {
   return max(max(depthAt(x0, y0, k), depthAt(x1, y0, k)), max(depthAt(x0, y1, k), depthAt(x1, y1, k)));
 }
 
+// The texel of the depth grid that direction d falls in (DepthMap::lookup).
+ivec2 depthTexel(vec3 d) {
+  if (uDepthKind == 0) {
+    vec2 uv = latlongUv(d);
+    return ivec2(clamp(int(floor(uv.x * float(uDepthWidth))), 0, uDepthWidth - 1),
+                 clamp(int(floor(uv.y * float(uDepthHeight))), 0, uDepthHeight - 1));
+  }
+  vec3 c = cubeCoords(d);
+  return ivec2(clamp(int(floor(c.y * float(uDepthRes))), 0, uDepthRes - 1) + int(c.x) * uDepthRes,
+               clamp(int(floor(c.z * float(uDepthRes))), 0, uDepthRes - 1));
+}
+
+// Whether probe k's image shows another surface than the point at `dist`
+// along d: its scene depth there is more than the tolerance off (renderer.cpp).
+bool showsOtherSurface(int k, vec3 d, float dist) {
+  if (!uHasSceneDepth) return false;
+  float s = texelFetch(uSceneDepth, ivec3(depthTexel(d), k), 0).r;
+  if (s < 0.0) return false;  // this probe has none
+  float ratio = s / dist;     // +inf: the image shows no surface there
+  return !(ratio >= 1.0 - uOtherSurface.y && ratio <= 1.0 + uOtherSurface.y);
+}
+
 // Whether probe k sees the point at `dist` along unit `d` (depth_map.h
 // visible_given): not behind what its depth map stores, within the bias.
 bool sees(int k, vec3 d, float dist, float cosInc) {
@@ -247,6 +275,7 @@ void main() {
     cost += influenceCost(k, p);
     if (!sees(k, d, dist, cosInc)) continue;
     ++visible;
+    if (showsOtherSurface(k, d, dist)) cost += uOtherSurface.x;
     if (k == uSelectedProbe) selectedSees = true;
     // Insert in order of cost; later probes go after equal costs.
     int at = nbest;
