@@ -447,18 +447,20 @@ MultiProbeRenderer::Choice MultiProbeRenderer::choose_visible(const Batch& b, in
   const float* dist_a = b.scores.get() + i;
   const float *cos_a = dist_a + plane, *dx_a = cos_a + 2 * plane, *dy_a = dx_a + plane, *dz_a = dy_a + plane;
   // A probe's image that shows another surface costs more once it is found
-  // visible, which may reorder the candidates: then every probe is tested.
+  // visible, which may reorder the candidates: then the search goes on while
+  // a candidate's own cost is below the worst one kept (costs only grow).
   const bool reorder = any_scene_depth_ && opt.score.other_surface != 0 && !opt.nearest_probe;
-  const bool count_all = opt.mode == ViewMode::VisibleCount || reorder;
+  const bool count_all = opt.mode == ViewMode::VisibleCount;
   const int want = opt.blend_k > 1 ? std::min(opt.blend_k + 1, Choice::kMaxBest) : 1;  // + 1: the ULR threshold
   Choice ch;
   // By selection (usually the first or second is visible, so a full sort
   // would be wasted); ties keep the lower index.
   for (int ci = 0; ci < np; ++ci) {
-    if (ch.nbest >= want && !count_all) break;
+    if (ch.nbest >= want && !count_all && !reorder) break;
     int m = ci;
     for (int j = ci + 1; j < np; ++j) m = keys[j] < keys[m] ? j : m;
     if (keys[m] == kOut) break;  // no candidate left
+    if (reorder && !count_all && ch.nbest >= want && key_cost(keys[m]) >= ch.best[want - 1].cost) break;
     std::swap(keys[ci], keys[m]);
     const int k = static_cast<int>(keys[ci] & 0xFFFFFFFFu);
     Cand c;
