@@ -60,7 +60,7 @@ if(PANOPREP_TESTS)
                    $<TARGET_FILE:panoprep_bench_between> 64 4 0.02)
   # The popping plot from the harness's CSVs (bench/popping_plot.py).
   add_test(NAME bench.popping_plot
-           COMMAND bash -c "d=$(mktemp -d) && PANOPREP_POPPING_DIR=$d/p $0 64 4 0.02 >/dev/null && /usr/bin/python3 $1 $d/p $d/p.svg && [ $(grep -c '<polyline' $d/p.svg) = 20 ] && ls $d/p/low_best_step*.png >/dev/null && rm -rf $d"
+           COMMAND bash -c "d=$(mktemp -d) && PANOPREP_POPPING_DIR=$d/p $0 64 4 0.02 >/dev/null && /usr/bin/python3 $1 $d/p $d/p.svg && [ $(grep -c '<polyline' $d/p.svg) = 24 ] && ls $d/p/low_best_step*.png >/dev/null && rm -rf $d"
                    $<TARGET_FILE:panoprep_bench_between> ${CMAKE_CURRENT_SOURCE_DIR}/popping_plot.py)
   add_test(NAME bench.io COMMAND ${smoke} "^BM_panoprep_read/obj;^BM_openmesh_read/ply;^BM_panoprep_write/glb"
                                  $<TARGET_FILE:panoprep_bench_io> --benchmark_min_time=0.001)

@@ -6,8 +6,9 @@
 // the naive choice (the nearest probe that sees the point, bilinear), of
 // panoprep's scored best probe, plain blend of 3 (unstructured-lumigraph
 // weights) and agreeing blend of 3 (the weights by agreement too,
-// blend_weights.h's defaults), and of three oracles with the same
-// visibility: per pixel the probe whose sample is nearest the
+// blend_weights.h's defaults), the latter with the probes' scene depth (the
+// dense mesh's depth maps) and with lookups reprojected by it (+-10 %,
+// reproject.h), and of three oracles with the same visibility: per pixel the probe whose sample is nearest the
 // reference, the best blend of two probes (the weight that minimises the
 // pixel's error), and one probe a 16 x 16 tile (a choice too coarse to fit
 // the reference's noise). "closed" is the share of the naive-to-oracle gap
@@ -158,12 +159,14 @@ int main(int argc, char** argv) {
   const BenchScene bs = build_bench_scene(width);
   std::printf("setup: %zu reference images of %d x %d in %.1f s\n", bs.colors.size() + bs.view_refs.size(), width,
               width / 2, bs.seconds);
-  RenderOptions naive, best, blend, agreeing;
+  RenderOptions naive, best, blend, agreeing, reprojected;
   naive.nearest_probe = true;
   naive.filter = LookupFilter::Bilinear;
   blend.blend_k = 3;
   blend.agreement.agree = 0;
   agreeing.blend_k = 3;
+  reprojected = agreeing;
+  reprojected.reproject = 0.1;
   struct Variant {
     std::string label;
     RenderOptions o;
@@ -173,7 +176,8 @@ int main(int argc, char** argv) {
                                    {"scored best probe", best},
                                    {"scored blend of 3", blend},
                                    {"agreeing blend of 3", agreeing},
-                                   {"agreeing, scene depth", agreeing, true}};
+                                   {"agreeing, scene depth", agreeing, true},
+                                   {"and reprojected", reprojected, true}};
   // PANOPREP_BLEND_SWEEP=1: the agreement's tolerance and detail factor around the defaults.
   if (std::getenv("PANOPREP_BLEND_SWEEP"))
     for (float agree : {0.05f, 0.1f, 0.2f})
@@ -184,7 +188,7 @@ int main(int argc, char** argv) {
         std::snprintf(label, sizeof label, "agree %.2f detail %.0f", agree, detail);
         variants.push_back({label, o});
       }
-  const std::size_t kShown = 5;  // the columns of the mean line
+  const std::size_t kShown = 6;  // the columns of the mean line
   Camera cam;
   cam.width = width;
   RendererOptions setup;
@@ -225,12 +229,10 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "between %-5s mean: naive %.2f, scored best %.2f, blend of 3 %.2f, agreeing blend of 3 %.2f, agreeing with "
-        "scene depth %.2f, oracle probe %.2f, oracle blend %.2f, oracle probe a tile %.2f dB; over naive: best "
-        "%+.2f, blend %+.2f, agreeing %+.2f, with scene depth %+.2f dB; of the gap to the tile oracle: best %.0f %%, "
-        "agreeing %.0f %%, with scene depth %.0f %%\n",
-        name, sum[0], sum[1], sum[2], sum[3], sum[4], sum[no], sum[no + 1], sum[no + 2], sum[1] - sum[0],
-        sum[2] - sum[0], sum[3] - sum[0], sum[4] - sum[0], 100 * (sum[1] - sum[0]) / (sum[no + 2] - sum[0]),
-        100 * (sum[3] - sum[0]) / (sum[no + 2] - sum[0]), 100 * (sum[4] - sum[0]) / (sum[no + 2] - sum[0]));
+        "scene depth %.2f, and reprojected %.2f, oracle probe %.2f, oracle blend %.2f, oracle probe a tile %.2f dB; "
+        "over naive: best %+.2f, blend %+.2f, agreeing %+.2f, with scene depth %+.2f, reprojected %+.2f dB\n",
+        name, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5], sum[no], sum[no + 1], sum[no + 2], sum[1] - sum[0],
+        sum[2] - sum[0], sum[3] - sum[0], sum[4] - sum[0], sum[5] - sum[0]);
     for (std::size_t i = kShown; i < no; ++i)
       std::printf("between %-5s mean %s: %.2f dB (%+.2f over naive)\n", name, variants[i].label.c_str(), sum[i],
                   sum[i] - sum[0]);
@@ -321,6 +323,7 @@ int main(int argc, char** argv) {
         const std::string stem = std::string(dir_out) + "/" + name + "_" +
                                  (v.o.nearest_probe         ? "naive"
                                   : v.o.blend_k <= 1        ? "best"
+                                  : v.o.reproject > 0       ? "reprojected"
                                   : v.scene_depth           ? "agree3depth"
                                   : v.o.agreement.agree > 0 ? "agree3"
                                                             : "blend3");

@@ -11,7 +11,7 @@ import os
 import sys
 
 W, H, PAD = 420, 260, 50
-COLORS = {"naive": "#7f7f7f", "best": "#1f77b4", "blend3": "#2ca02c", "agree3": "#ff7f0e", "agree3depth": "#9467bd"}
+COLORS = {"naive": "#7f7f7f", "best": "#1f77b4", "blend3": "#2ca02c", "agree3": "#ff7f0e", "agree3depth": "#9467bd", "reprojected": "#8c564b"}
 DASH = {"low": "", "dense": "5,3"}
 
 

@@ -45,4 +45,12 @@ void add_agreement_options(CLI::App* sub, projector::BlendAgreement& a) {
       ->check(CLI::Range(0.0, 100.0));
 }
 
+void add_reproject_option(CLI::App* sub, double& range) {
+  sub->add_option("--reproject", range,
+                  "With the layout's scene_depth maps: each probe's lookup moves to where its scene depth meets the "
+                  "viewer's ray, searched within +- this fraction of the hit's distance (0: off; e.g. 0.1)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.9));
+}
+
 }  // namespace panoprep::cli

@@ -35,4 +35,8 @@ CLI::Option* add_choice(CLI::App* sub, const std::string& flag, E& value, const 
 /// candidates agree (projector/render/blend_weights.h), into `a`.
 void add_agreement_options(CLI::App* sub, projector::BlendAgreement& a);
 
+/// --reproject R: with the layout's scene depth maps, lookups follow the
+/// viewer's ray within +- R of the hit's distance (projector/render/reproject.h).
+void add_reproject_option(CLI::App* sub, double& range);
+
 }  // namespace panoprep::cli

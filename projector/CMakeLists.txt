@@ -34,6 +34,7 @@ add_library(projector
   render/probe_image.cpp
   render/probe_score.cpp
   render/blend_weights.cpp
+  render/reproject.cpp
   render/renderer.cpp
   render/materials.cpp
   render/reference.cpp

@@ -376,7 +376,8 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
       [](const meshprep::Mesh& mesh, const PyLayout& layout, std::optional<std::array<double, 3>> at,
          std::optional<std::string> probe, int width, const std::string& camera, int height, double fov, double yaw,
          double pitch, const std::string& mode, const std::string& visibility, int spp, int blend, double blend_agree,
-         double blend_detail, const std::string& filter, std::vector<std::string> exclude, int depth_res) {
+         double blend_detail, double reproject, const std::string& filter, std::vector<std::string> exclude,
+         int depth_res) {
         if (at.has_value() == probe.has_value()) throw UsageError("give at=(x, y, z) or probe=NAME");
         projector::Camera cam;
         if (probe) {
@@ -405,6 +406,8 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
         if (blend < 1 || blend > 7) throw UsageError("blend must be in [1, 7]");
         r.spp = spp, r.blend_k = blend;
         r.agreement = agreement_of(blend_agree, blend_detail);
+        if (!(reproject >= 0 && reproject <= 0.9)) throw UsageError("reproject must be in [0, 0.9]");
+        r.reproject = reproject;
         const projector::RenderResult res = run_released(py::none(), [&] {
           const projector::MultiProbeRenderer renderer(mesh, layout.layout, setup);
           return renderer.render(cam, r);
@@ -420,8 +423,8 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
       py::arg("width") = 2048, py::arg("camera") = "equirect", py::arg("height") = 0, py::arg("fov") = 90.0,
       py::arg("yaw") = 0.0, py::arg("pitch") = 0.0, py::arg("mode") = "shaded", py::arg("visibility") = "depth",
       py::arg("spp") = 1, py::arg("blend") = 1, py::arg("blend_agree") = projector::BlendAgreement{}.agree,
-      py::arg("blend_detail") = projector::BlendAgreement{}.detail, py::arg("filter") = "footprint",
-      py::arg("exclude") = std::vector<std::string>{}, py::arg("depth_res") = 2048,
+      py::arg("blend_detail") = projector::BlendAgreement{}.detail, py::arg("reproject") = 0.0,
+      py::arg("filter") = "footprint", py::arg("exclude") = std::vector<std::string>{}, py::arg("depth_res") = 2048,
       "The multiprobe projection of the mesh from one viewpoint, as `panoprep render`: a float32 (H, W, 3) array "
       "of linear colour (equirect: H = W / 2, row 0 at the top).");
 

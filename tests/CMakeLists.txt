@@ -18,6 +18,7 @@ add_executable(panoprep_tests
   render/depth_map_test.cpp
   render/scale_free_test.cpp
   render/blend_weights_test.cpp
+  render/reproject_test.cpp
   render/renderer_test.cpp
   render/probe_image_test.cpp
   evaluate/metrics_test.cpp

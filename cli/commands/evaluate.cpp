@@ -101,6 +101,7 @@ Command add_score_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 7));
   add_agreement_options(sub, o->s.render.agreement);
+  add_reproject_option(sub, o->s.render.reproject);
   sub->add_option("--min-ws-psnr", o->min_psnr, "Exit 1 when the mean WS-PSNR (dB) is below");
   sub->add_option("--min-ssim", o->min_ssim, "Exit 1 when the mean SSIM is below")->check(CLI::Range(-1.0, 1.0));
   sub->add_option("--max-fallback", o->max_fallback, "Exit 1 when the mean fallback fraction is above")

@@ -51,6 +51,7 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 7));
   add_agreement_options(sub, o->r.agreement);
+  add_reproject_option(sub, o->r.reproject);
   add_choice(sub, "--filter", o->r.filter,
              "Probe image lookups (footprint: bicubic or mip-mapped to the pixel's footprint)",
              projector::kLookupFilterNames);

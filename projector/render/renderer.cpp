@@ -66,6 +66,7 @@ std::ostream& operator<<(std::ostream& os, const RenderOptions& o) {
      << o.score.resolution << ", closer " << o.score.closer << ", incidence " << o.score.incidence
      << ", outside volume " << o.score.outside_volume << ", other surface " << o.score.other_surface << " beyond "
      << o.score.other_surface_tolerance << ")";
+  if (o.reproject > 0) os << ", lookups reprojected within " << o.reproject << " of the hit";
   if (!o.leave_out.empty()) {
     os << ", leaving out";
     for (const std::string& e : o.leave_out) os << " " << e;
@@ -277,7 +278,7 @@ void MultiProbeRenderer::shade_batch(Batch& b, const RenderOptions& opt, const s
                Batch::kMax);
   const bool fast = opt.mode == ViewMode::Shaded && opt.blend_k <= 1 && !opt.nearest_probe &&
                     setup_.visibility == Visibility::Depth && !any_volumes_ &&
-                    !(any_scene_depth_ && opt.score.other_surface != 0);
+                    !(any_scene_depth_ && (opt.score.other_surface != 0 || opt.reproject > 0));
   if (!fast) {
     for (int i = 0; i < b.n; ++i) b.out[i] = finish(b, i, opt, active, usable);
     return;
@@ -489,6 +490,23 @@ MultiProbeRenderer::Choice MultiProbeRenderer::choose_visible(const Batch& b, in
   return ch;
 }
 
+MultiProbeRenderer::Cand MultiProbeRenderer::reprojected(const Batch& b, int i, const Cand& c,
+                                                         const RenderOptions& opt) const {
+  if (opt.reproject <= 0 || scene_depths_[c.k].distance.empty()) return c;
+  ReprojectOptions ro;
+  ro.range = opt.reproject;
+  const glm::dvec3 probe = layout_.probes[c.k].position;
+  const std::optional<glm::dvec3> q =
+      reproject_on_ray(scene_depths_[c.k], probe, b.origin[i], b.dir[i], double(b.hit[i].t), ro);
+  if (!q) return c;
+  Cand moved = c;
+  const glm::dvec3 v = *q - probe;
+  moved.dist = static_cast<float>(glm::length(v));
+  moved.dir = glm::vec3(v / glm::length(v));
+  moved.has_uv = false;
+  return moved;
+}
+
 bool MultiProbeRenderer::shows_other_surface(const Cand& c, const RenderOptions& opt) const {
   const DepthMap& sd = scene_depths_[c.k];
   if (sd.distance.empty()) return false;
@@ -511,11 +529,11 @@ bool MultiProbeRenderer::sees(Cand& c) const {
 
 glm::vec3 MultiProbeRenderer::blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const {
   const int k = std::min(opt.blend_k, ch.nbest);
-  if (k <= 1) return lookup_color(b, i, ch.best[0], opt);
+  if (k <= 1) return lookup_color(b, i, reprojected(b, i, ch.best[0], opt), opt);
   const bool agreement = opt.agreement.agree > 0;
   BlendCandidate cands[Choice::kMaxBest];
   for (int j = 0; j < k; ++j) {
-    const Cand& c = ch.best[j];
+    const Cand c = reprojected(b, i, ch.best[j], opt);
     cands[j].cost = c.cost;
     cands[j].color = lookup_color(b, i, c, opt);
     if (agreement && opt.agreement.detail > 0) {

@@ -37,6 +37,7 @@
 #include "projector/render/depth_map.h"
 #include "projector/render/probe_image.h"
 #include "projector/render/probe_score.h"
+#include "projector/render/reproject.h"
 #include "projector/scene/layout.h"
 
 namespace projector {
@@ -92,6 +93,10 @@ struct RenderOptions {
   int spp = 1;               ///< samples per pixel along each axis (spp x spp, stratified)
   int blend_k = 1;           ///< 1: the best probe; k > 1: a soft blend of the best k (ULR weights)
   BlendAgreement agreement;  ///< a blend's weights by how its candidates agree (blend_weights.h)
+  /// With scene depth maps: each chosen probe's lookup moves to where its
+  /// scene depth meets the viewer's ray, within +- this fraction of the
+  /// hit's distance (reproject.h); 0: off (the lookup at the mesh's point).
+  double reproject = 0;
   LookupFilter filter = LookupFilter::Footprint;  ///< lookups in the chosen probes' images (probe_image.h)
   bool nearest_probe = false;  ///< the naive choice: the nearest visible probe, no score (for comparisons)
   ScoreWeights score;
@@ -170,6 +175,10 @@ class MultiProbeRenderer {
   bool sees(Cand& c) const;
   /// Whether probe c.k's image shows another surface than its point (by its scene depth map).
   bool shows_other_surface(const Cand& c, const RenderOptions& opt) const;
+  /// c with its direction and distance moved to where probe c.k's scene
+  /// depth meets ray i (opt.reproject; c itself where it has none or no
+  /// crossing is found).
+  Cand reprojected(const Batch& b, int i, const Cand& c, const RenderOptions& opt) const;
   /// The best probe's colour, or the soft blend of the best k.
   glm::vec3 blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const;
   /// No probe sees the point: the global probe, the vertex-alpha probe, the

@@ -118,7 +118,8 @@ case "$case_name" in
     grep -q '"scene_depth": "p0.exr"' "$DIR/scene/layout.json" || fail "bake-depth --scene-depth: $(cat "$DIR/scene/layout.json")"
     grep -q '"depth": "../depth_f32/p0.exr"' "$DIR/scene/layout.json" || fail "bake-depth --scene-depth lost depth"
     run 0 render "$DIR/s/plaza_low.glb" --layout "$DIR/scene/layout.json" --at -6,1.6,7.4 -o "$DIR/scene.exr" \
-      --width 64 --blend 3 -q
+      --width 64 --blend 3 --reproject 0.1 -q
+    run 2 render "$DIR/s/plaza_low.glb" --layout "$DIR/scene/layout.json" --at -6,1.6,7.4 -o "$DIR/x.exr" --reproject 1.5
     # A mountain face 70 km away: f16 cannot hold it (exit 2, the probe and
     # the distance named, nothing written); u16 can.
     printf 'v 70000 -70000 -70000\nv 70000 70000 -70000\nv 70000 70000 70000\nv 70000 -70000 70000\nf 1 2 3\nf 1 3 4\n' \

@@ -181,6 +181,10 @@ def test_render_and_bake(sample, tmp_path):
     probe = informed.to_dict()["probes"][0]
     assert probe["scene_depth"].endswith("p0.exr") and probe["depth"].endswith("p0.exr") and probe["depth"] != probe["scene_depth"]
     assert np.isfinite(panoprep.render(simple, informed, at=layout.views[0], width=64, blend=3)).all()
+    moved = panoprep.render(simple, informed, at=layout.views[0], width=64, blend=3, reproject=0.1)
+    assert np.isfinite(moved).all()
+    with pytest.raises(panoprep.UsageError, match="reproject"):
+        panoprep.render(simple, informed, at=layout.views[0], width=64, reproject=2)
     img = panoprep.render(simple, baked, at=layout.views[0], width=128)
     assert img.dtype == np.float32 and img.shape == (64, 128, 3)
     assert np.isfinite(img).all() and img.max() > 0
