@@ -527,6 +527,15 @@ bool MultiProbeRenderer::sees(Cand& c) const {
   return !scene_->occluded(layout_.probes[c.k].position, glm::dvec3(c.dir), 0.0f, c.dist - eps);
 }
 
+float MultiProbeRenderer::local_detail(const Batch& b, int i, const Cand& c, const glm::vec3& color) const {
+  const ProbeImage& im = colors_[c.k];
+  const float lod = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], c.dist, c.cos_inc,
+                                  c.dir.x * c.dir.x + c.dir.z * c.dir.z, float(im.height()));
+  const glm::vec3 coarse = im.sample_uv_lod(c.has_uv ? c.uv : fast_latlong_uv(c.dir), std::max(lod, 0.0f) + 2.0f);
+  const glm::vec3 d = glm::clamp(color, 0.0f, 1.0f) - glm::clamp(coarse, 0.0f, 1.0f);
+  return glm::dot(d, d);
+}
+
 glm::vec3 MultiProbeRenderer::blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const {
   const int k = std::min(opt.blend_k, ch.nbest);
   if (k <= 1) return lookup_color(b, i, reprojected(b, i, ch.best[0], opt), opt);
@@ -536,14 +545,7 @@ glm::vec3 MultiProbeRenderer::blend(const Batch& b, int i, const Choice& ch, con
     const Cand c = reprojected(b, i, ch.best[j], opt);
     cands[j].cost = c.cost;
     cands[j].color = lookup_color(b, i, c, opt);
-    if (agreement && opt.agreement.detail > 0) {
-      const ProbeImage& im = colors_[c.k];
-      const float lod = footprint_lod(b.pixel_angle[i], b.hit[i].t, b.cos_view[i], c.dist, c.cos_inc,
-                                      c.dir.x * c.dir.x + c.dir.z * c.dir.z, float(im.height()));
-      const glm::vec3 coarse = im.sample_uv_lod(c.has_uv ? c.uv : fast_latlong_uv(c.dir), std::max(lod, 0.0f) + 2.0f);
-      const glm::vec3 d = glm::clamp(cands[j].color, 0.0f, 1.0f) - glm::clamp(coarse, 0.0f, 1.0f);
-      cands[j].detail = glm::dot(d, d);
-    }
+    if (agreement && opt.agreement.detail > 0) cands[j].detail = local_detail(b, i, c, cands[j].color);
   }
   const float threshold = ch.nbest > k ? ch.best[k].cost : ch.best[k - 1].cost + 1.0f;
   return blend_colors(cands, k, threshold, opt.agreement);

@@ -179,6 +179,9 @@ class MultiProbeRenderer {
   /// depth meets ray i (opt.reproject; c itself where it has none or no
   /// crossing is found).
   Cand reprojected(const Batch& b, int i, const Cand& c, const RenderOptions& opt) const;
+  /// |color - the same lookup two mip levels coarser|^2, clamped colours
+  /// (a candidate's local detail, blend_weights.h).
+  float local_detail(const Batch& b, int i, const Cand& c, const glm::vec3& color) const;
   /// The best probe's colour, or the soft blend of the best k.
   glm::vec3 blend(const Batch& b, int i, const Choice& ch, const RenderOptions& opt) const;
   /// No probe sees the point: the global probe, the vertex-alpha probe, the
