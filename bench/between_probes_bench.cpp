@@ -11,8 +11,7 @@
 // reproject.h), and of three oracles with the same visibility: per pixel the probe whose sample is nearest the
 // reference, the best blend of two probes (the weight that minimises the
 // pixel's error), and one probe a 16 x 16 tile (a choice too coarse to fit
-// the reference's noise). "closed" is the share of the naive-to-oracle gap
-// a renderer closes. Then the same variants scored leave-one-out at the
+// the reference's noise). Then the same variants scored leave-one-out at the
 // probes (as advise and score measure), to see whether that ranks them as
 // the walk views do. PANOPREP_BLEND_SWEEP=1 adds the agreement's tolerance
 // and detail factor around the defaults.
@@ -194,12 +193,10 @@ int main(int argc, char** argv) {
   RendererOptions setup;
   setup.bake_res = std::max(2048, width);
   // The offline render's own depth: the dense mesh's, at the depth maps' width.
+  const RayScene dense_scene(bs.dense.mesh);
   std::vector<DepthMap> scene_depths;
-  {
-    const RayScene dense_scene(bs.dense.mesh);
-    for (const Probe& p : bs.layout.probes)
-      scene_depths.push_back(bake_depth(dense_scene, p.position, DepthKind::LatLong, setup.bake_res));
-  }
+  for (const Probe& p : bs.layout.probes)
+    scene_depths.push_back(bake_depth(dense_scene, p.position, DepthKind::LatLong, setup.bake_res));
   for (const samples::SampleScene* m : {&bs.low, &bs.dense}) {
     const char* name = m == &bs.low ? "low" : "dense";
     const MultiProbeRenderer plain_r(m->mesh, bs.layout, bs.colors, {}, setup);
@@ -258,7 +255,6 @@ int main(int argc, char** argv) {
   // its per-pixel sampling noise moves with the camera and would count as
   // change in every reference frame.
   const glm::dvec3 mid = bs.layout.views[1], dir = glm::normalize(glm::dvec3(1, 0, -1));
-  const RayScene dense_scene(bs.dense.mesh);
   const MaterialSampler mats(bs.dense.mesh);
   ShadeOptions smooth = bs.shade;
   smooth.ao_rays = 0;

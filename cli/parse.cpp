@@ -38,11 +38,11 @@ void add_agreement_options(CLI::App* sub, projector::BlendAgreement& a) {
                   "With --blend K > 1: the colour distance (linear, 0-1) at which a probe disagreeing with the best "
                   "loses weight (0: plain unstructured-lumigraph weights)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(CLI::Range(0.0f, projector::kMaxBlendAgree));
   sub->add_option("--blend-detail", a.detail,
                   "With --blend-agree: how much the images' local detail widens that distance")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(CLI::Range(0.0f, projector::kMaxBlendDetail));
 }
 
 void add_reproject_option(CLI::App* sub, double& range) {
@@ -50,7 +50,7 @@ void add_reproject_option(CLI::App* sub, double& range) {
                   "With the layout's scene_depth maps: each probe's lookup moves to where its scene depth meets the "
                   "viewer's ray, searched within +- this fraction of the hit's distance (0: off; e.g. 0.1)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.9));
+      ->check(CLI::Range(0.0, projector::kMaxReprojectRange));
 }
 
 }  // namespace panoprep::cli

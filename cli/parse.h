@@ -9,6 +9,7 @@
 
 #include "meshprep/util/enum_names.h"
 #include "projector/render/blend_weights.h"
+#include "projector/render/reproject.h"
 
 namespace panoprep::cli {
 

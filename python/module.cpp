@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +29,7 @@
 #include "projector/pipeline/check.h"
 #include "projector/pipeline/prepare.h"
 #include "projector/render/renderer.h"
+#include "projector/render/reproject.h"
 #include "projector/report/check_report.h"
 #include "projector/report/evaluate_report.h"
 #include "projector/report/mesh_report.h"
@@ -148,10 +150,19 @@ E choice(const meshprep::EnumTable<E, N>& table, const std::string& value, const
   return meshprep::enum_parse_or_throw(table, value, what);  // std::invalid_argument: UsageError
 }
 
+/// `value` when it is in [0, max]; else UsageError naming `what` and the range.
+double in_range(double value, double max, const char* what) {
+  if (!(value >= 0 && value <= max)) {
+    std::ostringstream os;
+    os << what << " must be in [0, " << max << "]";
+    throw UsageError(os.str());
+  }
+  return value;
+}
+
 projector::BlendAgreement agreement_of(double agree, double detail) {
-  if (!(agree >= 0 && agree <= 10)) throw UsageError("blend_agree must be in [0, 10]");
-  if (!(detail >= 0 && detail <= 100)) throw UsageError("blend_detail must be in [0, 100]");
-  return {float(agree), float(detail)};
+  return {float(in_range(agree, projector::kMaxBlendAgree, "blend_agree")),
+          float(in_range(detail, projector::kMaxBlendDetail, "blend_detail"))};
 }
 
 /// A Layout and where it came from (a file, or "<dict>"), for errors.
@@ -406,8 +417,7 @@ as progress(label, percent). Returns (mesh, report), the report as `decimate --r
         if (blend < 1 || blend > 7) throw UsageError("blend must be in [1, 7]");
         r.spp = spp, r.blend_k = blend;
         r.agreement = agreement_of(blend_agree, blend_detail);
-        if (!(reproject >= 0 && reproject <= 0.9)) throw UsageError("reproject must be in [0, 0.9]");
-        r.reproject = reproject;
+        r.reproject = in_range(reproject, projector::kMaxReprojectRange, "reproject");
         const projector::RenderResult res = run_released(py::none(), [&] {
           const projector::MultiProbeRenderer renderer(mesh, layout.layout, setup);
           return renderer.render(cam, r);

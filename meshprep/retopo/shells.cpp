@@ -143,8 +143,33 @@ std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<std::uint3
   return groups;
 }
 
+/// The faces of `m` listed, as a mesh of their own.
+Mesh submesh(const Mesh& m, const std::vector<std::uint32_t>& faces) {
+  Mesh out;
+  std::unordered_map<std::uint32_t, std::uint32_t> index;
+  for (const std::uint32_t f : faces) {
+    glm::uvec3 t;
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, fresh] = index.emplace(m.faces[f][k], std::uint32_t(out.positions.size()));
+      if (fresh) out.positions.push_back(m.positions[m.faces[f][k]]);
+      t[k] = it->second;
+    }
+    out.faces.push_back(t);
+  }
+  out.face_source.resize(out.faces.size());
+  std::iota(out.face_source.begin(), out.face_source.end(), 0u);
+  return out;
+}
+
 /// A piece's faces as a soup about `origin` (submesh's vertices, moved).
-cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin);
+cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin) {
+  Mesh part = submesh(m, faces);
+  cgal::Soup s;
+  s.positions.reserve(part.positions.size());
+  for (const glm::dvec3& p : part.positions) s.positions.push_back(p - origin);
+  s.faces = std::move(part.faces);
+  return s;
+}
 
 /// A shell made: the input faces it replaces and its surface (about origin).
 struct Shell {
@@ -243,33 +268,6 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
     shells.push_back(std::move(sh));
   }
   return shells;
-}
-
-/// The faces of `m` listed, as a mesh of their own.
-Mesh submesh(const Mesh& m, const std::vector<std::uint32_t>& faces) {
-  Mesh out;
-  std::unordered_map<std::uint32_t, std::uint32_t> index;
-  for (const std::uint32_t f : faces) {
-    glm::uvec3 t;
-    for (int k = 0; k < 3; ++k) {
-      const auto [it, fresh] = index.emplace(m.faces[f][k], std::uint32_t(out.positions.size()));
-      if (fresh) out.positions.push_back(m.positions[m.faces[f][k]]);
-      t[k] = it->second;
-    }
-    out.faces.push_back(t);
-  }
-  out.face_source.resize(out.faces.size());
-  std::iota(out.face_source.begin(), out.face_source.end(), 0u);
-  return out;
-}
-
-cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin) {
-  Mesh part = submesh(m, faces);
-  cgal::Soup s;
-  s.positions.reserve(part.positions.size());
-  for (const glm::dvec3& p : part.positions) s.positions.push_back(p - origin);
-  s.faces = std::move(part.faces);
-  return s;
 }
 
 Mesh surface_mesh(const Shell& sh) {

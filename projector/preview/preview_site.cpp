@@ -129,10 +129,8 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
                                  "probe " + p.name + "'s depth map differs in kind or size from the first probe's");
     meshprep::write_file_atomic((out / depth).string(), float_bytes(d.distance));
     const std::string scene_depth = "scene_depth/" + std::to_string(i) + ".f32";
-    if (any_scene_depth) {
+    if (any_scene_depth)
       meshprep::write_file_atomic((out / scene_depth).string(), float_bytes(scene_depth_on_grid(p, d)));
-      site.depth_bytes += d.distance.size() * sizeof(float);
-    }
     json volumes = json::array();
     for (const Volume& v : p.volumes)
       volumes.push_back({{"min", vec(v.min)}, {"max", vec(v.max)}, {"weight", v.weight}});
@@ -163,9 +161,9 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
   for (const Volume& v : layout.walk_volumes) walk.push_back({{"min", vec(v.min)}, {"max", vec(v.max)}});
   j["views"] = views;
   j["walk_volumes"] = walk;
-  // RGBA8 with a full mip chain (4/3), R32F without.
+  // RGBA8 with a full mip chain (4/3), R32F without (twice with scene depth).
   site.color_bytes = std::size_t(site.color_width) * site.color_height * 4 * 4 / 3 * site.probes;
-  site.depth_bytes += std::size_t(site.depth_width) * site.depth_height * 4 * site.probes;
+  site.depth_bytes = std::size_t(site.depth_width) * site.depth_height * 4 * site.probes * (any_scene_depth ? 2 : 1);
   j["texture_bytes"] = {{"color", site.color_bytes}, {"depth", site.depth_bytes}};
 
   for (const SiteFile& f : site_files()) {

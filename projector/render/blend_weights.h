@@ -27,6 +27,9 @@ struct BlendCandidate {
   float detail = 0;       ///< |color - coarse|^2, clamped colours (0: none measured)
 };
 
+/// The ranges the programs accept for BlendAgreement's fields (from 0).
+inline constexpr float kMaxBlendAgree = 10.0f, kMaxBlendDetail = 100.0f;
+
 struct BlendAgreement {
   float agree = 0.2f;   ///< colour distance (linear RGB in [0, 1]) at which a weight falls by e; 0: off
   float detail = 2.0f;  ///< the tolerance grows by this x the two candidates' local detail

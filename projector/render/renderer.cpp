@@ -13,6 +13,7 @@
 #include "meshprep/util/timer.h"
 #include "projector/image/resample.h"
 #include "projector/render/fast_math.h"
+#include "projector/render/reproject.h"
 
 namespace projector {
 

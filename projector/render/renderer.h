@@ -37,7 +37,6 @@
 #include "projector/render/depth_map.h"
 #include "projector/render/probe_image.h"
 #include "projector/render/probe_score.h"
-#include "projector/render/reproject.h"
 #include "projector/scene/layout.h"
 
 namespace projector {

@@ -16,6 +16,9 @@
 
 namespace projector {
 
+/// The largest search range the programs accept (from 0).
+inline constexpr double kMaxReprojectRange = 0.9;
+
 struct ReprojectOptions {
   double range = 0.1;   ///< the search spans t0 (1 - range) .. t0 (1 + range)
   int steps = 24;       ///< samples of the span, then bisection

@@ -150,7 +150,7 @@ const mat = {
 
 // ---------------------------------------------------------------- the scene
 class Preview {
-  constructor(gl, site, sources, meshes, colors, depths) {
+  constructor(gl, site, sources, meshes, colors, depths, scenes) {
     this.gl = gl;
     this.site = site;
     const np = site.probes.length;
@@ -166,13 +166,13 @@ class Preview {
     for (const [k, m] of Object.entries(meshes)) this.meshes[k] = meshVao(gl, this.main.prog, m);
     this.meshName = 'simple';
     this.emptyVao = gl.createVertexArray();
-    this.upload(colors, depths);
+    this.upload(colors, depths, scenes);
     this.mode = 0;
     this.selected = 0;
     this.blend = 1;
   }
 
-  upload(colors, depths) {
+  upload(colors, depths, scenes) {
     const gl = this.gl, s = this.site;
     const np = s.probes.length;
     this.colorTex = gl.createTexture();
@@ -200,7 +200,6 @@ class Preview {
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     // The images' scene depth (one texel of -1 stands for none when no probe has any).
-    const scenes = depths.scenes;
     this.sceneTex = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, this.sceneTex);
     const sw = scenes ? s.depth.width : 1, sh = scenes ? s.depth.height : 1;
@@ -370,8 +369,7 @@ async function load(base) {
   // Scene depth (the images' own; -1 where a probe has none), on the depth maps' grid.
   const scenes = site.scene_depth ?
       await Promise.all(site.probes.map(async (p) => new Float32Array(await fetchOk(base + p.scene_depth)))) : null;
-  depths.scenes = scenes;
-  return {site, sources, meshes, colors, depths};
+  return {site, sources, meshes, colors, depths, scenes};
 }
 
 // ---------------------------------------------------------------- capture mode
@@ -385,7 +383,7 @@ async function capture(q, data) {
   canvas.width = width, canvas.height = height;
   canvas.style.display = 'block';
   const gl = canvas.getContext('webgl2', {antialias: false, preserveDrawingBuffer: true, premultipliedAlpha: false});
-  const pv = new Preview(gl, data.site, data.sources, data.meshes, data.colors, data.depths);
+  const pv = new Preview(gl, data.site, data.sources, data.meshes, data.colors, data.depths, data.scenes);
   pv.mode = Math.max(0, MODES.indexOf(q.get('mode') || 'shaded'));
   if (q.get('probe')) pv.selected = Math.max(0, data.site.probes.findIndex((p) => p.name === q.get('probe')));
   if (q.get('mesh') === 'dense' && pv.meshes.dense) pv.meshName = 'dense';
@@ -426,7 +424,7 @@ function inside(volumes, p) {
 function walk(data) {
   const canvas = document.getElementById('view');
   const gl = canvas.getContext('webgl2', {antialias: false});
-  const pv = new Preview(gl, data.site, data.sources, data.meshes, data.colors, data.depths);
+  const pv = new Preview(gl, data.site, data.sources, data.meshes, data.colors, data.depths, data.scenes);
   const s = data.site;
   const places = [...s.views.map((v, i) => ['view ' + i, v]), ...s.probes.map((p) => ['probe ' + p.name, p.position])];
   let eye = places.length ? [...places[0][1]] : [0, EYE_HEIGHT, 0];

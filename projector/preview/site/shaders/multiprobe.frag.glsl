@@ -226,12 +226,14 @@ vec3 probeLookup(int k, vec3 d, float dist, float cosInc, float t, float cosView
   return textureLod(uColor, vec3(latlongUv(d), float(k)), probeLod(d, dist, cosInc, t, cosView, pixelAngle)).rgb;
 }
 
-// The lookup's colour and its local detail: |colour - the lookup two levels
-// coarser|^2, colours clamped to [0, 1] (blend_weights.h).
+// The lookup's colour and, when the blend's agreement uses it, its local
+// detail: |colour - the lookup two levels coarser|^2, colours clamped to
+// [0, 1] (blend_weights.h); 0 otherwise.
 vec4 probeLookupDetail(int k, vec3 d, float dist, float cosInc, float t, float cosView, float pixelAngle) {
   vec3 uvw = vec3(latlongUv(d), float(k));
   float lod = probeLod(d, dist, cosInc, t, cosView, pixelAngle);
   vec3 c = textureLod(uColor, uvw, lod).rgb;
+  if (!(uAgreement.x > 0.0 && uAgreement.y > 0.0)) return vec4(c, 0.0);
   vec3 e = clamp(c, 0.0, 1.0) - clamp(textureLod(uColor, uvw, lod + 2.0).rgb, 0.0, 1.0);
   return vec4(c, dot(e, e));
 }
