@@ -64,10 +64,47 @@ std::string float_bytes(const std::vector<float>& v) {
   return b;
 }
 
+/// The site written into `dir` as it is (write_preview stages it).
+PreviewSite write_site(const std::string& mesh_path, const std::string& layout_path, const std::string& dir,
+                       const PreviewOptions& opt);
+
+/// Each top-level entry of `from` moved into `to` (created), replacing an
+/// entry of the same name; other entries of `to` stay.
+void move_entries(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const fs::directory_entry& e : fs::directory_iterator(from)) {
+    const fs::path target = to / e.path().filename();
+    fs::remove_all(target);
+    fs::rename(e.path(), target);
+  }
+  fs::remove_all(from);
+}
+
 }  // namespace
 
 PreviewSite write_preview(const std::string& mesh_path, const std::string& layout_path, const std::string& dir,
                           const PreviewOptions& opt) {
+  // Staged beside `dir` and moved in on success: bad input leaves nothing.
+  fs::path final_dir = fs::absolute(dir).lexically_normal();
+  if (!final_dir.has_filename()) final_dir = final_dir.parent_path();  // a trailing separator, or "."'s
+  const fs::path staging = final_dir.parent_path() / ("." + final_dir.filename().string() + ".partial");
+  fs::remove_all(staging);
+  try {
+    PreviewSite site = write_site(mesh_path, layout_path, staging.string(), opt);
+    move_entries(staging, final_dir);
+    site.index = (fs::path(dir) / "index.html").string();
+    return site;
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    throw;
+  }
+}
+
+namespace {
+
+PreviewSite write_site(const std::string& mesh_path, const std::string& layout_path, const std::string& dir,
+                       const PreviewOptions& opt) {
   const meshprep::Mesh mesh = meshprep::read_mesh(mesh_path);
   const Layout layout = read_layout(layout_path);
   if (layout.probes.empty()) throw meshprep::InputError(layout_path, "no probes to preview");
@@ -173,5 +210,7 @@ PreviewSite write_preview(const std::string& mesh_path, const std::string& layou
   meshprep::write_file_atomic((out / "site.json").string(), j.dump(1) + "\n");
   return site;
 }
+
+}  // namespace
 
 }  // namespace projector

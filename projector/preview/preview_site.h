@@ -43,7 +43,9 @@ std::ostream& operator<<(std::ostream& os, const PreviewSite& s);
 /// for no surface) and site.json. Throws meshprep::InputError for unreadable
 /// inputs, a probe without a colour image, probes whose images or depth
 /// maps differ in size, kind or encoding (the site holds them in texture
-/// arrays), or a scene far beyond float range.
+/// arrays), or a scene far beyond float range; then nothing is written
+/// (the site is staged beside `dir` and moved in whole; other files in
+/// `dir` stay).
 PreviewSite write_preview(const std::string& mesh, const std::string& layout, const std::string& dir,
                           const PreviewOptions& opt = {});
 

@@ -544,6 +544,12 @@ PY
     cat "$DIR/capture.txt"
     node "$src/tests/tools/preview_capture.js" "$DIR/site" "$DIR/ref/veil.json" >"$DIR/capture.txt" 2>&1
     [[ $? -eq 1 ]] || fail "the page without scene depth passed the veiled case: $(cat "$DIR/capture.txt")"
+    # Bad input leaves nothing: a scene depth map that is no image (exit 3, the file named, no site, no staging).
+    sed 's#"scene_depth": "p0.exr"#"scene_depth": "junk.exr"#' "$DIR/veil/layout.json" >"$DIR/veil/bad.json"
+    printf 'junk' >"$DIR/veil/junk.exr"
+    run 3 preview "$DIR/s/plaza_low.glb" --layout "$DIR/veil/bad.json" -o "$DIR/site_bad"
+    grep -q "junk.exr: cannot read depth map" "$DIR/stderr" || fail "bad scene depth: $(cat "$DIR/stderr")"
+    [[ ! -e "$DIR/site_bad" && ! -e "$DIR/.site_bad.partial" ]] || fail "a refused preview left files"
     # A worse renderer fails: the preview with the probes' images swapped.
     cp -r "$DIR/site" "$DIR/swapped"
     cp "$DIR/site/probes/1.png" "$DIR/swapped/probes/0.png"
