@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <ostream>
+#include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 #include <vector>
@@ -394,18 +396,20 @@ std::ostream& operator<<(std::ostream& os, const SilhouetteReport& r) {
             << r.pieces.size() << " pieces with a share, " << r.seconds << " s]";
 }
 
-SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
-                            const SilhouetteOptions& opt) {
+std::vector<SilhouetteReport> silhouettes(const meshprep::Mesh& dense, const std::vector<const meshprep::Mesh*>& simple,
+                                          const Layout& layout, const SilhouetteOptions& opt) {
   const meshprep::Timer t0;
-  const RayScene sd(dense), ss(simple);
+  const RayScene sd(dense);
   std::vector<ViewpointSilhouette> vps;
   for (const Probe& p : layout.probes) vps.push_back({p.name, p.position});
   for (std::size_t i = 0; i < layout.views.size(); ++i) vps.push_back({"view" + std::to_string(i), layout.views[i]});
   const std::vector<glm::dvec3> walk =
       sample_viewing_region(layout, opt.walk_samples, meshprep::seed_state(opt.seed, 7));
   for (std::size_t i = 0; i < walk.size(); ++i) vps.push_back({"walk" + std::to_string(i), walk[i]});
-  if (!opt.images_dir.empty()) std::filesystem::create_directories(opt.images_dir);
-  SilhouetteReport rep;
+  const bool images = !opt.images_dir.empty();
+  if (images && simple.size() != 1)
+    throw std::invalid_argument("silhouettes: images are written for one simplified mesh only");
+  if (images) std::filesystem::create_directories(opt.images_dir);
   // Pieces of the dense mesh as `info` counts them (exactly coincident
   // positions welded), and each one's share of the means.
   std::size_t n_pieces = 0;
@@ -413,46 +417,66 @@ SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& s
       opt.by_piece ? meshprep::face_pieces(dense.faces, dense.vertex_count(),
                                            meshprep::exact_position_weld(dense.positions), &n_pieces)
                    : std::vector<std::uint32_t>{};
-  std::vector<glm::dvec3> piece_share(n_pieces, glm::dvec3(0.0));
-  glm::dvec3 unattributed(0.0);
+  struct Simple {
+    std::unique_ptr<RayScene> scene;
+    SilhouetteReport rep;
+    std::vector<glm::dvec3> piece_share;
+    glm::dvec3 unattributed{0.0};
+  };
+  std::vector<Simple> out(simple.size());
+  for (std::size_t k = 0; k < simple.size(); ++k) {
+    out[k].scene = std::make_unique<RayScene>(*simple[k]);
+    out[k].piece_share.assign(n_pieces, glm::dvec3(0.0));
+  }
   PixelShares shares;
   meshprep::Progress progress("silhouette", vps.size());
   for (auto& vp : vps) {
-    const DepthView a = render_depth_view(sd, vp.position, opt.width),
-                    b = render_depth_view(ss, vp.position, opt.width);
-    Image diff, cont;
-    const bool images = !opt.images_dir.empty();
-    ViewpointSilhouette r = compare_depth_views(a, b, opt, images ? &diff : nullptr, images ? &cont : nullptr,
-                                                opt.by_piece ? &shares : nullptr);
-    if (opt.by_piece) charge_to_pieces(a, b, shares, piece_of, 1.0 / vps.size(), piece_share, unattributed);
-    r.name = vp.name;
-    r.position = vp.position;
-    if (images) {
-      write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_diff.png")).string(), diff);
-      write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_contours.png")).string(), cont);
+    const DepthView a = render_depth_view(sd, vp.position, opt.width);
+    for (Simple& s : out) {
+      const DepthView b = render_depth_view(*s.scene, vp.position, opt.width);
+      Image diff, cont;
+      ViewpointSilhouette r = compare_depth_views(a, b, opt, images ? &diff : nullptr, images ? &cont : nullptr,
+                                                  opt.by_piece ? &shares : nullptr);
+      if (opt.by_piece) charge_to_pieces(a, b, shares, piece_of, 1.0 / vps.size(), s.piece_share, s.unattributed);
+      r.name = vp.name;
+      r.position = vp.position;
+      if (images) {
+        write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_diff.png")).string(), diff);
+        write_image((std::filesystem::path(opt.images_dir) / (vp.name + "_contours.png")).string(), cont);
+      }
+      s.rep.viewpoints.push_back(r);
     }
-    rep.viewpoints.push_back(r);
     progress.advance();
   }
   progress.finish();
-  rep.mean.name = "mean";
-  for (const auto& r : rep.viewpoints) {
-    rep.mean.coverage_error += r.coverage_error / rep.viewpoints.size();
-    rep.mean.wrong_surface += r.wrong_surface / rep.viewpoints.size();
-    rep.mean.contour_chamfer_deg += r.contour_chamfer_deg / rep.viewpoints.size();
-    rep.mean.contour_f += r.contour_f / rep.viewpoints.size();
-    rep.mean.contour_precision += r.contour_precision / rep.viewpoints.size();
-    rep.mean.contour_recall += r.contour_recall / rep.viewpoints.size();
-    rep.mean.contour_chamfer_trunc_deg += r.contour_chamfer_trunc_deg / rep.viewpoints.size();
+  std::vector<SilhouetteReport> reps;
+  for (Simple& s : out) {
+    SilhouetteReport& rep = s.rep;
+    rep.mean.name = "mean";
+    for (const auto& r : rep.viewpoints) {
+      rep.mean.coverage_error += r.coverage_error / rep.viewpoints.size();
+      rep.mean.wrong_surface += r.wrong_surface / rep.viewpoints.size();
+      rep.mean.contour_chamfer_deg += r.contour_chamfer_deg / rep.viewpoints.size();
+      rep.mean.contour_f += r.contour_f / rep.viewpoints.size();
+      rep.mean.contour_precision += r.contour_precision / rep.viewpoints.size();
+      rep.mean.contour_recall += r.contour_recall / rep.viewpoints.size();
+      rep.mean.contour_chamfer_trunc_deg += r.contour_chamfer_trunc_deg / rep.viewpoints.size();
+    }
+    if (opt.by_piece) {
+      rep.pieces = pieces_with_a_share(dense, piece_of, s.piece_share);
+      rep.unattributed.name = "unattributed";
+      rep.unattributed.coverage_error = s.unattributed.x, rep.unattributed.wrong_surface = s.unattributed.y,
+      rep.unattributed.contour_chamfer_deg = s.unattributed.z;
+    }
+    rep.seconds = t0.seconds();
+    reps.push_back(std::move(rep));
   }
-  if (opt.by_piece) {
-    rep.pieces = pieces_with_a_share(dense, piece_of, piece_share);
-    rep.unattributed.name = "unattributed";
-    rep.unattributed.coverage_error = unattributed.x, rep.unattributed.wrong_surface = unattributed.y,
-    rep.unattributed.contour_chamfer_deg = unattributed.z;
-  }
-  rep.seconds = t0.seconds();
-  return rep;
+  return reps;
+}
+
+SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
+                            const SilhouetteOptions& opt) {
+  return std::move(silhouettes(dense, {&simple}, layout, opt).front());
 }
 
 }  // namespace projector

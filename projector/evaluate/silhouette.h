@@ -134,5 +134,11 @@ ViewpointSilhouette compare_depth_views(const DepthView& dense, const DepthView&
 /// of its viewing region).
 SilhouetteReport silhouette(const meshprep::Mesh& dense, const meshprep::Mesh& simple, const Layout& layout,
                             const SilhouetteOptions& opt);
+/// silhouette() of each of `simple` against `dense`, the dense mesh's views
+/// rendered once (each report's seconds: the whole call's). Images
+/// (opt.images_dir) only for one simplified mesh: std::invalid_argument
+/// otherwise.
+std::vector<SilhouetteReport> silhouettes(const meshprep::Mesh& dense, const std::vector<const meshprep::Mesh*>& simple,
+                                          const Layout& layout, const SilhouetteOptions& opt);
 
 }  // namespace projector

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -377,4 +378,35 @@ TEST(Silhouette, ErrorsAreChargedToThePieceThatMakesThem) {
   v << r.viewpoints[0];
   EXPECT_EQ(v.str().rfind(r.viewpoints[0].name + " (", 0), 0u) << v.str();
   EXPECT_NE(v.str().find("chamfer "), std::string::npos) << v.str();
+}
+
+TEST(Silhouette, SeveralSimplifiedMeshesScoreAsEachAlone) {
+  // The dense views are rendered once for all; each report is the one its
+  // mesh gets alone, piece by piece.
+  meshprep::Mesh dense = uv_sphere({-3, 1.5, -6}, 1.0, 64, 32);
+  dense.append(uv_sphere({3, 1.5, -6}, 1.0, 64, 32), glm::dmat4(1.0), 0);
+  meshprep::Mesh grown = uv_sphere({-3, 1.5, -6}, 1.0, 64, 32);
+  grown.append(uv_sphere({3, 1.5, -6}, 1.2, 64, 32), glm::dmat4(1.0), 0);
+  const meshprep::Mesh coarse = uv_sphere({-3, 1.5, -6}, 1.0, 8, 4);
+  const Layout l = testutil::layout_of({{0, 1.5, 0}, {0, 3, -2}});
+  SilhouetteOptions o;
+  o.width = 256;
+  o.by_piece = true;
+  const std::vector<SilhouetteReport> both = silhouettes(dense, {&grown, &coarse}, l, o);
+  ASSERT_EQ(both.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const SilhouetteReport alone = silhouette(dense, k == 0 ? grown : coarse, l, o);
+    EXPECT_GT(alone.mean.contour_chamfer_deg, 0.0);
+    EXPECT_EQ(both[k].mean.coverage_error, alone.mean.coverage_error) << k;
+    EXPECT_EQ(both[k].mean.wrong_surface, alone.mean.wrong_surface) << k;
+    EXPECT_EQ(both[k].mean.contour_chamfer_deg, alone.mean.contour_chamfer_deg) << k;
+    ASSERT_EQ(both[k].pieces.size(), alone.pieces.size()) << k;
+    for (std::size_t i = 0; i < alone.pieces.size(); ++i) {
+      EXPECT_EQ(both[k].pieces[i].piece, alone.pieces[i].piece);
+      EXPECT_EQ(both[k].pieces[i].contour_chamfer_deg, alone.pieces[i].contour_chamfer_deg);
+    }
+  }
+  EXPECT_NE(both[0].mean.contour_chamfer_deg, both[1].mean.contour_chamfer_deg);
+  o.images_dir = testing::TempDir() + "/two_meshes";
+  EXPECT_THROW(silhouettes(dense, {&grown, &coarse}, l, o), std::invalid_argument);
 }
