@@ -43,6 +43,7 @@ add_library(projector
   evaluate/silhouette.cpp
   evaluate/score.cpp
   pipeline/prepare.cpp
+  pipeline/shell_choice.cpp
   pipeline/bake.cpp
   pipeline/fallback_authoring.cpp
   pipeline/check.cpp

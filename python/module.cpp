@@ -357,7 +357,7 @@ faces: at most this many faces; ratio: keep this fraction (0, 1]; max_error_deg:
 angle (0: lossless). layout: its probes, views and walk volumes are where a viewer can be. cull: faces no
 viewer sees weigh almost nothing and what stands for them only is dropped; None (the default): whenever
 a layout is given, as the command. shells: 'union', 'wrap', 'both' or 'off' (the default), as
-`decimate --shells`. provenance:
+`decimate --shells` (with faces and a layout, each shell is kept where it is better as seen). provenance:
 the report gets "provenance" (for each output face, the input faces it stands for). progress: called
 as progress(label, percent). Returns (mesh, report), the report as `decimate --report` writes it.)");
 

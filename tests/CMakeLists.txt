@@ -33,6 +33,7 @@ add_executable(panoprep_tests
   pipeline/check_test.cpp
   pipeline/sweep_test.cpp
   pipeline/prepare_test.cpp
+  pipeline/shell_choice_test.cpp
   pipeline/check_run_test.cpp
   pipeline/scene_checks_test.cpp
   pipeline/advise_test.cpp

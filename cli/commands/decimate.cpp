@@ -104,7 +104,8 @@ Command add_decimate_command(CLI::App& app) {
       ->check(CLI::Range(0, 4096));
   sub->add_option("--shells", o->shells,
                   "Retopology shells before decimating: union (closed pieces that touch or overlap become one), "
-                  "wrap (clusters of small pieces become their alpha wrap), both, or off")
+                  "wrap (clusters of small pieces become their alpha wrap), both, or off; with --faces and a "
+                  "layout, each shell is kept where it is better as seen")
       ->capture_default_str()
       ->check(CLI::IsMember({"off", "union", "wrap", "both"}));
   add_verbosity_flags(sub);

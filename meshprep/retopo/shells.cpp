@@ -1,5 +1,7 @@
 #include "meshprep/retopo/shells.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,7 +32,10 @@ std::optional<ShellOptions> shell_options_for(const std::string& mode) {
 
 std::ostream& operator<<(std::ostream& os, const ShellOptions& o) {
   os << "ShellOptions[" << (o.unions ? "unions" : "no unions");
-  if (o.wraps)
+  if (o.wraps && o.wrap_angle_deg < 0)
+    os << ", wraps (alpha from the budget, offset " << o.offset_angle_deg << " deg, clusters of " << o.min_wrap_faces
+       << " faces or more)";
+  else if (o.wraps)
     os << ", wraps (alpha " << o.wrap_angle_deg << " deg, offset " << o.offset_angle_deg << " deg, clusters of "
        << o.min_wrap_faces << " faces or more)";
   return os << "]";
@@ -39,12 +44,15 @@ std::ostream& operator<<(std::ostream& os, const ShellOptions& o) {
 std::ostream& operator<<(std::ostream& os, const ShellReport& r) {
   return os << "ShellReport[" << r.input_faces << " -> " << r.output_faces << " faces; " << r.unions << " unions of "
             << r.pieces_united << " pieces (" << r.union_refused << " refused), " << r.wraps << " wraps of "
-            << r.pieces_wrapped << " pieces (" << r.wraps_not_smaller << " not smaller); " << r.shells_not_better
-            << " not better at the budget; " << r.faces_replaced << " faces replaced by " << r.faces_added << "; "
-            << r.seconds << " s]";
+            << r.pieces_wrapped << " pieces (" << r.wraps_not_smaller << " not smaller, alpha " << r.wrap_angle_deg
+            << " deg); " << r.shells_not_better << " not better at the budget; " << r.faces_replaced
+            << " faces replaced by " << r.faces_added << "; " << r.seconds << " s]";
 }
 
 namespace {
+
+/// Degrees: the wrap's angle at least (and without a face target).
+constexpr double kMinWrapAngleDeg = 0.5;
 
 /// Nearest of a set of points, on a uniform grid of about 2 points a cell.
 class NearestPoint {
@@ -171,19 +179,13 @@ cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const
   return s;
 }
 
-/// A shell made: the input faces it replaces and its surface (about origin).
-struct Shell {
-  std::vector<std::uint32_t> replaced;
-  cgal::Soup surface;
-  glm::dvec3 origin{0.0};
-  bool wrap = false;
-};
-
 /// Union shells of the closed pieces whose bounds touch or overlap.
-std::vector<Shell> union_shells(const Mesh& m, const Pieces& pieces, double hair, ShellReport& rep) {
+std::vector<Shell> union_shells(const Mesh& m, const Pieces& pieces, const std::vector<char>& taken, double hair,
+                                ShellReport& rep) {
   const Solids solids = find_solids(m);
   std::vector<std::uint32_t> closed;
   for (std::uint32_t p = 0; p < pieces.faces.size(); ++p) {
+    if (taken[p]) continue;
     const std::uint32_t s = solids.face_solid[pieces.faces[p][0]];
     const bool one_solid =
         s != Solids::kNotSolid && std::all_of(pieces.faces[p].begin(), pieces.faces[p].end(),
@@ -226,9 +228,9 @@ std::vector<Shell> union_shells(const Mesh& m, const Pieces& pieces, double hair
 
 /// Wrap shells of clusters of small pieces.
 std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::vector<char>& taken,
-                               const ViewingRegion& viewing, double min_distance, const ShellOptions& opt,
-                               ShellReport& rep) {
-  const double t_alpha = std::tan(glm::radians(opt.wrap_angle_deg));
+                               const ViewingRegion& viewing, double min_distance, double angle_deg,
+                               const ShellOptions& opt, ShellReport& rep) {
+  const double t_alpha = std::tan(glm::radians(angle_deg));
   auto distance = [&](const Box3& b) {
     return std::max(viewing.distance(b.center()) - 0.5 * b.diagonal(), min_distance);
   };
@@ -244,93 +246,52 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
     grow.push_back(0.5 * alpha);
   }
   std::vector<Shell> shells;
-  for (const auto& group : overlapping(small, pieces.bounds, grow)) {
-    Box3 b;
+  // The clusters to wrap, then their wraps (in parallel: each its own CGAL
+  // call), kept in the clusters' order.
+  struct Cluster {
+    std::size_t pieces = 0;
     std::vector<std::uint32_t> faces;
+    Box3 bounds;
+  };
+  std::vector<Cluster> clusters;
+  for (const auto& group : overlapping(small, pieces.bounds, grow)) {
+    Cluster c;
+    c.pieces = group.size();
     for (const std::uint32_t p : group) {
-      b.extend(pieces.bounds[p].min), b.extend(pieces.bounds[p].max);
-      faces.insert(faces.end(), pieces.faces[p].begin(), pieces.faces[p].end());
+      c.bounds.extend(pieces.bounds[p].min), c.bounds.extend(pieces.bounds[p].max);
+      c.faces.insert(c.faces.end(), pieces.faces[p].begin(), pieces.faces[p].end());
     }
-    if (faces.size() < opt.min_wrap_faces) continue;
-    const double d = distance(b);
-    if (b.diagonal() > 64 * d * t_alpha) continue;  // a cluster too large to wrap at its alpha
-    Shell sh;
-    sh.origin = b.center();
-    sh.surface =
-        cgal::alpha_wrap(soup_of(m, faces, sh.origin), d * t_alpha, d * std::tan(glm::radians(opt.offset_angle_deg)));
-    if (sh.surface.faces.empty() || sh.surface.faces.size() >= faces.size()) {
+    if (c.faces.size() < opt.min_wrap_faces) continue;
+    if (c.bounds.diagonal() > 64 * distance(c.bounds) * t_alpha) continue;  // too large to wrap at its alpha
+    clusters.push_back(std::move(c));
+  }
+  std::vector<Shell> made(clusters.size());
+  tbb::parallel_for(std::size_t(0), clusters.size(), [&](std::size_t i) {
+    const double d = distance(clusters[i].bounds);
+    made[i].origin = clusters[i].bounds.center();
+    made[i].surface = cgal::alpha_wrap(soup_of(m, clusters[i].faces, made[i].origin), d * t_alpha,
+                                       d * std::tan(glm::radians(opt.offset_angle_deg)));
+  });
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    Shell& sh = made[i];
+    if (sh.surface.faces.empty() || sh.surface.faces.size() >= clusters[i].faces.size()) {
       ++rep.wraps_not_smaller;
       continue;
     }
-    sh.replaced = std::move(faces);
+    sh.replaced = std::move(clusters[i].faces);
     sh.wrap = true;
-    ++rep.wraps, rep.pieces_wrapped += group.size();
+    ++rep.wraps, rep.pieces_wrapped += clusters[i].pieces;
     shells.push_back(std::move(sh));
   }
   return shells;
 }
 
-Mesh surface_mesh(const Shell& sh) {
-  Mesh out;
-  for (const glm::dvec3& p : sh.surface.positions) out.positions.push_back(p + sh.origin);
-  out.faces = sh.surface.faces;
-  out.face_source.resize(out.faces.size());
-  std::iota(out.face_source.begin(), out.face_source.end(), 0u);
-  return out;
-}
-
-/// Keeps the shells that decimate better at the budget than what they
-/// replace: each cluster's share is the output faces its faces go to when
-/// the whole mesh is decimated as `budget` asks; the shell and the cluster
-/// are each decimated alone to that share, and the shell stays when its
-/// largest error (plus its offset, for a wrap) is the smaller.
-void keep_better(const Mesh& m, std::vector<Shell>& shells, const DecimateOptions& budget, double wrap_offset_deg,
-                 ShellReport& rep) {
-  if (budget.target_faces == 0 || shells.empty()) return;
-  DecimateOptions o = budget;
-  o.provenance = true;
-  o.hidden_sources.clear(), o.hidden_margin.clear();
-  o.recheck_hidden = nullptr;
-  Mesh whole = m;
-  std::iota(whole.face_source.begin(), whole.face_source.end(), 0u);
-  const DecimateResult r = decimate(whole, o);
-  std::vector<std::uint32_t> cluster_of(m.face_count(), ~0u);
-  for (std::uint32_t i = 0; i < shells.size(); ++i)
-    for (const std::uint32_t f : shells[i].replaced) cluster_of[f] = i;
-  std::vector<std::size_t> share(shells.size(), 0);
-  std::vector<std::uint32_t> counted(shells.size(), ~0u);  // the output face a cluster was last counted for
-  for (std::uint32_t j = 0; j + 1 < r.sources_start.size(); ++j)
-    for (std::uint32_t k = r.sources_start[j]; k < r.sources_start[j + 1]; ++k) {
-      const std::uint32_t c = cluster_of[r.sources[k]];
-      if (c != ~0u && counted[c] != j) counted[c] = j, ++share[c];
-    }
-  o.provenance = false;
-  std::vector<Shell> kept;
-  for (std::uint32_t i = 0; i < shells.size(); ++i) {
-    o.target_faces = std::max<std::size_t>(share[i], 4);
-    Mesh original = submesh(m, shells[i].replaced), shell = surface_mesh(shells[i]);
-    const double e_original = original.face_count() <= o.target_faces ? 0.0 : decimate(original, o).max_error_deg;
-    const double e_shell = decimate(shell, o).max_error_deg + (shells[i].wrap ? wrap_offset_deg : 0.0);
-    if (log::level() >= log::Level::Verbose) {
-      char line[160];
-      std::snprintf(line, sizeof line, "shell %u: share %zu, original %zu faces %.3f deg, shell %zu faces %.3f deg", i,
-                    o.target_faces, original.face_count(), e_original, shell.face_count(), e_shell);
-      log::debug(line);
-    }
-    if (e_shell < e_original)
-      kept.push_back(std::move(shells[i]));
-    else
-      ++rep.shells_not_better;
-  }
-  shells = std::move(kept);
-}
-
 /// The mesh with the shells' replaced faces gone and their surfaces added
 /// (new sources from first_new_source), and what each new source stands for.
-void replace(Mesh& m, std::vector<Shell>& shells, ShellResult& res) {
+void replace(Mesh& m, const std::vector<const Shell*>& shells, ShellResult& res) {
   std::vector<char> gone(m.face_count(), 0);
-  for (const Shell& sh : shells)
-    for (const std::uint32_t f : sh.replaced) gone[f] = 1;
+  for (const Shell* sh : shells)
+    for (const std::uint32_t f : sh->replaced) gone[f] = 1;
   Mesh out;
   out.positions = m.positions;
   out.normals = m.normals, out.uv0 = m.uv0, out.colors = m.colors, out.materials = m.materials;
@@ -341,7 +302,8 @@ void replace(Mesh& m, std::vector<Shell>& shells, ShellResult& res) {
     if (m.has_face_materials()) out.face_material.push_back(m.face_material[f]);
   }
   std::uint32_t next = res.first_new_source;
-  for (Shell& sh : shells) {
+  for (const Shell* shell : shells) {
+    const Shell& sh = *shell;
     const auto v0 = std::uint32_t(out.positions.size());
     for (const glm::dvec3& p : sh.surface.positions) out.positions.push_back(p + sh.origin);
     std::vector<glm::dvec3> normal(sh.surface.positions.size(), glm::dvec3(0.0));
@@ -381,33 +343,62 @@ void replace(Mesh& m, std::vector<Shell>& shells, ShellResult& res) {
 
 }  // namespace
 
-ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt,
-                        const DecimateOptions* budget) {
+double budget_angle_deg(std::size_t faces) {
+  const double deg_per_rad = glm::degrees(1.0), sphere_deg2 = 4 * glm::radians(180.0) * deg_per_rad * deg_per_rad;
+  return std::sqrt(sphere_deg2 / double(std::max<std::size_t>(faces, 1)));
+}
+
+ShellCandidates find_shells(const Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt,
+                            std::size_t target_faces) {
   const Timer t0;
-  ShellResult res;
-  res.report.input_faces = mesh.face_count();
-  for (const std::uint32_t s : mesh.face_source) res.first_new_source = std::max(res.first_new_source, s + 1);
+  ShellCandidates c;
+  ShellReport& rep = c.report;
+  rep.input_faces = rep.output_faces = mesh.face_count();
+  rep.wrap_angle_deg = opt.wrap_angle_deg >= 0 ? opt.wrap_angle_deg
+                       : target_faces > 0      ? std::max(kMinWrapAngleDeg, budget_angle_deg(target_faces))
+                                               : kMinWrapAngleDeg;
   const ViewingRegion region = viewing.empty() ? ViewingRegion::around(mesh.bounds()) : viewing;
   const double extent = region.extent() > 0 ? region.extent() : mesh.bounds().diagonal();
   const Pieces pieces = find_pieces(mesh);
-  std::vector<Shell> shells;
-  if (opt.unions) shells = union_shells(mesh, pieces, 1e-6 * extent, res.report);
+  // Wraps first: a cluster's closed pieces are in its wrap, not in unions
+  // of their own; unions join the closed pieces left.
+  std::vector<char> taken(pieces.faces.size(), 0);
   if (opt.wraps) {
-    std::vector<char> taken(pieces.faces.size(), 0);
+    c.shells =
+        wrap_shells(mesh, pieces, taken, region, kMinViewDistancePerExtent * extent, rep.wrap_angle_deg, opt, rep);
     std::vector<std::uint32_t> piece_of(mesh.face_count());
     for (std::uint32_t p = 0; p < pieces.faces.size(); ++p)
       for (const std::uint32_t f : pieces.faces[p]) piece_of[f] = p;
-    for (const Shell& sh : shells)
+    for (const Shell& sh : c.shells)
       for (const std::uint32_t f : sh.replaced) taken[piece_of[f]] = 1;
-    std::vector<Shell> wraps =
-        wrap_shells(mesh, pieces, taken, region, kMinViewDistancePerExtent * extent, opt, res.report);
-    for (Shell& w : wraps) shells.push_back(std::move(w));
   }
-  if (budget) keep_better(mesh, shells, *budget, opt.offset_angle_deg, res.report);
-  if (!shells.empty()) replace(mesh, shells, res);
+  if (opt.unions)
+    for (Shell& u : union_shells(mesh, pieces, taken, 1e-6 * extent, rep)) c.shells.push_back(std::move(u));
+  for (Shell& sh : c.shells) std::sort(sh.replaced.begin(), sh.replaced.end());
+  rep.seconds = t0.seconds();
+  return c;
+}
+
+ShellResult apply_shells(Mesh& mesh, const ShellCandidates& candidates, const std::vector<char>& keep) {
+  const Timer t0;
+  ShellResult res;
+  res.report = candidates.report;
+  res.report.faces_replaced = res.report.faces_added = 0;
+  for (const std::uint32_t s : mesh.face_source) res.first_new_source = std::max(res.first_new_source, s + 1);
+  std::vector<const Shell*> kept;
+  for (std::size_t i = 0; i < candidates.shells.size(); ++i)
+    if (keep.empty() || keep.at(i))
+      kept.push_back(&candidates.shells[i]);
+    else
+      ++res.report.shells_not_better;
+  if (!kept.empty()) replace(mesh, kept, res);
   res.report.output_faces = mesh.face_count();
-  res.report.seconds = t0.seconds();
+  res.report.seconds += t0.seconds();
   return res;
+}
+
+ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt, std::size_t target_faces) {
+  return apply_shells(mesh, find_shells(mesh, viewing, opt, target_faces));
 }
 
 void compose_provenance(const ShellResult& shells, const Mesh& output, DecimateResult& r) {

@@ -20,7 +20,17 @@
 //   viewing region); a cluster of at most 64 alphas and at least
 //   min_wrap_faces is replaced by CGAL's alpha wrap of it: closed,
 //   2-manifold, outside the input by about the offset, when the wrap has
-//   fewer faces than the cluster.
+//   fewer faces than the cluster. The alpha's angle follows the budget:
+//   with a face target B, the angle a face subtends when B faces tile the
+//   view sphere (budget_angle_deg), as no finer detail survives there.
+//
+// Wraps are made first; unions join the closed pieces no wrap took (a
+// heap's closed props go into its wrap, not into unions of their own).
+//
+// find_shells() makes the candidates; apply_shells() puts those chosen in
+// the mesh. Which to keep is judged as seen by whoever has the views
+// (projector::Preparer: the decimation with and without them, scored from
+// the layout); make_shells() keeps them all.
 //
 // The new faces are new sources: face_source ids from first_new_source on,
 // each standing for input sources (ShellResult::stands_for): every input
@@ -38,6 +48,7 @@
 #include "meshprep/decimate.h"
 #include "meshprep/decimate/viewing_region.h"
 #include "meshprep/mesh.h"
+#include "meshprep/retopo/cgal_shells.h"
 
 namespace meshprep {
 
@@ -46,8 +57,10 @@ struct ShellOptions {
   bool wraps = false;  ///< clusters become their alpha wrap (when it has fewer faces)
   /// Degrees, from the nearest place of the viewing region: the wrap's
   /// alpha (the size of the gaps and concavities it bridges) and the gap
-  /// between pieces' bounds that joins them into a cluster.
-  double wrap_angle_deg = 0.5;
+  /// between pieces' bounds that joins them into a cluster. Negative (the
+  /// default): budget_angle_deg(the face target), at least 0.5; 0.5
+  /// without a face target.
+  double wrap_angle_deg = -1.0;
   /// Degrees: the wrap's offset (how far outside the input it runs).
   double offset_angle_deg = 0.02;
   /// A wrap cluster needs at least this many faces (fewer: edge collapse
@@ -63,7 +76,8 @@ struct ShellReport {
   std::size_t wraps = 0;              ///< wrap shells made
   std::size_t pieces_wrapped = 0;     ///< pieces that went into them
   std::size_t wraps_not_smaller = 0;  ///< clusters whose wrap had no fewer faces (left as they were)
-  std::size_t shells_not_better = 0;  ///< shells made but left out: they decimate worse at the budget
+  std::size_t shells_not_better = 0;  ///< shells made but left out: judged worse as seen at the budget
+  double wrap_angle_deg = 0;          ///< the alpha's angle used (ShellOptions::wrap_angle_deg, derived)
   std::size_t faces_replaced = 0, faces_added = 0;
   double seconds = 0;
 };
@@ -90,21 +104,43 @@ std::optional<ShellOptions> shell_options_for(const std::string& mode);
 std::ostream& operator<<(std::ostream& os, const ShellOptions& o);
 std::ostream& operator<<(std::ostream& os, const ShellReport& r);
 
-/// Replaces clusters of `mesh` (welded: pieces are joined by shared
-/// vertices) by shells as `opt` asks; `viewing` (may be empty: the region
-/// around the mesh) sets the wrap's lengths. With a `budget` (decimation's
-/// options with a face target), a shell is kept only where it decimates
-/// better than what it replaces: the cluster's share of the budget is the
-/// output faces its faces go to when the whole mesh is decimated as asked,
-/// and the shell and the cluster, each decimated alone to that share, are
-/// judged by the decimator's own error as seen (its largest, in degrees;
-/// a wrap's offset added); the report counts the others
-/// (shells_not_better). Untouched faces keep their order and sources; the
+/// Degrees: the angle one face subtends when `faces` faces tile the whole
+/// view sphere (sqrt(4 pi sr / faces)): 4.5 deg for 2,000 faces.
+double budget_angle_deg(std::size_t faces);
+
+/// A shell made: the input faces it replaces (sorted) and its surface
+/// (about `origin`).
+struct Shell {
+  std::vector<std::uint32_t> replaced;
+  cgal::Soup surface;
+  glm::dvec3 origin{0.0};
+  bool wrap = false;
+};
+
+struct ShellCandidates {
+  std::vector<Shell> shells;
+  ShellReport report;  ///< what was made (unions, wraps, refusals), nothing applied yet
+};
+
+/// The shells `opt` asks for in `mesh` (welded: pieces are joined by
+/// shared vertices); `viewing` (may be empty: the region around the mesh)
+/// sets the wrap's lengths, `target_faces` (0: none) its angle. A piece is
+/// in at most one shell. Deterministic: the same input gives the same
+/// shells.
+ShellCandidates find_shells(const Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt = {},
+                            std::size_t target_faces = 0);
+
+/// Replaces the replaced faces of the shells flagged in `keep` (empty: all)
+/// by their surfaces. Untouched faces keep their order and sources; the
 /// shells' faces come after them, their vertices with default attributes
-/// (normals from their faces when the mesh has normals). Deterministic:
-/// the same input gives the same mesh.
+/// (normals from their faces when the mesh has normals). The report is the
+/// candidates' with the faces counted and the shells left out
+/// (shells_not_better).
+ShellResult apply_shells(Mesh& mesh, const ShellCandidates& candidates, const std::vector<char>& keep = {});
+
+/// find_shells() and apply_shells() of every shell.
 ShellResult make_shells(Mesh& mesh, const ViewingRegion& viewing, const ShellOptions& opt = {},
-                        const DecimateOptions* budget = nullptr);
+                        std::size_t target_faces = 0);
 
 /// Decimation's provenance of a shelled mesh (`r`, whose lists hold the
 /// shelled mesh's face_source ids) in the input's sources: new ids are

@@ -12,6 +12,7 @@
 #include "meshprep/util/memory.h"
 #include "meshprep/util/progress.h"
 #include "meshprep/util/timer.h"
+#include "projector/pipeline/shell_choice.h"
 #include "projector/scene/viewing_region.h"
 
 namespace projector {
@@ -108,29 +109,64 @@ Prepared Preparer::run(const PrepareOptions& opt) { return run(opt, false); }
 Prepared Preparer::take(const PrepareOptions& opt) { return run(opt, true); }
 
 Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
+  if (!setup_.shells) return decimate_run(opt, in_place, nullptr, {});
+  cleaned();
+  const meshprep::DecimateOptions budget = decimate_options(opt, input_faces_, layout_);
+  const meshprep::ShellCandidates candidates =
+      meshprep::find_shells(mesh_, budget.viewing, *setup_.shells, budget.target_faces);
+  // Judged as seen where there is a budget and a layout to see from; else
+  // every shell is kept.
+  if (candidates.shells.empty() || budget.target_faces == 0 || !layout_)
+    return decimate_run(opt, in_place, &candidates, {});
+  Prepared with = decimate_run(opt, false, &candidates, {});
+  Prepared without = decimate_run(opt, false, &candidates, std::vector<char>(candidates.shells.size(), 0));
+  const ShellChoice choice = choose_shells(mesh_, without.mesh, with.mesh, candidates, *layout_, setup_.shell_choice);
+  show(choice);
+  // The judging's runs that are not the result count as the shells stage's.
+  const bool all = choice.kept == candidates.shells.size(), none = choice.kept == 0;
+  const double judging = choice.seconds + (all ? 0.0 : with.seconds.decimate + with.seconds.cull) +
+                         (none ? 0.0 : without.seconds.decimate);
+  Prepared p = all    ? std::move(with)
+               : none ? std::move(without)
+                      : decimate_run(opt, in_place, &candidates, choice.keep);
+  p.seconds.shells += judging;
+  p.shells->seconds = p.seconds.shells;
+  if (in_place) {
+    mesh_ = meshprep::Mesh();
+    spent_ = true;
+  }
+  return p;
+}
+
+Prepared Preparer::decimate_run(const PrepareOptions& opt, bool in_place, const meshprep::ShellCandidates* candidates,
+                                const std::vector<char>& keep) {
   Prepared p;
   p.input_faces = input_faces_;
   p.decimate_options = decimate_options(opt, p.input_faces, layout_);
   cleaned();
   p.clean = clean_report_;
   p.seconds.clean = clean_seconds_;
-  // With shells, each run makes its own (they are kept where they decimate
-  // better at this run's budget) and culls what they leave.
-  std::optional<meshprep::ShellResult> shells;
-  if (setup_.shells) {
+  // Culling uses the cleaned input when no shell goes in: it is taken after.
+  auto take_input = [&] {
     p.mesh = in_place ? std::move(mesh_) : mesh_;
     spent_ = spent_ || in_place;
-    const meshprep::DecimateOptions& budget = p.decimate_options;
-    shells = meshprep::make_shells(p.mesh, budget.viewing, *setup_.shells, budget.target_faces > 0 ? &budget : nullptr);
+  };
+  std::optional<meshprep::ShellResult> shells;
+  auto add_shells = [&] {
+    shells = meshprep::apply_shells(p.mesh, *candidates, keep);
     show(shells->report);
     p.shells = shells->report;
     p.seconds.shells = shells->report.seconds;
-  }
+  };
+  const bool shelled = candidates && !candidates->shells.empty() &&
+                       (keep.empty() || std::find(keep.begin(), keep.end(), 1) != keep.end());
+  if (shelled) take_input(), add_shells();
+  // What the shells leave is culled again (each run: they follow its budget).
   if (opt.culls(layout_ != nullptr)) {
     CullReport shelled_report;
     const HiddenFaces shelled_hidden =
-        shells ? hidden_faces(p.mesh, *layout_, setup_.cull_options, &shelled_report) : HiddenFaces{};
-    const HiddenFaces& h = shells ? shelled_hidden : hidden();
+        shelled ? hidden_faces(p.mesh, *layout_, setup_.cull_options, &shelled_report) : HiddenFaces{};
+    const HiddenFaces& h = shelled ? shelled_hidden : hidden();
     p.decimate_options.hidden_sources = h.sources;
     p.decimate_options.hidden_margin = h.margin;
     // Before the faces of hidden faces only go: which of them a viewer sees
@@ -141,22 +177,18 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
       const meshprep::NestedProgress quiet;
       return seen_faces(live, *layout, cull);
     };
-    p.cull = shells ? shelled_report : cull_report_;
+    p.cull = shelled ? shelled_report : cull_report_;
     p.seconds.cull = p.cull->seconds;
   }
-  if (!shells) {
-    if (in_place) {
-      p.mesh = std::move(mesh_);
-      spent_ = true;
-    } else {
-      p.mesh = mesh_;
-    }
+  if (!shelled) {
+    take_input();
+    if (candidates) add_shells();
   }
   show(p.decimate_options);
   meshprep::Timer t;
   p.decimate = meshprep::decimate(p.mesh, p.decimate_options);
   p.seconds.decimate = t.seconds();
-  if (shells) meshprep::compose_provenance(*shells, p.mesh, p.decimate);
+  if (shelled) meshprep::compose_provenance(*shells, p.mesh, p.decimate);
   show(p.decimate);
   p.peak_memory_mb = meshprep::peak_memory_mb();
   return p;
@@ -221,6 +253,7 @@ nlohmann::json prepare_report(const Prepared& p) {
                    {"wraps", sh.wraps},
                    {"pieces_wrapped", sh.pieces_wrapped},
                    {"wraps_not_smaller", sh.wraps_not_smaller},
+                   {"wrap_angle_deg", sh.wrap_angle_deg},
                    {"shells_not_better", sh.shells_not_better},
                    {"faces_replaced", sh.faces_replaced},
                    {"faces_added", sh.faces_added},

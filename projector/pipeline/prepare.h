@@ -18,6 +18,7 @@
 #include "meshprep/decimate.h"
 #include "meshprep/mesh.h"
 #include "meshprep/retopo/shells.h"
+#include "projector/pipeline/shell_choice.h"
 #include "projector/raytrace/cull.h"
 #include "projector/scene/layout.h"
 
@@ -29,10 +30,15 @@ struct PrepareSetup {
   bool clean = true;  ///< weld and drop degenerate and duplicate faces first (exports are unwelded at seams)
   meshprep::CleanOptions clean_options;
   /// Retopology shells after cleaning (meshprep/retopo/shells.h), their
-  /// wrap lengths from the layout's viewing region, made each run and kept
-  /// where they decimate better at its budget (culling then runs on what
-  /// they leave, each run); unset: none.
+  /// wrap lengths from the layout's viewing region and angle from the
+  /// run's budget, made each run (culling then runs on what they leave).
+  /// With a face target and a layout, a shell is kept where it is better
+  /// as seen (projector/pipeline/shell_choice.h: the run decimated with and
+  /// without the shells, scored; a third decimation when only some are
+  /// kept, all in the shells stage's seconds); otherwise every shell is
+  /// kept. Unset: none.
   std::optional<meshprep::ShellOptions> shells;
+  ShellChoiceOptions shell_choice;
   CullOptions cull_options = decimation_cull_options();
 };
 
@@ -113,6 +119,10 @@ class Preparer {
 
  private:
   Prepared run(const PrepareOptions& opt, bool in_place);
+  /// One decimation of the cleaned input; with `candidates`, of it with
+  /// the shells flagged in `keep` (empty: all) in.
+  Prepared decimate_run(const PrepareOptions& opt, bool in_place, const meshprep::ShellCandidates* candidates,
+                        const std::vector<char>& keep);
 
   meshprep::Mesh mesh_;  ///< the input, cleaned in place on first use
   std::size_t input_faces_ = 0;

@@ -128,35 +128,6 @@ TEST(Shells, OverlappingBoxesLoseWhatIsInsideEachOther) {
     EXPECT_TRUE(m.face_source[f] >= 24 && (m.face_source[f] < 36 || m.face_source[f] >= s.first_new_source));
 }
 
-TEST(Shells, AtABudgetAShellIsKeptOnlyWhereItDecimatesBetter) {
-  // With room for every face, the L's cubes need no reduction (no error)
-  // and their union could only add error: it is left out. Two cubes one
-  // inside the other but for a tenth, at 12 faces: kept apart, one must go
-  // or both fold; their union is a box of 12 faces once flattened, and
-  // its shell is kept.
-  const meshprep::ViewingRegion view = points({{4, 3, 5}, {-3, 2, -4}});
-  meshprep::DecimateOptions budget;
-  budget.viewing = view;
-  budget.target_faces = 1000;
-  Mesh ample = cubes({{0, 0, 0}, {1, 0, 0}, {0, 0, 1}});
-  const Mesh before = ample;
-  const meshprep::ShellResult a = meshprep::make_shells(ample, view, {}, &budget);
-  EXPECT_EQ(a.report.unions, 1u) << a.report;
-  EXPECT_EQ(a.report.shells_not_better, 1u) << a.report;
-  EXPECT_EQ(ample.faces, before.faces);
-  budget.target_faces = 12;
-  Mesh tight = cubes({{0, 0, 0}, {0.1, 0, 0}});
-  const meshprep::ShellResult t = meshprep::make_shells(tight, view, {}, &budget);
-  EXPECT_EQ(t.report.shells_not_better, 0u) << t.report;
-  EXPECT_EQ(t.report.faces_replaced, 24u) << t.report;
-  EXPECT_EQ(pieces(tight), 1u);
-  EXPECT_NEAR(signed_volume(tight), 1.1, 1e-9);
-  meshprep::clean(tight);
-  const meshprep::DecimateResult r = meshprep::decimate(tight, budget);
-  EXPECT_EQ(r.output_faces, 12u);
-  EXPECT_LT(r.max_error_deg, 1e-3);
-}
-
 TEST(Shells, ModesAreNamedAsTheCommandNamesThem) {
   EXPECT_FALSE(meshprep::shell_options_for("off").has_value());
   for (const auto& [mode, unions, wraps] :
@@ -184,12 +155,9 @@ TEST(Shells, BoxesMeetingAlongAnEdgeOnlyAreLeftAsTheyWere) {
   EXPECT_NE(os.str().find("1 refused"), std::string::npos) << os.str();
 }
 
-TEST(Shells, ClutterIsWrappedInOneClosedShellWithFewerFaces) {
-  // 64 pebbles (spheres of 2 cm, 224 faces each) in a 4 x 4 x 4 heap 3 cm
-  // apart, 30 m from the viewer: separate pieces edge collapse keeps apart.
-  // Their wrap (alpha 0.5 deg there, 26 cm) is one closed outward piece
-  // with fewer faces, outside the pebbles by about the offset and within
-  // alpha of them.
+/// 64 pebbles (spheres of radius 2 cm, 224 faces each) in a 4 x 4 x 4 heap,
+/// 6 cm apart centre to centre, welded.
+Mesh pebbles() {
   Mesh m;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
@@ -199,6 +167,48 @@ TEST(Shells, ClutterIsWrappedInOneClosedShellWithFewerFaces) {
         m.append(s, glm::dmat4(1.0), m.face_count());
       }
   meshprep::clean(m);
+  return m;
+}
+
+TEST(Shells, TheWrapsAngleFollowsTheBudget) {
+  // The angle a face subtends when the budget's faces tile the sphere.
+  EXPECT_NEAR(meshprep::budget_angle_deg(2000), 4.5416, 1e-4);
+  EXPECT_NEAR(meshprep::budget_angle_deg(41253), 1.0, 1e-5);
+  // The pebbles 3 m away: without a target the alpha is 0.5 deg (2.6 cm,
+  // the gaps between pebbles); at 200 faces 14.4 deg, a coarser wrap with
+  // fewer faces; an angle given is used as given. Every wrap is closed,
+  // outward and outside the pebbles.
+  const Mesh heap = pebbles();
+  const meshprep::ViewingRegion eye = points({{0.09, 0.09, 3}});
+  meshprep::ShellOptions o;
+  o.unions = false, o.wraps = true;
+  const meshprep::ShellCandidates fine = meshprep::find_shells(heap, eye, o);
+  const meshprep::ShellCandidates coarse = meshprep::find_shells(heap, eye, o, 200);
+  o.wrap_angle_deg = 2.0;
+  const meshprep::ShellCandidates given = meshprep::find_shells(heap, eye, o, 200);
+  EXPECT_EQ(fine.report.wrap_angle_deg, 0.5);
+  EXPECT_EQ(coarse.report.wrap_angle_deg, meshprep::budget_angle_deg(200));
+  EXPECT_EQ(given.report.wrap_angle_deg, 2.0);
+  for (const auto* c : {&fine, &coarse, &given}) {
+    ASSERT_EQ(c->shells.size(), 1u) << c->report;
+    Mesh m = heap;
+    const meshprep::ShellResult r = meshprep::apply_shells(m, *c);
+    EXPECT_EQ(pieces(m), 1u) << r.report;
+    EXPECT_TRUE(closed_outward(m)) << r.report;
+    const meshprep::Box3 b = heap.bounds(), w = m.bounds();
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(w.min[k] <= b.min[k] && w.max[k] >= b.max[k]) << r.report;
+  }
+  EXPECT_LT(coarse.shells[0].surface.faces.size(), given.shells[0].surface.faces.size());
+  EXPECT_LT(given.shells[0].surface.faces.size(), fine.shells[0].surface.faces.size());
+}
+
+TEST(Shells, ClutterIsWrappedInOneClosedShellWithFewerFaces) {
+  // 64 pebbles (spheres of 2 cm, 224 faces each) in a 4 x 4 x 4 heap 3 cm
+  // apart, 30 m from the viewer: separate pieces edge collapse keeps apart.
+  // Their wrap (alpha 0.5 deg there, 26 cm) is one closed outward piece
+  // with fewer faces, outside the pebbles by about the offset and within
+  // alpha of them.
+  Mesh m = pebbles();
   const Mesh before = m;
   meshprep::ShellOptions o;
   o.unions = false, o.wraps = true;
