@@ -32,12 +32,19 @@ std::optional<ShellOptions> shell_options_for(const std::string& mode) {
 
 std::ostream& operator<<(std::ostream& os, const ShellOptions& o) {
   os << "ShellOptions[" << (o.unions ? "unions" : "no unions");
-  if (o.wraps && o.wrap_angle_deg < 0)
-    os << ", wraps (alpha from the budget, offset " << o.offset_angle_deg << " deg, clusters of " << o.min_wrap_faces
-       << " faces or more)";
-  else if (o.wraps)
-    os << ", wraps (alpha " << o.wrap_angle_deg << " deg, offset " << o.offset_angle_deg << " deg, clusters of "
-       << o.min_wrap_faces << " faces or more)";
+  if (o.wraps) {
+    os << ", wraps (alpha ";
+    if (o.wrap_angle_deg < 0)
+      os << "from the budget";
+    else
+      os << o.wrap_angle_deg << " deg";
+    os << ", offset ";
+    if (o.offset_angle_deg < 0)
+      os << "alpha / " << kWrapOffsetsPerAlpha;
+    else
+      os << o.offset_angle_deg << " deg";
+    os << ", clusters of " << o.min_wrap_faces << " faces or more)";
+  }
   return os << "]";
 }
 
@@ -45,14 +52,16 @@ std::ostream& operator<<(std::ostream& os, const ShellReport& r) {
   return os << "ShellReport[" << r.input_faces << " -> " << r.output_faces << " faces; " << r.unions << " unions of "
             << r.pieces_united << " pieces (" << r.union_refused << " refused), " << r.wraps << " wraps of "
             << r.pieces_wrapped << " pieces (" << r.wraps_not_smaller << " not smaller, alpha " << r.wrap_angle_deg
-            << " deg); " << r.shells_not_better << " not better at the budget; " << r.faces_replaced
-            << " faces replaced by " << r.faces_added << "; " << r.seconds << " s]";
+            << " deg, offset " << r.offset_angle_deg << " deg); " << r.shells_not_better
+            << " not better at the budget; " << r.faces_replaced << " faces replaced by " << r.faces_added << "; "
+            << r.seconds << " s]";
 }
 
 namespace {
 
-/// Degrees: the wrap's angle at least (and without a face target).
-constexpr double kMinWrapAngleDeg = 0.5;
+/// Degrees: the wrap's angle at least (and without a face target), and its
+/// derived offset's.
+constexpr double kMinWrapAngleDeg = 0.5, kMinWrapOffsetDeg = 0.02;
 
 /// Nearest of a set of points, on a uniform grid of about 2 points a cell.
 class NearestPoint {
@@ -228,7 +237,7 @@ std::vector<Shell> union_shells(const Mesh& m, const Pieces& pieces, const std::
 
 /// Wrap shells of clusters of small pieces.
 std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::vector<char>& taken,
-                               const ViewingRegion& viewing, double min_distance, double angle_deg,
+                               const ViewingRegion& viewing, double min_distance, double angle_deg, double offset_deg,
                                const ShellOptions& opt, ShellReport& rep) {
   const double t_alpha = std::tan(glm::radians(angle_deg));
   auto distance = [&](const Box3& b) {
@@ -270,7 +279,7 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
     const double d = distance(clusters[i].bounds);
     made[i].origin = clusters[i].bounds.center();
     made[i].surface = cgal::alpha_wrap(soup_of(m, clusters[i].faces, made[i].origin), d * t_alpha,
-                                       d * std::tan(glm::radians(opt.offset_angle_deg)));
+                                       d * std::tan(glm::radians(offset_deg)));
   });
   for (std::size_t i = 0; i < clusters.size(); ++i) {
     Shell& sh = made[i];
@@ -357,6 +366,9 @@ ShellCandidates find_shells(const Mesh& mesh, const ViewingRegion& viewing, cons
   rep.wrap_angle_deg = opt.wrap_angle_deg >= 0 ? opt.wrap_angle_deg
                        : target_faces > 0      ? std::max(kMinWrapAngleDeg, budget_angle_deg(target_faces))
                                                : kMinWrapAngleDeg;
+  rep.offset_angle_deg = opt.offset_angle_deg >= 0
+                             ? opt.offset_angle_deg
+                             : std::max(kMinWrapOffsetDeg, rep.wrap_angle_deg / kWrapOffsetsPerAlpha);
   const ViewingRegion region = viewing.empty() ? ViewingRegion::around(mesh.bounds()) : viewing;
   const double extent = region.extent() > 0 ? region.extent() : mesh.bounds().diagonal();
   const Pieces pieces = find_pieces(mesh);
@@ -364,8 +376,8 @@ ShellCandidates find_shells(const Mesh& mesh, const ViewingRegion& viewing, cons
   // of their own; unions join the closed pieces left.
   std::vector<char> taken(pieces.faces.size(), 0);
   if (opt.wraps) {
-    c.shells =
-        wrap_shells(mesh, pieces, taken, region, kMinViewDistancePerExtent * extent, rep.wrap_angle_deg, opt, rep);
+    c.shells = wrap_shells(mesh, pieces, taken, region, kMinViewDistancePerExtent * extent, rep.wrap_angle_deg,
+                           rep.offset_angle_deg, opt, rep);
     std::vector<std::uint32_t> piece_of(mesh.face_count());
     for (std::uint32_t p = 0; p < pieces.faces.size(); ++p)
       for (const std::uint32_t f : pieces.faces[p]) piece_of[f] = p;

@@ -52,6 +52,10 @@
 
 namespace meshprep {
 
+/// A derived wrap offset is the wrap's angle over this (docs/decimation.md,
+/// "Real art": the offsets measured).
+constexpr double kWrapOffsetsPerAlpha = 10;
+
 struct ShellOptions {
   bool unions = true;  ///< closed pieces that touch or overlap become their union
   bool wraps = false;  ///< clusters become their alpha wrap (when it has fewer faces)
@@ -61,8 +65,11 @@ struct ShellOptions {
   /// default): budget_angle_deg(the face target), at least 0.5; 0.5
   /// without a face target.
   double wrap_angle_deg = -1.0;
-  /// Degrees: the wrap's offset (how far outside the input it runs).
-  double offset_angle_deg = 0.02;
+  /// Degrees: the wrap's offset (how far outside the input it runs; the
+  /// smaller, the more faces the wrap has and the longer CGAL takes).
+  /// Negative (the default): the wrap's angle / kWrapOffsetsPerAlpha, at
+  /// least 0.02.
+  double offset_angle_deg = -1.0;
   /// A wrap cluster needs at least this many faces (fewer: edge collapse
   /// does as well).
   std::size_t min_wrap_faces = 200;
@@ -78,6 +85,7 @@ struct ShellReport {
   std::size_t wraps_not_smaller = 0;  ///< clusters whose wrap had no fewer faces (left as they were)
   std::size_t shells_not_better = 0;  ///< shells made but left out: judged worse as seen at the budget
   double wrap_angle_deg = 0;          ///< the alpha's angle used (ShellOptions::wrap_angle_deg, derived)
+  double offset_angle_deg = 0;        ///< the offset's angle used (ShellOptions::offset_angle_deg, derived)
   std::size_t faces_replaced = 0, faces_added = 0;
   double seconds = 0;
 };

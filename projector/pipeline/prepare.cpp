@@ -254,6 +254,7 @@ nlohmann::json prepare_report(const Prepared& p) {
                    {"pieces_wrapped", sh.pieces_wrapped},
                    {"wraps_not_smaller", sh.wraps_not_smaller},
                    {"wrap_angle_deg", sh.wrap_angle_deg},
+                   {"offset_angle_deg", sh.offset_angle_deg},
                    {"shells_not_better", sh.shells_not_better},
                    {"faces_replaced", sh.faces_replaced},
                    {"faces_added", sh.faces_added},

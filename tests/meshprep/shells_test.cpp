@@ -189,6 +189,10 @@ TEST(Shells, TheWrapsAngleFollowsTheBudget) {
   EXPECT_EQ(fine.report.wrap_angle_deg, 0.5);
   EXPECT_EQ(coarse.report.wrap_angle_deg, meshprep::budget_angle_deg(200));
   EXPECT_EQ(given.report.wrap_angle_deg, 2.0);
+  // The offset follows the angle (a tenth of it, at least 0.02 deg).
+  EXPECT_DOUBLE_EQ(fine.report.offset_angle_deg, 0.05);
+  EXPECT_DOUBLE_EQ(coarse.report.offset_angle_deg, meshprep::budget_angle_deg(200) / 10);
+  EXPECT_DOUBLE_EQ(given.report.offset_angle_deg, 2.0 / 10);
   for (const auto* c : {&fine, &coarse, &given}) {
     ASSERT_EQ(c->shells.size(), 1u) << c->report;
     Mesh m = heap;
