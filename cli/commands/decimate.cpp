@@ -18,6 +18,14 @@
 
 namespace panoprep::cli {
 
+namespace {
+
+/// decimate notes --shells wrap when at least this many pieces went whole
+/// without shells (edge collapse ran out on clutter).
+constexpr std::size_t kPiecesRemovedHint = 10;
+
+}  // namespace
+
 Command add_clean_command(CLI::App& app) {
   struct Opts {
     std::string in, out, report;
@@ -131,6 +139,10 @@ Command add_decimate_command(CLI::App& app) {
             if (target > 0 && r.output_faces > target)
               meshprep::log::warn("stopped at " + std::to_string(r.output_faces) + " faces, above the target " +
                                   std::to_string(target) + ": " + meshprep::stop_reason_text(r));
+            if (!p.shells && layout && target > 0 && r.pieces_removed >= kPiecesRemovedHint)
+              meshprep::log::info("note: " + std::to_string(r.pieces_removed) +
+                                  " pieces were removed whole at this budget; --shells wrap replaces clusters of "
+                                  "small pieces by one surface with their outline, where that is better as seen");
             if (!o->provenance.empty()) meshprep::write_file_atomic(o->provenance, projector::provenance_json(r));
             if (!o->report.empty()) meshprep::write_file_atomic(o->report, projector::prepare_report(p).dump(2) + "\n");
             std::printf("%s: %zu -> %zu faces, max error %.4f deg (%s), %.2f s", o->out.c_str(), p.input_faces,

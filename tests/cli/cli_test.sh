@@ -322,6 +322,36 @@ assert len(prov["sources"]) == shelled["output_faces"] and all(prov["sources"]),
 assert sorted(set(s for l in prov["sources"] for s in l)) == list(range(12)), prov
 PY
     run 2 decimate "$DIR/ell.obj" -o "$DIR/x.obj" --max-error-deg 0 --shells all
+    # A row of 20 small cubes before the plaza's probes, at 24 faces: edge
+    # collapse cannot join them, so most go whole, and decimate says that
+    # --shells wrap exists; with it, the wrap's angle and offset follow the
+    # budget (sqrt(41,253 deg^2 / 24) and a tenth of it).
+    python3 - "$DIR/cube.obj" "$DIR/row.obj" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+v = [[float(x) for x in l.split()[1:]] for l in lines if l.startswith("v ")]
+f = [[int(i) for i in l.split()[1:]] for l in lines if l.startswith("f ")]
+out, faces = [], []
+for k in range(20):
+    out += ["v %g %g %g" % (0.1 * p[0] + 0.3 * k - 3, 0.1 * p[1] + 1, 0.1 * p[2] - 3) for p in v]
+    faces += ["f " + " ".join(str(i + k * len(v)) for i in t) for t in f]
+open(sys.argv[2], "w").write("\n".join(out + faces) + "\n")
+PY
+    run 0 decimate "$DIR/row.obj" -o "$DIR/row0.obj" --faces 24 --layout "$DIR/s/plaza.json" --report "$DIR/row0.json"
+    grep -q 'pieces were removed whole at this budget; --shells wrap' "$DIR/stderr" ||
+      fail "decimate did not name --shells wrap: $(cat "$DIR/stderr")"
+    run 0 decimate "$DIR/row.obj" -o "$DIR/row1.obj" --faces 24 --layout "$DIR/s/plaza.json" --shells wrap \
+      --report "$DIR/row1.json"
+    ! grep -q 'pieces were removed whole' "$DIR/stderr" || fail "decimate --shells wrap still named it: $(cat "$DIR/stderr")"
+    python3 - "$DIR/row0.json" "$DIR/row1.json" <<'PY' || fail "decimate --shells wrap of a row: $(cat "$DIR/row1.json")"
+import json, math, sys
+plain, shelled = (json.load(open(p)) for p in sys.argv[1:])
+assert plain["pieces_removed"] >= 10 and "shells" not in plain, plain
+sh = shelled["shells"]
+assert abs(sh["wrap_angle_deg"] - math.sqrt(4 * math.pi * (180 / math.pi) ** 2 / 24)) < 1e-9, sh
+assert abs(sh["offset_angle_deg"] - sh["wrap_angle_deg"] / 10) < 1e-12, sh
+assert sh["wraps"] + sh["wraps_not_smaller"] >= 1 and shelled["output_faces"] <= 24, shelled
+PY
     python3 - "$DIR/grid.obj" <<'PY'
 import sys
 n = 6  # a 6 x 6 grid of quads, its centre vertex raised
