@@ -42,10 +42,11 @@ ShellChoice choose_shells(const meshprep::Mesh& dense, const meshprep::Mesh& wit
                           const meshprep::ShellCandidates& candidates, const Layout& layout,
                           const ShellChoiceOptions& opt) {
   const meshprep::Timer t0;
-  if (layout.probes.empty() && layout.walk_volumes.empty())
-    throw std::invalid_argument("choose_shells: the layout has no probe and no walk volume to see from");
+  const bool sampled = !layout.probes.empty() || !layout.walk_volumes.empty();
+  if (!sampled && layout.views.empty())
+    throw std::invalid_argument("choose_shells: the layout has no probe, view or walk volume to see from");
   Layout judge = layout;
-  judge.views.clear();
+  if (sampled) judge.views.clear();  // else the views are the only places to see from
   SilhouetteOptions so;
   so.width = opt.width;
   so.walk_samples = opt.walk_samples;

@@ -8,7 +8,7 @@
 //   + contour chamfer / that run's mean chamfer,
 // summed over the pieces. The judge sees from the layout's probes and
 // points sampled in its viewing region (its own seed), not its views: those
-// stay for scoring the result.
+// stay for scoring the result (a layout of views alone is judged from them).
 #pragma once
 
 #include <cstdint>
@@ -38,7 +38,7 @@ struct ShellChoice {
 /// `without` and `with` are `dense` (the cleaned input the candidates were
 /// found in) decimated at the same budget without the shells and with all
 /// of `candidates`. Throws std::invalid_argument when the layout has no
-/// probe and no walk volume to see from.
+/// probe, view or walk volume to see from.
 ShellChoice choose_shells(const meshprep::Mesh& dense, const meshprep::Mesh& without, const meshprep::Mesh& with,
                           const meshprep::ShellCandidates& candidates, const Layout& layout,
                           const ShellChoiceOptions& opt = {});

@@ -91,7 +91,17 @@ TEST(ShellChoice, TheChoiceNamesEachShellsErrorsAndNeedsAViewpoint) {
   std::ostringstream os;
   os << same;
   EXPECT_NE(os.str().find("0 of 1 kept"), std::string::npos) << os.str();
-  Layout blind = layout;
-  blind.probes.clear();
+  // A layout of views alone is judged from them; one of nothing is refused.
+  Layout views = layout;
+  views.views = {views.probes[0].position};
+  views.probes.clear();
+  // Against one cube alone (the other's outline lost) the union is better.
+  const meshprep::Mesh one = cubes({{0, 0, 0}});
+  const ShellChoice seen = choose_shells(pair, one, with, c, views);
+  EXPECT_EQ(seen.kept, 1u) << seen;
+  EXPECT_GT(seen.error_without.at(0), 0.0) << seen;
+  EXPECT_EQ(seen.error_with.at(0), 0.0) << seen;
+  Layout blind = views;
+  blind.views.clear();
   EXPECT_THROW(choose_shells(pair, pair, with, c, blind), std::invalid_argument);
 }
