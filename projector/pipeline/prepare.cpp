@@ -122,10 +122,11 @@ Prepared Preparer::run(const PrepareOptions& opt, bool in_place) {
   Prepared without = decimate_run(opt, false, &candidates, std::vector<char>(candidates.shells.size(), 0));
   const ShellChoice choice = choose_shells(mesh_, without.mesh, with.mesh, candidates, *layout_, setup_.shell_choice);
   show(choice);
-  // The judging's runs that are not the result count as the shells stage's.
+  // The judging's runs that are not the result count as the shells stage's
+  // (the unshelled run's culling in full, as every run that uses it does).
   const bool all = choice.kept == candidates.shells.size(), none = choice.kept == 0;
   const double judging = choice.seconds + (all ? 0.0 : with.seconds.decimate + with.seconds.cull) +
-                         (none ? 0.0 : without.seconds.decimate);
+                         (none ? 0.0 : without.seconds.decimate + without.seconds.cull);
   Prepared p = all    ? std::move(with)
                : none ? std::move(without)
                       : decimate_run(opt, in_place, &candidates, choice.keep);
