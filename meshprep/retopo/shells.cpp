@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 #include <ostream>
@@ -15,7 +14,6 @@
 #include "meshprep/retopo/cgal_shells.h"
 #include "meshprep/solids.h"
 #include "meshprep/stats.h"
-#include "meshprep/util/log.h"
 #include "meshprep/util/timer.h"
 
 namespace meshprep {
@@ -160,31 +158,19 @@ std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<std::uint3
   return groups;
 }
 
-/// The faces of `m` listed, as a mesh of their own.
-Mesh submesh(const Mesh& m, const std::vector<std::uint32_t>& faces) {
-  Mesh out;
+/// The faces of `m` listed, as a soup of their own about `origin`.
+cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin) {
+  cgal::Soup s;
   std::unordered_map<std::uint32_t, std::uint32_t> index;
   for (const std::uint32_t f : faces) {
     glm::uvec3 t;
     for (int k = 0; k < 3; ++k) {
-      const auto [it, fresh] = index.emplace(m.faces[f][k], std::uint32_t(out.positions.size()));
-      if (fresh) out.positions.push_back(m.positions[m.faces[f][k]]);
+      const auto [it, fresh] = index.emplace(m.faces[f][k], std::uint32_t(s.positions.size()));
+      if (fresh) s.positions.push_back(m.positions[m.faces[f][k]] - origin);
       t[k] = it->second;
     }
-    out.faces.push_back(t);
+    s.faces.push_back(t);
   }
-  out.face_source.resize(out.faces.size());
-  std::iota(out.face_source.begin(), out.face_source.end(), 0u);
-  return out;
-}
-
-/// A piece's faces as a soup about `origin` (submesh's vertices, moved).
-cgal::Soup soup_of(const Mesh& m, const std::vector<std::uint32_t>& faces, const glm::dvec3& origin) {
-  Mesh part = submesh(m, faces);
-  cgal::Soup s;
-  s.positions.reserve(part.positions.size());
-  for (const glm::dvec3& p : part.positions) s.positions.push_back(p - origin);
-  s.faces = std::move(part.faces);
   return s;
 }
 
@@ -261,6 +247,7 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
     std::size_t pieces = 0;
     std::vector<std::uint32_t> faces;
     Box3 bounds;
+    double distance = 0;  ///< from the viewing region (never below min_distance)
   };
   std::vector<Cluster> clusters;
   for (const auto& group : overlapping(small, pieces.bounds, grow)) {
@@ -271,12 +258,13 @@ std::vector<Shell> wrap_shells(const Mesh& m, const Pieces& pieces, const std::v
       c.faces.insert(c.faces.end(), pieces.faces[p].begin(), pieces.faces[p].end());
     }
     if (c.faces.size() < opt.min_wrap_faces) continue;
-    if (c.bounds.diagonal() > 64 * distance(c.bounds) * t_alpha) continue;  // too large to wrap at its alpha
+    c.distance = distance(c.bounds);
+    if (c.bounds.diagonal() > 64 * c.distance * t_alpha) continue;  // too large to wrap at its alpha
     clusters.push_back(std::move(c));
   }
   std::vector<Shell> made(clusters.size());
   tbb::parallel_for(std::size_t(0), clusters.size(), [&](std::size_t i) {
-    const double d = distance(clusters[i].bounds);
+    const double d = clusters[i].distance;
     made[i].origin = clusters[i].bounds.center();
     made[i].surface = cgal::alpha_wrap(soup_of(m, clusters[i].faces, made[i].origin), d * t_alpha,
                                        d * std::tan(glm::radians(offset_deg)));
@@ -395,7 +383,6 @@ ShellResult apply_shells(Mesh& mesh, const ShellCandidates& candidates, const st
   const Timer t0;
   ShellResult res;
   res.report = candidates.report;
-  res.report.faces_replaced = res.report.faces_added = 0;
   for (const std::uint32_t s : mesh.face_source) res.first_new_source = std::max(res.first_new_source, s + 1);
   std::vector<const Shell*> kept;
   for (std::size_t i = 0; i < candidates.shells.size(); ++i)

@@ -33,7 +33,7 @@
 // the layout); make_shells() keeps them all.
 //
 // The new faces are new sources: face_source ids from first_new_source on,
-// each standing for input sources (ShellResult::stands_for): every input
+// each standing for input sources (ShellResult::start and sources): every input
 // face of a replaced cluster is listed once, by the new face nearest its
 // centroid. compose_provenance() turns decimation's lists of the shelled
 // mesh into lists of the input's sources.

@@ -93,7 +93,9 @@ TEST(Shells, TouchingBoxesBecomeOneClosedShellWithFewerFacesAndTheSameOutline) {
   ASSERT_EQ(before.size(), after.size());
   for (std::size_t i = 0; i < before.size(); ++i) {
     ASSERT_EQ(std::isinf(before[i]), std::isinf(after[i])) << "ray " << i;
-    if (!std::isinf(before[i])) EXPECT_NEAR(before[i], after[i], 1e-5) << "ray " << i;
+    if (!std::isinf(before[i])) {
+      EXPECT_NEAR(before[i], after[i], 1e-5) << "ray " << i;
+    }
   }
   // Provenance: every output face stands for input faces, every input face
   // is listed.

@@ -22,11 +22,16 @@ meshprep::Mesh cubes(std::initializer_list<glm::dvec3> corners) {
   return m;
 }
 
-/// Union shells of the pieces as given (not welded: the L's cubes would
-/// be one piece).
-PrepareSetup unions() {
+/// The pieces as given (not welded: the L's cubes would be one piece).
+PrepareSetup as_given() {
   PrepareSetup s;
   s.clean = false;
+  return s;
+}
+
+/// Union shells of the pieces as given.
+PrepareSetup unions() {
+  PrepareSetup s = as_given();
   s.shells = meshprep::shell_options_for("union");
   return s;
 }
@@ -64,7 +69,7 @@ TEST(ShellChoice, AShellIsKeptOnlyWhereItIsBetterAsSeen) {
   so.width = 256;
   const SilhouetteReport seen = silhouette(pair, t.mesh, layout, so);
   EXPECT_LT(seen.mean.wrong_surface + seen.mean.coverage_error, 1e-3) << seen;
-  Preparer plain(pair, &layout, PrepareSetup{false});
+  Preparer plain(pair, &layout, as_given());
   const SilhouetteReport unshelled = silhouette(pair, plain.run(o).mesh, layout, so);
   EXPECT_GT(unshelled.mean.wrong_surface + unshelled.mean.coverage_error, 0.01) << unshelled;
   // Every output face stands for input faces, every input face is listed.
